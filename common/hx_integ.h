@@ -1,0 +1,51 @@
+/* hx_integ: one interface over the plant's integrators.
+ *
+ * MODEL.md section 5. Each call advances the state over one macro step
+ * [t0, t0 + dt] with the inputs held: CVODE (BDF, dense Newton, re-initialised
+ * at every input change), or fixed-step Heun RK2 or classic RK4 with
+ * `substeps` sub-steps. The quaternion is renormalised at the end of each
+ * macro step; how far it had drifted is kept in the stats.
+ */
+#ifndef HX_INTEG_H
+#define HX_INTEG_H
+
+#include <stddef.h>
+#include "hx_dyn.h"
+
+typedef enum { HX_INTEG_CVODE = 0, HX_INTEG_RK2, HX_INTEG_RK4 } hx_integ_kind;
+
+typedef struct {
+  hx_integ_kind kind;   /* which integrator */
+  double rtol;          /* CVODE relative tolerance */
+  double atol;          /* CVODE absolute tolerance (state units) */
+  int max_steps;        /* CVODE: internal steps allowed per macro step */
+  int substeps;         /* RK2/RK4: fixed sub-steps per macro step, >= 1 */
+} hx_integ_cfg;
+
+/* Counters of what happened, for the run summary. */
+typedef struct {
+  long macro_steps;     /* macro steps taken */
+  long rhs_evals;       /* right-hand-side evaluations */
+  long failures;        /* macro steps that failed (non-finite state, CVODE error) */
+  double max_qnorm_err; /* largest |1 - |q|| seen before renormalising */
+} hx_integ_stats;
+
+typedef struct hx_integ hx_integ;
+
+/* create an integrator for states of length nx; on failure returns NULL with a message in err */
+hx_integ *hx_integ_create(const hx_integ_cfg *icfg, const hx_plant_cfg *pcfg, int nx, char *err,
+                          size_t errlen);
+
+/* advance x (nx) from t0 to t0 + dt under the held input; returns 0, or < 0 on failure (x untouched) */
+int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, double *x);
+
+/* the counters so far */
+const hx_integ_stats *hx_integ_get_stats(const hx_integ *ig);
+
+/* name of an integrator kind ("cvode", "rk2", "rk4") */
+const char *hx_integ_name(hx_integ_kind kind);
+
+/* free everything the integrator holds */
+void hx_integ_destroy(hx_integ *ig);
+
+#endif

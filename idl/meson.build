@@ -1,0 +1,1 @@
+# IDL types, compiled by idlc into the build directory.

@@ -1,0 +1,19 @@
+# Unit tests of common/ (in-process, no DDS): tests/common mirrors common/.
+unit_tests = {
+  'math' : hx_kin_dep,
+  'arm' : hx_kin_dep,
+  'rotor' : hx_model_dep,
+  'dyn' : hx_model_dep,
+  'integ' : hx_model_dep,
+  'pid' : hx_ctl_dep,
+  'traj' : hx_ctl_dep,
+  'metrics' : hx_ctl_dep,
+  'scenario' : hx_scen_dep,
+}
+foreach name, dep : unit_tests
+  exe = executable('test_' + name, 'common' / 'test_' + name + '.c', dependencies : dep)
+  test(name, exe, suite : 'unit', timeout : 300,
+    workdir : meson.project_source_root())
+endforeach
+
+subdir('cli')
