@@ -85,14 +85,17 @@ void hx_shape_inertia(double res[9], hx_shape_kind shape, const double size[3], 
 /* fill each body's `inertia` from its shape (bodies of HX_SHAPE_INERTIA are kept) */
 void hx_arm_derive(hx_arm_cfg *cfg);
 
-/* forward kinematics of every arm body at joint angles q, rates qd, accelerations qdd (rad, rad/s, rad/s^2) */
+/* forward kinematics of every arm body at joint angles q, rates qd, accelerations qdd (rad, rad/s, rad/s^2);
+ * any of q, qd, qdd may be NULL, meaning zero. Body inertias come from the shape (or `inertia` for
+ * HX_SHAPE_INERTIA), so they are right even if hx_arm_derive was not called */
 void hx_arm_kinematics(const hx_arm_cfg *cfg, const double *q, const double *qd,
                        const double *qdd, hx_arm_kin *kin);
 
 /* composite mass properties and their rates from the kinematics */
 void hx_arm_massprops_kin(const hx_arm_cfg *cfg, const hx_arm_kin *kin, hx_massprops *mp);
 
-/* composite mass properties at (q, qd, qdd); the same as kinematics followed by massprops_kin */
+/* composite mass properties at (q, qd, qdd); the same as kinematics followed by massprops_kin
+ * (NULL q, qd or qdd: zero) */
 void hx_arm_massprops(const hx_arm_cfg *cfg, const double *q, const double *qd,
                       const double *qdd, hx_massprops *mp);
 

@@ -85,7 +85,8 @@ void hx_q_mul(double res[4], const double a[4], const double b[4]);
 double hx_q_normalize(double q[4]);
 /* quaternion body to world from ZYX Euler angles (rad) */
 void hx_q_from_euler(double res[4], double roll, double pitch, double yaw);
-/* ZYX Euler angles (rad) of a unit quaternion: e = (roll, pitch, yaw) */
+/* ZYX Euler angles (rad) of a unit quaternion: e = (roll, pitch, yaw); pitch in [-pi/2, pi/2],
+ * and at pitch = +-pi/2 (gimbal lock) roll = 0 and yaw carries the rest */
 void hx_q_to_euler(double e[3], const double q[4]);
 /* rotation matrix (body to world) of a unit quaternion */
 void hx_q_to_m3(double res[9], const double q[4]);
