@@ -30,10 +30,13 @@ typedef struct {
   double max_err;     /* largest |ref - y| */
   double tail_sum;    /* sum of y over the last 10 % */
   long tail_n;        /* samples in that sum */
+  int inside;         /* 1 if the last sample was inside the band (0 before any sample) */
 } hx_metric_tracker;
 
 /* start tracking a step from y0 to ref at t_step, run ending at t_end; abs_band is used where
- * 2 % of the step is smaller (so a zero step still has a band) */
+ * 2 % of the step is smaller (so a zero step still has a band). "The last 10 % of the run" is
+ * taken over [t_step, t_end]: samples at t >= t_end - 0.1 (t_end - t_step). Times are those of
+ * the samples (resolution: one sample period); overshoot is 0 if the output never passes ref */
 void hx_metric_begin(hx_metric_tracker *mt, double t_step, double t_end, double y0, double ref,
                      double abs_band);
 

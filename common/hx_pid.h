@@ -17,7 +17,7 @@ typedef struct {
   double td;         /* s, derivative time; 0 disables the derivative */
   double n_filter;   /* derivative filter ratio N (time constant T_d / N); 0 = unfiltered */
   double u_min;      /* lower output limit, output units */
-  double u_max;      /* upper output limit, output units */
+  double u_max;      /* upper output limit, output units; u_min >= u_max (both 0) = no limits */
 } hx_pid_cfg;
 
 typedef struct {
@@ -26,15 +26,19 @@ typedef struct {
   double prev_meas;  /* measurement at the previous update */
   int started;       /* 0 until the first update */
   int saturated;     /* -1, 0, +1: the last output was clamped low / not / high */
+  double bias;       /* output units, constant offset: the trim when no integral can carry it */
 } hx_pid_state;
 
 /* zero the state */
 void hx_pid_reset(hx_pid_state *st);
 
-/* preload the integral so that the output is u0 at error e0 with no derivative (bumpless start) */
+/* preload the integral so that the output is u0 at error e0 with no derivative (bumpless start);
+ * with T_i = 0 or k_c = 0 the trim goes to st->bias instead */
 void hx_pid_preload(const hx_pid_cfg *cfg, hx_pid_state *st, double u0, double e0, double meas);
 
-/* one update with sample period dt (s); returns the clamped output */
+/* one update with sample period dt (s); returns the clamped output. A non-finite ref or meas
+ * leaves the state untouched and returns the held integral + bias output; dt <= 0 or non-finite
+ * neither integrates nor differentiates; the output is always finite */
 double hx_pid_update(const hx_pid_cfg *cfg, hx_pid_state *st, double ref, double meas, double dt);
 
 /* The four loops: altitude -> u_T, roll -> u_r, pitch -> u_p, yaw -> u_y. */

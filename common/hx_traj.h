@@ -2,10 +2,11 @@
  * for the arm's joint motions and the controllers' references.
  *
  * Kinds: constant; sine (offset + A sin(2 pi f (t - t0) + phase)); steps
- * (piecewise constant, each change blended by a quintic over `rise` s, 0 =
- * an ideal step); waypoints (a quintic with zero rate and acceleration at each
- * point); bounded random (a deterministic sum of sinusoids drawn from a seed,
- * scaled so that it never leaves [lo, hi]).
+ * (piecewise constant, each change blended by a quintic over `rise` s from its
+ * own time on, 0 = an ideal step taking the new value at that time);
+ * waypoints (a quintic with zero rate and acceleration at each point, holding
+ * the first value before and the last after); bounded random (a deterministic
+ * sum of sinusoids drawn from a seed, scaled so that it never leaves [lo, hi]).
  */
 #ifndef HX_TRAJ_H
 #define HX_TRAJ_H
@@ -17,7 +18,8 @@ typedef enum { HX_TRAJ_CONST = 0, HX_TRAJ_SINE, HX_TRAJ_STEPS, HX_TRAJ_WAYPOINTS
 
 typedef struct {
   hx_traj_kind kind;          /* which function */
-  double t0;                  /* s, motion starts here; the value before is the value at t0 */
+  double t0;                  /* s, motion starts here; the value before is the value at t0;
+                               * steps / waypoints: the point times t[] count from t0 */
   double offset;              /* const value; sine mean */
   double amplitude;           /* sine amplitude */
   double freq;                /* Hz, sine frequency; random: highest frequency */
@@ -40,7 +42,9 @@ void hx_traj_prepare(hx_traj *tr);
 /* value, rate and acceleration at time t (any of the outputs may be NULL) */
 void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vdd);
 
-/* bounds of the value over [t_begin, t_end] (exact for const/steps/waypoints/random bounds, sampled for sine) */
+/* bounds of the value over [t_begin, t_end]: exact for const, sine, waypoints and steps whose
+ * blends do not overlap (overlapping blends: the hull of the levels involved, which encloses it);
+ * random: the guaranteed bounds mid +- sum |r_amp|, within [lo, hi] */
 void hx_traj_bounds(const hx_traj *tr, double t_begin, double t_end, double *lo, double *hi);
 
 /* name of a kind ("const", "sine", "steps", "waypoints", "random") */
