@@ -1,1 +1,19 @@
-# One executable per co-simulation service.
+# One executable per co-simulation service, over the shared svc_ layer.
+svc_lib = static_library('svc', 'svc.c', 'svc_peer.c',
+  dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')],
+  c_args : ['-DSVC_DEFAULT_DDS_CONFIG="' + dds_config + '"'])
+svc_dep = declare_dependency(link_with : svc_lib, include_directories : include_directories('.'),
+  dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')])
+
+services = {
+  'clock' : 'clock.c',
+  'plant' : 'plant.c',
+  'arm' : 'arm.c',
+  'controller-pid' : 'controller_pid.c',
+  'logger' : 'logger.c',
+}
+service_exes = {}
+foreach name, src : services
+  service_exes += {name : executable('hexsim-' + name, src, dependencies : svc_dep,
+    install : true)}
+endforeach

@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- hexsim's default Cyclone DDS configuration: everything stays on this machine.
+
+     - Only the loopback interface (127.0.0.1) is used: no other interface is
+       ever opened, so a run sends nothing off the host.
+     - Multicast is off; discovery is unicast to 127.0.0.1 on the ports of
+       participant indices 0..MaxAutoParticipantIndex. Each participant takes
+       the first free index, so up to 100 participants (about 16 five-process
+       runs plus tools) share one domain on one host.
+     - Writer throttling must never trigger: hexsim writes from inside Cyclone
+       listeners (on the receive thread), and a writer blocked there on its
+       history's high-water mark would block the very thread that processes
+       the acknowledgements that would unblock it. hexsim's stream writers
+       keep the last W + 8 samples (W <= 512, samples < 1 kB), so they can
+       never hold more than about 0.5 MB unacknowledged; the high-water mark
+       is fixed well above that.
+     - The participant lease is short so that a killed process is noticed in
+       about 2 s (the clock also uses writer liveliness and a step deadline).
+
+     Use it with `--dds-config FILE` or CYCLONEDDS_URI=file://FILE. For runs
+     across hosts, write one configuration per host instead (see docs/protocol.md). -->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain id="any">
+    <General>
+      <Interfaces>
+        <NetworkInterface address="127.0.0.1"/>
+      </Interfaces>
+      <AllowMulticast>false</AllowMulticast>
+    </General>
+    <Discovery>
+      <ParticipantIndex>auto</ParticipantIndex>
+      <MaxAutoParticipantIndex>99</MaxAutoParticipantIndex>
+      <Peers>
+        <Peer address="127.0.0.1"/>
+      </Peers>
+      <LeaseDuration>2 s</LeaseDuration>
+    </Discovery>
+    <Internal>
+      <Watermarks>
+        <WhcHigh>2 MB</WhcHigh>
+        <WhcHighInit>2 MB</WhcHighInit>
+        <WhcAdaptive>false</WhcAdaptive>
+      </Watermarks>
+    </Internal>
+  </Domain>
+</CycloneDDS>

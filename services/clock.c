@@ -1,0 +1,378 @@
+/* hexsim-clock: owns a run. Publishes the run parameters (the flattened
+ * scenario), waits for every gating participant to be ready (bounded, naming
+ * who is missing), grants steps a window W ahead of the slowest
+ * acknowledgement, and ends the run: completed when everyone acknowledged the
+ * last step; aborted when a participant fails, leaves or loses liveliness, or
+ * when nobody advances within the step deadline. docs/protocol.md. */
+#include "svc.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  const svc_args *args;         /* command line */
+  dds_entity_t pp;              /* participant */
+  dds_entity_t wr_params;       /* RunParams writer */
+  dds_entity_t wr_status;       /* RunStatus writer */
+  dds_entity_t wr_grant;        /* StepGrant writer */
+  dds_entity_t rd_ack;          /* StepAck reader */
+  dds_entity_t ws;              /* main-loop waitset */
+  dds_entity_t guard;           /* wakes the main loop */
+  pthread_mutex_t lock;         /* guards everything below */
+
+  int n;                        /* gating participants */
+  char name[SVC_MAX_PEERS][32]; /* their names */
+  int64_t acked[SVC_MAX_PEERS]; /* last step each acknowledged; -2 = not ready */
+  int gone[SVC_MAX_PEERS];      /* 1 once its StepAck instance has no writer */
+
+  int64_t steps;                /* N */
+  double dt;                    /* s */
+  int window;                   /* W */
+  int64_t grant;                /* highest step granted */
+  int64_t min_ack;              /* slowest acknowledgement */
+  int state;                    /* hexsim_RunState */
+  char reason[256];             /* abort reason */
+  char culprit[32];             /* participant the abort names */
+  double t_open;                /* s, monotonic, parameters published */
+  double t_start;               /* s, monotonic, step 0 granted */
+  double last_progress;         /* s, monotonic, min_ack last advanced */
+} clk;
+
+/* write the run status as it is now (lock held) */
+static void clk_status(clk *c)
+{
+  hexsim_RunStatus st;
+  memset(&st, 0, sizeof(st));
+  strcpy(st.run_id, c->args->run_id);
+  st.step = c->min_ack + 1;
+  st.state = (hexsim_RunState)c->state;
+  snprintf(st.reason, sizeof(st.reason), "%s", c->reason);
+  snprintf(st.culprit, sizeof(st.culprit), "%s", c->culprit);
+  st.sim_time = (double)st.step * c->dt;
+  st.wall_time = c->t_start > 0 ? svc_now() - c->t_start : 0.0;
+  if (dds_write(c->wr_status, &st) < 0)
+    svc_log(c->args->prog, "error: writing RunStatus failed");
+}
+
+/* write a grant through step g (lock held) */
+static void clk_grant(clk *c, int64_t g)
+{
+  hexsim_StepGrant gr;
+  dds_return_t rc;
+  memset(&gr, 0, sizeof(gr));
+  strcpy(gr.run_id, c->args->run_id);
+  gr.step = g;
+  if ((rc = dds_write(c->wr_grant, &gr)) < 0)
+    svc_log(c->args->prog, "error: writing StepGrant: %s", dds_strretcode(-rc));
+  c->grant = g;
+}
+
+/* abort the run naming a participant (lock held) */
+static void clk_abort(clk *c, const char *culprit, const char *reason)
+{
+  if (c->state == hexsim_RUN_COMPLETED || c->state == hexsim_RUN_ABORTED)
+    return;
+  c->state = hexsim_RUN_ABORTED;
+  snprintf(c->culprit, sizeof(c->culprit), "%s", culprit);
+  snprintf(c->reason, sizeof(c->reason), "%s", reason);
+  svc_log(c->args->prog, "run %s aborted at step %lld: %s", c->args->run_id,
+          (long long)(c->min_ack + 1), reason);
+  clk_status(c);
+  dds_set_guardcondition(c->guard, true);
+}
+
+/* index of a participant by name, or -1 */
+static int clk_find(const clk *c, const char *name)
+{
+  for (int i = 0; i < c->n; i++)
+    if (strcmp(c->name[i], name) == 0)
+      return i;
+  return -1;
+}
+
+/* every participant ready: open the window (lock held) */
+static void clk_start(clk *c)
+{
+  c->state = hexsim_RUN_RUNNING;
+  c->t_start = svc_now();
+  c->last_progress = c->t_start;
+  clk_status(c);
+  clk_grant(c, c->window - 1 < c->steps - 1 ? c->window - 1 : c->steps - 1);
+  if (!c->args->quiet)
+    svc_log(c->args->prog, "run %s: every participant ready after %.2f s; running", c->args->run_id,
+            c->t_start - c->t_open);
+}
+
+/* the slowest acknowledgement moved: grant further, or complete (lock held) */
+static void clk_advance(clk *c)
+{
+  int64_t m = c->acked[0], g;
+  for (int i = 1; i < c->n; i++)
+    if (c->acked[i] < m)
+      m = c->acked[i];
+  if (c->state == hexsim_RUN_WAITING && m >= -1)
+    clk_start(c);
+  if (c->state != hexsim_RUN_RUNNING || m <= c->min_ack)
+    return;
+  c->min_ack = m;
+  c->last_progress = svc_now();
+  if (m >= c->steps - 1) {
+    c->state = hexsim_RUN_COMPLETED;
+    clk_status(c);
+    dds_set_guardcondition(c->guard, true);
+    return;
+  }
+  g = m + c->window < c->steps - 1 ? m + c->window : c->steps - 1;
+  if (g > c->grant)
+    clk_grant(c, g);
+}
+
+/* one acknowledgement sample (lock held) */
+static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_info_t *info)
+{
+  char msg[256];
+  int i = clk_find(c, a->participant);
+  if (strcmp(a->run_id, c->args->run_id) != 0 || i < 0)
+    return;
+  if (!info->valid_data) {
+    if (info->instance_state == DDS_IST_ALIVE || c->gone[i])
+      return;
+    c->gone[i] = 1;
+    if (c->acked[i] >= c->steps - 1)
+      return;
+    snprintf(msg, sizeof(msg), "participant \"%s\" is gone after step %lld: its process ended or "
+             "stopped answering (DDS liveliness lost)", c->name[i], (long long)c->acked[i]);
+    clk_abort(c, c->name[i], msg);
+    return;
+  }
+  if (a->error[0]) {
+    snprintf(msg, sizeof(msg), "participant \"%s\" failed: %s", c->name[i], a->error);
+    clk_abort(c, c->name[i], msg);
+    return;
+  }
+  if (a->step > c->acked[i])
+    c->acked[i] = a->step;
+}
+
+/* listener: acknowledgements */
+static void clk_on_ack(dds_entity_t rd, void *arg)
+{
+  clk *c = arg;
+  hexsim_StepAck buf[SVC_TAKE_MAX];
+  dds_sample_info_t info[SVC_TAKE_MAX];
+  int n;
+  pthread_mutex_lock(&c->lock);
+  while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
+    for (int i = 0; i < n; i++)
+      clk_on_one_ack(c, &buf[i], &info[i]);
+  clk_advance(c);
+  pthread_mutex_unlock(&c->lock);
+}
+
+/* split the participant list; 0 or -1 with a message */
+static int clk_participants(clk *c, const char *list)
+{
+  char tmp[256], *save = NULL;
+  snprintf(tmp, sizeof(tmp), "%s", list);
+  for (char *tok = strtok_r(tmp, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    if (c->n == SVC_MAX_PEERS || strlen(tok) >= sizeof(c->name[0]) || clk_find(c, tok) >= 0) {
+      svc_log(c->args->prog, "--participants: too many, too long or repeated: \"%s\"", tok);
+      return -1;
+    }
+    snprintf(c->name[c->n], sizeof(c->name[0]), "%s", tok);
+    c->acked[c->n++] = -2;
+  }
+  if (c->n == 0) {
+    svc_log(c->args->prog, "--participants: empty");
+    return -1;
+  }
+  return 0;
+}
+
+/* the run parameters sample: flattened scenario and protocol settings (fields malloc'd) */
+static int clk_params(clk *c, hexsim_RunParams *rp)
+{
+  const svc_args *a = c->args;
+  char err[512];
+  hx_scenario *sc = calloc(1, sizeof(*sc));
+  char *text = hx_scenario_flatten(a->scenario, a->sets, a->nsets, err, sizeof(err));
+  if (!text || hx_scenario_load_string(text, strlen(text), a->scenario, sc, err, sizeof(err)) < 0) {
+    svc_log(a->prog, "fatal: %s", err);
+    free(text);
+    free(sc);
+    return -1;
+  }
+  memset(rp, 0, sizeof(*rp));
+  strcpy(rp->run_id, a->run_id);
+  rp->step = -1;
+  rp->protocol = hexsim_PROTOCOL_VERSION;
+  rp->scenario = text;
+  snprintf(rp->scenario_name, sizeof(rp->scenario_name), "%s", sc->name);
+  rp->steps = sc->steps;
+  rp->dt = sc->dt;
+  rp->window = a->window;
+  rp->ack_every = a->ack_every > 0 ? a->ack_every : (a->window / 2 > 0 ? a->window / 2 : 1);
+  rp->timeout = a->timeout;
+  rp->participants._length = rp->participants._maximum = (uint32_t)c->n;
+  rp->participants._buffer = calloc((size_t)c->n, sizeof(hexsim_Name));
+  rp->participants._release = false;
+  for (int i = 0; i < c->n; i++)
+    strcpy(rp->participants._buffer[i], c->name[i]);
+  c->steps = sc->steps;
+  c->dt = sc->dt;
+  free(sc);
+  return 0;
+}
+
+/* participant, topics, endpoints */
+static void clk_endpoints(clk *c)
+{
+  const svc_args *a = c->args;
+  dds_listener_t *l;
+  c->pp = svc_participant(a);
+  c->wr_params = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+                                                SVC_QOS_STATE), SVC_QOS_STATE, 0);
+  c->wr_status = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus",
+                                                SVC_QOS_STATE), SVC_QOS_STATE, 0);
+  c->wr_grant = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant",
+                                               SVC_QOS_STATE), SVC_QOS_STATE, 0);
+  l = svc_data_listener(clk_on_ack, c);
+  c->rd_ack = svc_reader(a, c->pp, svc_topic(a, c->pp, &hexsim_StepAck_desc, "hexsim_StepAck",
+                                             SVC_QOS_STATE), SVC_QOS_STATE, l);
+  dds_delete_listener(l);
+  c->ws = SVC_CHECK(a->prog, dds_create_waitset(c->pp), "dds_create_waitset");
+  c->guard = SVC_CHECK(a->prog, dds_create_guardcondition(c->pp), "dds_create_guardcondition");
+  SVC_CHECK(a->prog, dds_waitset_attach(c->ws, c->guard, 0), "dds_waitset_attach");
+}
+
+/* the start-up barrier timed out: name who is missing (lock held) */
+static void clk_startup_expired(clk *c)
+{
+  char missing[160] = "", msg[256];
+  const char *first = "";
+  for (int i = 0; i < c->n; i++)
+    if (c->acked[i] < -1) {
+      if (!*first)
+        first = c->name[i];
+      snprintf(missing + strlen(missing), sizeof(missing) - strlen(missing), "%s%s",
+               missing[0] ? ", " : "", c->name[i]);
+    }
+  snprintf(msg, sizeof(msg), "start-up: not ready within %g s: %s", c->args->startup_timeout, missing);
+  clk_abort(c, first, msg);
+}
+
+/* the step deadline passed: name the slowest participants (lock held) */
+static void clk_deadline_expired(clk *c)
+{
+  char who[160] = "", msg[256];
+  const char *first = "";
+  for (int i = 0; i < c->n; i++)
+    if (c->acked[i] == c->min_ack) {
+      if (!*first)
+        first = c->name[i];
+      snprintf(who + strlen(who), sizeof(who) - strlen(who), "%s%s", who[0] ? ", " : "", c->name[i]);
+    }
+  snprintf(msg, sizeof(msg), "step deadline: no progress for %g s; silent at step %lld: %s",
+           c->args->deadline, (long long)(c->min_ack + 1), who);
+  clk_abort(c, first, msg);
+}
+
+/* print progress about once a second (lock held) */
+static void clk_progress(clk *c, double *t_next)
+{
+  double now = svc_now();
+  if (now < *t_next || c->state != hexsim_RUN_RUNNING)
+    return;
+  *t_next = now + 1.0;
+  clk_status(c);
+  if (!c->args->quiet)
+    svc_log(c->args->prog, "run %s: step %lld of %lld, %.0f steps/s", c->args->run_id,
+            (long long)(c->min_ack + 1), (long long)c->steps,
+            (double)(c->min_ack + 1) / (now - c->t_start));
+}
+
+/* main loop until the run completes or aborts; returns the exit code */
+static int clk_loop(clk *c)
+{
+  double t_next = svc_now() + 1.0;
+  int code = -1;
+  while (code < 0) {
+    dds_waitset_wait(c->ws, NULL, 0, DDS_MSECS(50));
+    dds_set_guardcondition(c->guard, false);
+    pthread_mutex_lock(&c->lock);
+    if (svc_stopping())
+      clk_abort(c, "clock", "interrupted: the clock got a signal");
+    else if (c->state == hexsim_RUN_WAITING && svc_now() - c->t_open > c->args->startup_timeout)
+      clk_startup_expired(c);
+    else if (c->state == hexsim_RUN_RUNNING && svc_now() - c->last_progress > c->args->deadline)
+      clk_deadline_expired(c);
+    clk_progress(c, &t_next);
+    if (c->state == hexsim_RUN_COMPLETED)
+      code = SVC_EXIT_OK;
+    else if (c->state == hexsim_RUN_ABORTED)
+      code = svc_stopping() ? SVC_EXIT_SIGNAL : SVC_EXIT_ABORT;
+    pthread_mutex_unlock(&c->lock);
+  }
+  return code;
+}
+
+/* the final line on stdout, and a bounded wait for the participants to leave */
+static void clk_finish(clk *c)
+{
+  double wall = svc_now() - c->t_start, t_end = svc_now() + 3.0;
+  int64_t done = c->min_ack + 1;
+  if (c->state == hexsim_RUN_COMPLETED)
+    printf("run %s completed: %lld steps in %.3f s, %.1f steps/s, %.2f us/step\n", c->args->run_id,
+           (long long)done, wall, (double)done / wall, 1e6 * wall / (double)(done > 0 ? done : 1));
+  else
+    printf("run %s aborted at step %lld: %s\n", c->args->run_id, (long long)done, c->reason);
+  fflush(stdout);
+  for (int left = 0; !left && svc_now() < t_end;) {
+    dds_sleepfor(DDS_MSECS(20));
+    pthread_mutex_lock(&c->lock);
+    left = 1;
+    for (int i = 0; i < c->n; i++)
+      left &= c->gone[i] || c->acked[i] < -1;
+    pthread_mutex_unlock(&c->lock);
+  }
+}
+
+int main(int argc, char **argv)
+{
+  svc_args a;
+  clk c;
+  hexsim_RunParams rp;
+  int r = svc_args_parse(&a, argc, argv, SVC_OPT_SCENARIO | SVC_OPT_CLOCK,
+                         "The lock-step clock of a hexsim run: publishes the scenario, waits for\n"
+                         "every participant, grants steps, acknowledges the end or aborts.");
+  if (r)
+    return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
+  memset(&c, 0, sizeof(c));
+  c.args = &a;
+  c.window = a.window;
+  c.min_ack = -1;
+  c.grant = -1;
+  c.state = hexsim_RUN_WAITING;
+  pthread_mutex_init(&c.lock, NULL);
+  if (clk_participants(&c, a.participants) < 0 || clk_params(&c, &rp) < 0)
+    return SVC_EXIT_SETUP;
+  svc_signals_install();
+  clk_endpoints(&c);
+  pthread_mutex_lock(&c.lock);
+  c.t_open = svc_now();
+  clk_status(&c);
+  clk_grant(&c, -1);
+  SVC_CHECK(a.prog, dds_write(c.wr_params, &rp), "dds_write RunParams");
+  if (!a.quiet)
+    svc_log(a.prog, "run %s: %s, %lld steps, window %d, waiting for %s", a.run_id, rp.scenario_name,
+            (long long)c.steps, c.window, a.participants);
+  pthread_mutex_unlock(&c.lock);
+  r = clk_loop(&c);
+  clk_finish(&c);
+  dds_delete(c.pp);
+  free(rp.scenario);
+  free(rp.participants._buffer);
+  pthread_mutex_destroy(&c.lock);
+  return r;
+}

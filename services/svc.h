@@ -1,0 +1,173 @@
+/* svc: the layer every co-simulation service shares, over Cyclone DDS.
+ *
+ * - svc_args: the common command line (--run-id, --domain, --dds-config, ...).
+ * - svc_dds: one check pattern for DDS calls, the domain configuration, the
+ *   QoS of each topic class (docs/topics.md), topics, readers and writers.
+ * - svc_peer: a gating participant's side of the step protocol
+ *   (docs/protocol.md): run parameters, grants, batched acknowledgements,
+ *   run status, the start-up match barrier and a bounded main loop.
+ *
+ * All the state of a service sits in its own context struct, handed to the
+ * Cyclone listeners by argument; the only global is the signal flag. Step
+ * work runs in the listeners (on Cyclone's receive thread) under the peer's
+ * lock; the main thread only waits, watches the clock and handles signals.
+ */
+#ifndef SVC_H
+#define SVC_H
+
+#include <pthread.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <dds/dds.h>
+#include "hexsim.h"
+#include "hx_metrics.h"
+#include "hx_scenario.h"
+
+#define SVC_RING 1024          /* per-step ring buffers; the window is at most SVC_RING / 2 */
+#define SVC_WINDOW_MAX (SVC_RING / 2)
+#define SVC_TAKE_MAX 16        /* samples taken per dds_take in a listener */
+#define SVC_MAX_SETS 64        /* --set options */
+#define SVC_MAX_PEERS 8        /* = hexsim_MAX_PARTICIPANTS */
+
+/* exit codes of every service */
+enum { SVC_EXIT_OK = 0, SVC_EXIT_SETUP = 1, SVC_EXIT_ABORT = 2, SVC_EXIT_SIGNAL = 3 };
+
+/* options a service accepts besides the common ones */
+enum { SVC_OPT_SCENARIO = 1u, SVC_OPT_OUT = 2u, SVC_OPT_CLOCK = 4u };
+
+typedef struct {
+  const char *prog;                 /* program name, for messages */
+  char run_id[64];                  /* run id: [A-Za-z0-9_.-], 1..63 characters */
+  int domain;                       /* DDS domain id */
+  const char *dds_config;           /* --dds-config file, or NULL */
+  const char *scenario;             /* --scenario file (clock), or NULL */
+  const char *sets[SVC_MAX_SETS];   /* --set KEY=VALUE (clock) */
+  int nsets;                        /* number of sets */
+  const char *out_dir;              /* --out directory (logger) */
+  int window;                       /* W, steps granted ahead (clock) */
+  int ack_every;                    /* steps between acknowledgements, 0 = W/2 (clock) */
+  double deadline;                  /* s, step deadline: no progress this long aborts (clock) */
+  double startup_timeout;           /* s, bound of every start-up wait */
+  double timeout;                   /* s, a service gives up after this long without progress (clock) */
+  const char *participants;         /* comma-separated gating participants (clock) */
+  int quiet;                        /* 1: no progress lines */
+} svc_args;
+
+/* parse the command line; returns 0 to run, 1 after --help (exit 0), -1 after an error message */
+int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const char *what);
+
+/* install SIGINT/SIGTERM handlers that set the stop flag */
+void svc_signals_install(void);
+/* 1 once SIGINT or SIGTERM arrived */
+int svc_stopping(void);
+/* monotonic time, s */
+double svc_now(void);
+/* print "prog: message" to stderr */
+void svc_log(const char *prog, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- svc_dds ---- */
+
+/* the check pattern: a negative DDS return code is fatal at setup, naming the call */
+#define SVC_CHECK(prog, rc, what) svc_check_rc((prog), (rc), (what), __FILE__, __LINE__)
+/* exit with a message naming the call and dds_strretcode if rc < 0; returns rc otherwise */
+dds_entity_t svc_check_rc(const char *prog, dds_entity_t rc, const char *what, const char *file,
+                          int line);
+
+/* topic classes: which QoS a topic gets (docs/topics.md) */
+typedef enum {
+  SVC_QOS_STATE,    /* durable state: reliable, transient-local, keep-last 1 per instance */
+  SVC_QOS_STREAM    /* per-step data: reliable, volatile, keep-all */
+} svc_qos_class;
+
+/* the participant of a service on its domain with the chosen configuration */
+dds_entity_t svc_participant(const svc_args *a);
+/* topic of the given type and class */
+dds_entity_t svc_topic(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
+                       const char *name, svc_qos_class cls);
+/* reader in the run's partition; listener may be NULL */
+dds_entity_t svc_reader(const svc_args *a, dds_entity_t pp, dds_entity_t topic, svc_qos_class cls,
+                        const dds_listener_t *listener);
+/* writer in the run's partition; a stream writer keeps the last `depth` samples (SVC_DEPTH) */
+dds_entity_t svc_writer(const svc_args *a, dds_entity_t pp, dds_entity_t topic, svc_qos_class cls,
+                        int depth);
+/* history depth of a stream writer in a run of window W: more than a reader can ever lag */
+#define SVC_DEPTH(window) ((window) + 8)
+/* listener calling fn(reader, arg) on data available (caller deletes it) */
+dds_listener_t *svc_data_listener(dds_on_data_available_fn fn, void *arg);
+/* take up to max samples into buf (elements of elem_size bytes, fixed-size types only) */
+int svc_take(dds_entity_t rd, void *buf, size_t elem_size, int max, dds_sample_info_t *info);
+
+/* ---- svc_peer ---- */
+
+/* what a service waits for before it says "ready": an endpoint and the peers it must match */
+typedef struct {
+  dds_entity_t entity;      /* reader or writer */
+  int is_writer;            /* 1: count matched readers; 0: count matched writers */
+  const char *roles[4];     /* peers on the other side (NULL-terminated); only those in the run count */
+  const char *what;         /* topic, for messages */
+} svc_match;
+
+typedef struct svc_peer svc_peer;
+/* the service's step function: do every step it can now (called with the peer's lock held) */
+typedef void (*svc_pump_fn)(void *svc);
+
+struct svc_peer {
+  const svc_args *args;       /* the command line */
+  const char *name;           /* participant name in the run ("plant", ...) */
+  dds_entity_t pp;            /* participant */
+  dds_entity_t rd_params;     /* RunParams reader */
+  dds_entity_t rd_status;     /* RunStatus reader */
+  dds_entity_t rd_grant;      /* StepGrant reader */
+  dds_entity_t wr_ack;        /* StepAck writer */
+  dds_entity_t ws;            /* waitset of the main loop */
+  dds_entity_t guard;         /* wakes the main loop */
+  pthread_mutex_t lock;       /* guards everything below and the service's own state */
+  svc_pump_fn pump;           /* the service's step function */
+  void *svc;                  /* its context */
+
+  hx_scenario sc;             /* the run's scenario, from RunParams */
+  int64_t steps;              /* N */
+  double dt;                  /* s, base step */
+  int window;                 /* W */
+  int ack_every;              /* steps between acknowledgements */
+  double timeout;             /* s, without progress before giving up */
+  int n_peers;                /* gating participants in the run */
+  char peers[SVC_MAX_PEERS][32]; /* their names */
+
+  int64_t grant;              /* highest step granted, -1 = none */
+  int64_t done;               /* every step <= done is finished by this service */
+  int64_t acked;              /* last step acknowledged (-2 before "ready") */
+  int state;                  /* hexsim_RunState as last seen */
+  char reason[256];           /* abort reason seen or made */
+  int failed;                 /* 1: this service gave up (reason says why) */
+  int finished;               /* 1: this service has done every step */
+  double last_progress;       /* monotonic s of the last step done or grant seen */
+  double t_first;             /* monotonic s of the first step done, 0 before */
+  double wall_time;           /* s, run time as the clock last reported it */
+};
+
+/* participant, run-control endpoints and listeners; exits on DDS setup errors */
+void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, svc_pump_fn pump, void *svc);
+/* wait (bounded) for the run parameters and load their scenario; 0, or -1 with a message */
+int svc_peer_params(svc_peer *p);
+/* 1 if `role` takes part in the run */
+int svc_peer_has(const svc_peer *p, const char *role);
+/* wait (bounded) until every endpoint matched its peers, then acknowledge "ready"; 0 or -1 */
+int svc_peer_ready(svc_peer *p, const svc_match *m, int n);
+/* lock / unlock the peer (and so the service's state) */
+void svc_peer_lock(svc_peer *p);
+void svc_peer_unlock(svc_peer *p);
+/* record that every step <= k is done, acknowledge when due (lock held) */
+void svc_peer_done(svc_peer *p, int64_t k);
+/* give up: say why to the clock and stop (lock held) */
+void svc_peer_fail(svc_peer *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* check a sample's run id and step against the expected step; 0, or -1 after svc_peer_fail (lock held) */
+int svc_peer_check(svc_peer *p, const char *run_id, int64_t step, int64_t expect, const char *topic);
+/* 1 while the run goes on (not completed, aborted or failed) (lock held) */
+int svc_peer_live(const svc_peer *p);
+/* main loop until the run ends; returns the exit code */
+int svc_peer_run(svc_peer *p);
+/* delete everything (participant cascade) */
+void svc_peer_fini(svc_peer *p);
+
+#endif

@@ -1,0 +1,357 @@
+/* svc_peer: a gating participant's side of the step protocol (docs/protocol.md). */
+#include "svc.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* wake the main loop */
+static void svc_peer_wake(svc_peer *p)
+{
+  dds_set_guardcondition(p->guard, true);
+}
+
+/* write one acknowledgement; the error text may be empty (lock held) */
+static void svc_peer_ack(svc_peer *p, int64_t step, const char *error)
+{
+  hexsim_StepAck ack;
+  dds_return_t rc;
+  memset(&ack, 0, sizeof(ack));
+  strcpy(ack.run_id, p->args->run_id);
+  snprintf(ack.participant, sizeof(ack.participant), "%s", p->name);
+  ack.step = step;
+  snprintf(ack.error, sizeof(ack.error), "%s", error);
+  if ((rc = dds_write(p->wr_ack, &ack)) < 0 && !p->failed) {
+    p->failed = 1;
+    snprintf(p->reason, sizeof(p->reason), "writing StepAck: %s", dds_strretcode(-rc));
+  }
+  p->acked = step;
+}
+
+void svc_peer_lock(svc_peer *p)
+{
+  pthread_mutex_lock(&p->lock);
+}
+
+void svc_peer_unlock(svc_peer *p)
+{
+  pthread_mutex_unlock(&p->lock);
+}
+
+int svc_peer_live(const svc_peer *p)
+{
+  return !p->failed && p->state != hexsim_RUN_COMPLETED && p->state != hexsim_RUN_ABORTED;
+}
+
+void svc_peer_fail(svc_peer *p, const char *fmt, ...)
+{
+  va_list ap;
+  if (p->failed)
+    return;
+  va_start(ap, fmt);
+  vsnprintf(p->reason, sizeof(p->reason), fmt, ap);
+  va_end(ap);
+  svc_log(p->args->prog, "error: %s", p->reason);
+  svc_peer_ack(p, p->done, p->reason);
+  p->failed = 1;
+  svc_peer_wake(p);
+}
+
+int svc_peer_check(svc_peer *p, const char *run_id, int64_t step, int64_t expect, const char *topic)
+{
+  if (strcmp(run_id, p->args->run_id) != 0) {
+    svc_peer_fail(p, "%s sample of run \"%s\" seen in run \"%s\"", topic, run_id, p->args->run_id);
+    return -1;
+  }
+  if (step != expect) {
+    svc_peer_fail(p, "%s: got step %lld, expected %lld", topic, (long long)step, (long long)expect);
+    return -1;
+  }
+  return 0;
+}
+
+void svc_peer_done(svc_peer *p, int64_t k)
+{
+  double now = svc_now();
+  p->done = k;
+  p->last_progress = now;
+  if (p->t_first == 0)
+    p->t_first = now;
+  if (k >= p->steps - 1)
+    p->finished = 1;
+  if (k - p->acked >= p->ack_every || k >= p->grant || p->finished)
+    svc_peer_ack(p, k, "");
+}
+
+/* call the service's pump once it is running (lock held) */
+static void svc_peer_pump(svc_peer *p)
+{
+  if (p->acked >= -1 && svc_peer_live(p))
+    p->pump(p->svc);
+}
+
+/* listener: the clock granted more steps */
+static void svc_peer_on_grant(dds_entity_t rd, void *arg)
+{
+  svc_peer *p = arg;
+  hexsim_StepGrant buf[SVC_TAKE_MAX];
+  dds_sample_info_t info[SVC_TAKE_MAX];
+  int n;
+  svc_peer_lock(p);
+  while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0) {
+    for (int i = 0; i < n; i++) {
+      if (!info[i].valid_data) {
+        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p))
+          svc_peer_fail(p, "the clock is gone (its StepGrant writer left or lost liveliness)");
+        continue;
+      }
+      if (strcmp(buf[i].run_id, p->args->run_id) != 0) {
+        svc_peer_fail(p, "StepGrant of run \"%s\" seen in run \"%s\"", buf[i].run_id, p->args->run_id);
+        continue;
+      }
+      if (buf[i].step > p->grant) {
+        p->grant = buf[i].step;
+        p->last_progress = svc_now();
+      }
+    }
+  }
+  svc_peer_pump(p);
+  svc_peer_unlock(p);
+}
+
+/* listener: the run's status changed */
+static void svc_peer_on_status(dds_entity_t rd, void *arg)
+{
+  svc_peer *p = arg;
+  hexsim_RunStatus buf[SVC_TAKE_MAX];
+  dds_sample_info_t info[SVC_TAKE_MAX];
+  int n;
+  svc_peer_lock(p);
+  while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0) {
+    for (int i = 0; i < n; i++) {
+      if (!info[i].valid_data) {
+        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p))
+          svc_peer_fail(p, "the clock is gone (its RunStatus writer left or lost liveliness)");
+        continue;
+      }
+      if (strcmp(buf[i].run_id, p->args->run_id) != 0)
+        continue;
+      if (!svc_peer_live(p))
+        continue;
+      p->state = (int)buf[i].state;
+      p->wall_time = buf[i].wall_time;
+      if (p->state == hexsim_RUN_ABORTED)
+        snprintf(p->reason, sizeof(p->reason), "%s", buf[i].reason);
+      if (p->state == hexsim_RUN_COMPLETED || p->state == hexsim_RUN_ABORTED)
+        svc_peer_wake(p);
+    }
+  }
+  svc_peer_unlock(p);
+}
+
+/* the run-control topics and endpoints */
+static void svc_peer_endpoints(svc_peer *p)
+{
+  const svc_args *a = p->args;
+  dds_entity_t t_params = svc_topic(a, p->pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE);
+  dds_entity_t t_status = svc_topic(a, p->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
+  dds_entity_t t_grant = svc_topic(a, p->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant", SVC_QOS_STATE);
+  dds_entity_t t_ack = svc_topic(a, p->pp, &hexsim_StepAck_desc, "hexsim_StepAck", SVC_QOS_STATE);
+  dds_listener_t *l;
+  p->rd_params = svc_reader(a, p->pp, t_params, SVC_QOS_STATE, NULL);
+  l = svc_data_listener(svc_peer_on_status, p);
+  p->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);
+  dds_delete_listener(l);
+  l = svc_data_listener(svc_peer_on_grant, p);
+  p->rd_grant = svc_reader(a, p->pp, t_grant, SVC_QOS_STATE, l);
+  dds_delete_listener(l);
+  p->wr_ack = svc_writer(a, p->pp, t_ack, SVC_QOS_STATE, 0);
+}
+
+void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, svc_pump_fn pump, void *svc)
+{
+  memset(p, 0, sizeof(*p));
+  p->args = a;
+  p->name = name;
+  p->pump = pump;
+  p->svc = svc;
+  p->grant = -1;
+  p->done = -1;
+  p->acked = -2;
+  p->steps = 1;
+  p->ack_every = 1;
+  p->state = hexsim_RUN_WAITING;
+  p->timeout = a->timeout;
+  pthread_mutex_init(&p->lock, NULL);
+  p->pp = svc_participant(a);
+  p->ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
+  p->guard = SVC_CHECK(a->prog, dds_create_guardcondition(p->pp), "dds_create_guardcondition");
+  SVC_CHECK(a->prog, dds_waitset_attach(p->ws, p->guard, 0), "dds_waitset_attach");
+  svc_peer_endpoints(p);
+}
+
+int svc_peer_has(const svc_peer *p, const char *role)
+{
+  for (int i = 0; i < p->n_peers; i++)
+    if (strcmp(p->peers[i], role) == 0)
+      return 1;
+  return 0;
+}
+
+/* copy the run parameters out of a sample; 0 or -1 with a message */
+static int svc_peer_take_params(svc_peer *p, const hexsim_RunParams *rp)
+{
+  char err[512];
+  if (rp->protocol != hexsim_PROTOCOL_VERSION) {
+    svc_log(p->args->prog, "fatal: RunParams speak protocol %d, this service %d", (int)rp->protocol,
+            (int)hexsim_PROTOCOL_VERSION);
+    return -1;
+  }
+  if (rp->steps < 1 || rp->window < 1 || rp->window > SVC_WINDOW_MAX || rp->ack_every < 1) {
+    svc_log(p->args->prog, "fatal: RunParams out of range (steps %lld, window %d, ack_every %d)",
+            (long long)rp->steps, (int)rp->window, (int)rp->ack_every);
+    return -1;
+  }
+  if (hx_scenario_load_string(rp->scenario, strlen(rp->scenario), "RunParams.scenario", &p->sc, err,
+                              sizeof(err)) < 0) {
+    svc_log(p->args->prog, "fatal: the run's scenario does not load: %s", err);
+    return -1;
+  }
+  p->steps = rp->steps;
+  p->dt = rp->dt;
+  p->window = (int)rp->window;
+  p->ack_every = (int)rp->ack_every;
+  p->timeout = rp->timeout;
+  p->n_peers = 0;
+  for (uint32_t i = 0; i < rp->participants._length && i < SVC_MAX_PEERS; i++)
+    snprintf(p->peers[p->n_peers++], sizeof(p->peers[0]), "%s", rp->participants._buffer[i]);
+  return 0;
+}
+
+int svc_peer_params(svc_peer *p)
+{
+  const svc_args *a = p->args;
+  dds_entity_t ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
+  dds_entity_t rc = SVC_CHECK(a->prog, dds_create_readcondition(p->rd_params, DDS_ANY_STATE),
+                              "dds_create_readcondition");
+  double t_end = svc_now() + a->startup_timeout;
+  int res = -1, got = 0;
+  SVC_CHECK(a->prog, dds_waitset_attach(ws, rc, 0), "dds_waitset_attach");
+  while (!got && !svc_stopping() && svc_now() < t_end) {
+    void *ptr[1] = {NULL};
+    dds_sample_info_t info;
+    dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
+    if (dds_take(p->rd_params, ptr, &info, 1, 1) > 0) {
+      const hexsim_RunParams *rp = ptr[0];
+      if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0) {
+        got = 1;
+        res = svc_peer_take_params(p, rp);
+        if (res == 0 && !a->quiet)
+          svc_log(a->prog, "run %s: scenario %s, %lld steps of %g s, window %d", a->run_id,
+                  rp->scenario_name, (long long)rp->steps, rp->dt, (int)rp->window);
+      }
+      dds_return_loan(p->rd_params, ptr, 1);
+    }
+  }
+  if (!got)
+    svc_log(a->prog, "fatal: %s: no run parameters for run \"%s\" on domain %d within %g s (is the clock running with --run-id %s?)",
+            svc_stopping() ? "interrupted" : "start-up", a->run_id, a->domain, a->startup_timeout,
+            a->run_id);
+  dds_delete(ws);
+  dds_delete(rc);
+  return res;
+}
+
+/* matched peers of an endpoint */
+static int svc_matched(const svc_match *m)
+{
+  if (m->is_writer) {
+    dds_publication_matched_status_t st;
+    return dds_get_publication_matched_status(m->entity, &st) < 0 ? -1 : (int)st.current_count;
+  } else {
+    dds_subscription_matched_status_t st;
+    return dds_get_subscription_matched_status(m->entity, &st) < 0 ? -1 : (int)st.current_count;
+  }
+}
+
+/* how many of an endpoint's peers are in the run */
+static int svc_match_need(const svc_peer *p, const svc_match *m)
+{
+  int need = 0;
+  for (int i = 0; i < 4 && m->roles[i]; i++)
+    need += svc_peer_has(p, m->roles[i]);
+  return need;
+}
+
+int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
+{
+  double t_end = svc_now() + p->args->startup_timeout;
+  int missing = -1;
+  while (!svc_stopping()) {
+    missing = -1;
+    for (int i = 0; i < n && missing < 0; i++)
+      if (svc_matched(&m[i]) < svc_match_need(p, &m[i]))
+        missing = i;
+    if (missing < 0 || svc_now() > t_end)
+      break;
+    dds_sleepfor(DDS_MSECS(2));
+  }
+  if (missing >= 0) {
+    svc_peer_lock(p);
+    svc_peer_fail(p, "start-up: %s %s matched %d of %d peers within %g s", m[missing].what,
+                  m[missing].is_writer ? "writer" : "reader", svc_matched(&m[missing]),
+                  svc_match_need(p, &m[missing]), p->args->startup_timeout);
+    svc_peer_unlock(p);
+    return -1;
+  }
+  svc_peer_lock(p);
+  p->last_progress = svc_now();
+  svc_peer_ack(p, -1, "");
+  svc_peer_pump(p);
+  svc_peer_unlock(p);
+  return 0;
+}
+
+/* one look at the run from the main loop; returns an exit code, or -1 to go on (lock held) */
+static int svc_peer_check_loop(svc_peer *p)
+{
+  if (svc_stopping()) {
+    svc_peer_fail(p, "interrupted by a signal");
+    return SVC_EXIT_SIGNAL;
+  }
+  if (p->failed)
+    return SVC_EXIT_ABORT;
+  if (p->state == hexsim_RUN_ABORTED) {
+    svc_log(p->args->prog, "run %s aborted: %s", p->args->run_id, p->reason);
+    return SVC_EXIT_ABORT;
+  }
+  if (p->state == hexsim_RUN_COMPLETED)
+    return p->finished ? SVC_EXIT_OK : SVC_EXIT_ABORT;
+  if (svc_now() - p->last_progress > p->timeout) {
+    svc_peer_fail(p, "no progress for %g s (done through step %lld, granted through %lld)", p->timeout,
+                  (long long)p->done, (long long)p->grant);
+    return SVC_EXIT_ABORT;
+  }
+  return -1;
+}
+
+int svc_peer_run(svc_peer *p)
+{
+  int code = -1;
+  while (code < 0) {
+    dds_waitset_wait(p->ws, NULL, 0, DDS_MSECS(100));
+    dds_set_guardcondition(p->guard, false);
+    svc_peer_lock(p);
+    code = svc_peer_check_loop(p);
+    svc_peer_unlock(p);
+  }
+  return code;
+}
+
+void svc_peer_fini(svc_peer *p)
+{
+  dds_delete(p->pp);
+  pthread_mutex_destroy(&p->lock);
+}
