@@ -1,0 +1,350 @@
+/* cli_massprops: `hexsim massprops`, the vehicle's mass properties at one arm
+ * pose, or their extremes over the arm's workspace (the paper's Tables 2 and 3).
+ */
+#include "cli.h"
+#include "hx_arm.h"
+#include "hx_math.h"
+#include "hx_scenario.h"
+
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CMD "massprops"
+#define N_FIGURES 9   /* cx, cy, cz, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz */
+
+static const char *figure_name[N_FIGURES] = {"X_B", "Y_B", "Z_B", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz"};
+
+typedef struct {
+  const char *scenario;     /* path of the scenario file */
+  cli_sets sets;            /* --set overrides */
+  double q_deg[HX_MAX_JOINTS]; /* deg, --q pose */
+  int n_q;                  /* values given with --q (-1: none) */
+  int json;                 /* --json */
+  int sweep;                /* --sweep */
+  long steps;               /* --steps: grid points per joint */
+  const char *csv;          /* --csv FILE, or NULL */
+} massprops_opts;
+
+/* extremes of each figure over a sweep, with the pose where each occurs */
+typedef struct {
+  double min[N_FIGURES], max[N_FIGURES];                     /* m or kg m^2 */
+  double q_min[N_FIGURES][HX_MAX_JOINTS], q_max[N_FIGURES][HX_MAX_JOINTS]; /* rad */
+  long poses;                                                /* poses visited */
+} sweep_extremes;
+
+/* print the usage of the subcommand */
+static void usage(FILE *out)
+{
+  fprintf(out,
+          "usage: hexsim massprops SCENARIO [--q A1,A2,...] [--json] [--set KEY=VALUE]...\n"
+          "       hexsim massprops SCENARIO --sweep [--steps N] [--csv FILE] [--set KEY=VALUE]...\n"
+          "\n"
+          "Mass properties of the vehicle (airframe plus arm) of a scenario.\n"
+          "\n"
+          "  --q A1,A2,...   joint angles in degrees, one per joint (default: the\n"
+          "                  initial pose of the scenario's joint trajectories)\n"
+          "  --json          print {\"mass\", \"cg\", \"inertia_cg\", \"inertia_o\"} as JSON\n"
+          "  --sweep         visit a grid over every joint's range and print the\n"
+          "                  minimum and maximum of the CG (the paper's Table 2) and\n"
+          "                  of the six inertia elements (Table 3)\n"
+          "  --steps N       grid points per joint for --sweep (default 37)\n"
+          "  --csv FILE      with --sweep, write every pose and its figures to FILE\n"
+          "  --set KEY=VALUE override a scenario key (repeatable)\n"
+          "\n"
+          "Units: mass kg; CG m in the body frame B (FRD, origin O at the airframe's\n"
+          "own CG); inertia kg m^2 in B, as the tensor (off-diagonal J_xy = -sum m x y).\n");
+}
+
+/* parse the command line; returns 0, 1 for --help, or -1 on a usage error */
+static int parse_args(int argc, char **argv, massprops_opts *o)
+{
+  static const struct option longopts[] = {
+    {"q", required_argument, NULL, 'q'},     {"json", no_argument, NULL, 'j'},
+    {"sweep", no_argument, NULL, 'w'},       {"steps", required_argument, NULL, 'n'},
+    {"csv", required_argument, NULL, 'c'},   {"set", required_argument, NULL, 's'},
+    {"help", no_argument, NULL, 'h'},        {NULL, 0, NULL, 0}};
+  memset(o, 0, sizeof *o);
+  o->n_q = -1;
+  o->steps = 37;
+  optind = 1;
+  int ch;
+  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    switch (ch) {
+    case 'q':
+      o->n_q = cli_parse_list(optarg, o->q_deg, HX_MAX_JOINTS);
+      if (o->n_q < 0) {
+        cli_error(CMD, "--q takes comma-separated angles in degrees (got '%s')", optarg);
+        return -1;
+      }
+      break;
+    case 'j': o->json = 1; break;
+    case 'w': o->sweep = 1; break;
+    case 'n':
+      if (cli_parse_count(optarg, &o->steps) < 0 || o->steps < 2) {
+        cli_error(CMD, "--steps takes an integer >= 2 (got '%s')", optarg);
+        return -1;
+      }
+      break;
+    case 'c': o->csv = optarg; break;
+    case 's':
+      if (cli_sets_add(&o->sets, CMD, optarg) < 0)
+        return -1;
+      break;
+    case 'h': return 1;
+    default: return -1;
+    }
+  }
+  if (optind != argc - 1) {
+    cli_error(CMD, "expected one SCENARIO file");
+    return -1;
+  }
+  o->scenario = argv[optind];
+  if (o->csv && !o->sweep) {
+    cli_error(CMD, "--csv goes with --sweep");
+    return -1;
+  }
+  if (o->sweep && (o->json || o->n_q >= 0)) {
+    cli_error(CMD, "--sweep takes no --q or --json");
+    return -1;
+  }
+  return 0;
+}
+
+/* the pose to report: --q (checked against the joint limits) or the trajectories at t = 0 */
+static int pose_from_opts(const hx_scenario *sc, const massprops_opts *o, double *q)
+{
+  const hx_arm_cfg *arm = &sc->arm;
+  if (o->n_q < 0) {
+    for (int j = 0; j < arm->n_joints; j++)
+      hx_traj_eval(&sc->joint[j], 0.0, &q[j], NULL, NULL);
+    return 0;
+  }
+  if (o->n_q != arm->n_joints) {
+    cli_error(CMD, "--q has %d angles; %s has %d joints", o->n_q, o->scenario, arm->n_joints);
+    return -1;
+  }
+  for (int j = 0; j < arm->n_joints; j++) {
+    q[j] = hx_deg2rad(o->q_deg[j]);
+    const hx_joint_cfg *jc = &arm->joint[j];
+    if (q[j] < jc->q_min - 1e-12 || q[j] > jc->q_max + 1e-12) {
+      cli_error(CMD, "joint %s: %g deg is outside its limits [%g, %g] deg", jc->name, o->q_deg[j],
+                hx_rad2deg(jc->q_min), hx_rad2deg(jc->q_max));
+      return -1;
+    }
+  }
+  return 0;
+}
+
+/* the nine figures of a pose: CG (m) and the six inertia elements about the CG (kg m^2) */
+static void figures_of(const hx_massprops *mp, double f[N_FIGURES])
+{
+  f[0] = mp->c[0];
+  f[1] = mp->c[1];
+  f[2] = mp->c[2];
+  f[3] = mp->J_c[0];
+  f[4] = mp->J_c[4];
+  f[5] = mp->J_c[8];
+  f[6] = mp->J_c[1];
+  f[7] = mp->J_c[2];
+  f[8] = mp->J_c[5];
+}
+
+/* print a 3x3 matrix as JSON rows */
+static void json_matrix(const double m[9])
+{
+  printf("[");
+  for (int i = 0; i < 3; i++)
+    printf("%s[%.12g, %.12g, %.12g]", i ? ", " : "", m[3 * i], m[3 * i + 1], m[3 * i + 2]);
+  printf("]");
+}
+
+/* print a 3x3 matrix as an indented table */
+static void table_matrix(const char *title, const double m[9])
+{
+  printf("%s\n", title);
+  for (int i = 0; i < 3; i++)
+    printf("    %14.6f %14.6f %14.6f\n", m[3 * i], m[3 * i + 1], m[3 * i + 2]);
+}
+
+/* print the mass properties of one pose, as a table or as JSON */
+static void print_pose(const hx_scenario *sc, const double *q, const hx_massprops *mp, int json)
+{
+  if (json) {
+    printf("{\"mass\": %.12g, \"cg\": [%.12g, %.12g, %.12g], \"inertia_cg\": ", mp->mass, mp->c[0],
+           mp->c[1], mp->c[2]);
+    json_matrix(mp->J_c);
+    printf(", \"inertia_o\": ");
+    json_matrix(mp->J_o);
+    printf("}\n");
+    return;
+  }
+  printf("Mass properties of %s (%s)\n", sc->name, sc->path);
+  printf("  pose (deg):");
+  for (int j = 0; j < sc->arm.n_joints; j++)
+    printf(" %s = %.3f", sc->arm.joint[j].name, hx_rad2deg(q[j]));
+  printf("%s\n", sc->arm.n_joints ? "" : " (no arm)");
+  printf("  mass:            %.6f kg\n", mp->mass);
+  printf("  CG in B (m):     x = %.6f   y = %.6f   z = %.6f\n", mp->c[0], mp->c[1], mp->c[2]);
+  table_matrix("  inertia about the CG (kg m^2):", mp->J_c);
+  table_matrix("  inertia about O (kg m^2):", mp->J_o);
+}
+
+/* print one row of extremes with the poses where they occur */
+static void print_extreme_row(const char *label, const double *v, double (*poses)[HX_MAX_JOINTS],
+                              int from, int to, int n_joints)
+{
+  printf("  %-4s", label);
+  for (int i = from; i < to; i++)
+    printf(" %10.4f", v[i]);
+  printf("    at (deg)");
+  for (int i = from; i < to; i++) {
+    printf(" (");
+    for (int j = 0; j < n_joints; j++)
+      printf("%s%.0f", j ? "," : "", hx_rad2deg(poses[i][j]));
+    printf(")");
+  }
+  printf("\n");
+}
+
+/* print the sweep's min/max tables in the paper's Table 2 and Table 3 layout */
+static void print_extremes(const hx_scenario *sc, const sweep_extremes *ex, long steps)
+{
+  int nj = sc->arm.n_joints;
+  printf("Mass properties of %s (%s) over the arm's workspace\n", sc->name, sc->path);
+  printf("  %ld poses: %ld grid points per joint over", ex->poses, steps);
+  for (int j = 0; j < nj; j++)
+    printf(" %s [%.0f, %.0f]", sc->arm.joint[j].name, hx_rad2deg(sc->arm.joint[j].q_min),
+           hx_rad2deg(sc->arm.joint[j].q_max));
+  printf(" deg\n\n");
+  printf("Centre of gravity in B, m (the paper's Table 2)\n        ");
+  for (int i = 0; i < 3; i++)
+    printf(" %10s", figure_name[i]);
+  printf("\n");
+  print_extreme_row("Max", ex->max, (double (*)[HX_MAX_JOINTS])ex->q_max, 0, 3, nj);
+  print_extreme_row("Min", ex->min, (double (*)[HX_MAX_JOINTS])ex->q_min, 0, 3, nj);
+  printf("\nInertia about the composite CG, kg m^2 (the paper's Table 3)\n        ");
+  for (int i = 3; i < N_FIGURES; i++)
+    printf(" %10s", figure_name[i]);
+  printf("\n");
+  print_extreme_row("Max", ex->max, (double (*)[HX_MAX_JOINTS])ex->q_max, 3, N_FIGURES, nj);
+  print_extreme_row("Min", ex->min, (double (*)[HX_MAX_JOINTS])ex->q_min, 3, N_FIGURES, nj);
+}
+
+/* fold one pose's figures into the extremes */
+static void record_extremes(sweep_extremes *ex, const double f[N_FIGURES], const double *q, int nj)
+{
+  for (int i = 0; i < N_FIGURES; i++) {
+    if (ex->poses == 0 || f[i] < ex->min[i]) {
+      ex->min[i] = f[i];
+      memcpy(ex->q_min[i], q, sizeof(double) * (size_t)nj);
+    }
+    if (ex->poses == 0 || f[i] > ex->max[i]) {
+      ex->max[i] = f[i];
+      memcpy(ex->q_max[i], q, sizeof(double) * (size_t)nj);
+    }
+  }
+  ex->poses++;
+}
+
+/* write the CSV header naming each column and its unit */
+static void csv_header(FILE *csv, const hx_arm_cfg *arm)
+{
+  for (int j = 0; j < arm->n_joints; j++)
+    fprintf(csv, "%s_deg,", arm->joint[j].name);
+  fprintf(csv, "mass_kg,cg_x_m,cg_y_m,cg_z_m,Jxx_kgm2,Jyy_kgm2,Jzz_kgm2,Jxy_kgm2,Jxz_kgm2,Jyz_kgm2\n");
+}
+
+/* write one pose as a CSV row */
+static void csv_row(FILE *csv, const hx_massprops *mp, const double f[N_FIGURES], const double *q, int nj)
+{
+  for (int j = 0; j < nj; j++)
+    fprintf(csv, "%.6f,", hx_rad2deg(q[j]));
+  fprintf(csv, "%.9g", mp->mass);
+  for (int i = 0; i < N_FIGURES; i++)
+    fprintf(csv, ",%.9g", f[i]);
+  fprintf(csv, "\n");
+}
+
+/* the grid pose of odometer index idx: steps points per joint, both limits included */
+static void grid_pose(const hx_arm_cfg *arm, const long *idx, long steps, double *q)
+{
+  for (int j = 0; j < arm->n_joints; j++) {
+    const hx_joint_cfg *jc = &arm->joint[j];
+    q[j] = jc->q_min + (jc->q_max - jc->q_min) * (double)idx[j] / (double)(steps - 1);
+  }
+}
+
+/* advance the odometer; returns 0 when every pose has been visited */
+static int grid_next(long *idx, int n, long steps)
+{
+  for (int j = n - 1; j >= 0; j--) {
+    if (++idx[j] < steps)
+      return 1;
+    idx[j] = 0;
+  }
+  return 0;
+}
+
+/* visit the grid, fold the extremes and write the CSV; returns 0, or -1 if FILE cannot be written */
+static int sweep(const hx_scenario *sc, const massprops_opts *o)
+{
+  const hx_arm_cfg *arm = &sc->arm;
+  FILE *csv = NULL;
+  if (o->csv) {
+    csv = fopen(o->csv, "w");
+    if (!csv) {
+      cli_error(CMD, "cannot write %s", o->csv);
+      return -1;
+    }
+    csv_header(csv, arm);
+  }
+  sweep_extremes ex;
+  memset(&ex, 0, sizeof ex);
+  long idx[HX_MAX_JOINTS] = {0};
+  double q[HX_MAX_JOINTS] = {0}, zero[HX_MAX_JOINTS] = {0};
+  do {
+    grid_pose(arm, idx, o->steps, q);
+    hx_massprops mp;
+    double f[N_FIGURES];
+    hx_arm_massprops(arm, q, zero, zero, &mp);
+    figures_of(&mp, f);
+    record_extremes(&ex, f, q, arm->n_joints);
+    if (csv)
+      csv_row(csv, &mp, f, q, arm->n_joints);
+  } while (grid_next(idx, arm->n_joints, o->steps));
+  if (csv && fclose(csv) != 0) {
+    cli_error(CMD, "error writing %s", o->csv);
+    return -1;
+  }
+  print_extremes(sc, &ex, o->steps);
+  if (o->csv)
+    printf("\n%ld poses written to %s\n", ex.poses, o->csv);
+  return 0;
+}
+
+/* `hexsim massprops`: see usage() */
+int cli_massprops_main(int argc, char **argv)
+{
+  massprops_opts o;
+  int rc = parse_args(argc, argv, &o);
+  if (rc != 0) {
+    usage(rc > 0 ? stdout : stderr);
+    return rc > 0 ? 0 : 2;
+  }
+  static hx_scenario sc;
+  char err[1024];
+  if (hx_scenario_load(o.scenario, o.sets.item, o.sets.n, &sc, err, sizeof err) != 0) {
+    fprintf(stderr, "%s\n", err);
+    return 1;
+  }
+  if (o.sweep)
+    return sweep(&sc, &o) == 0 ? 0 : 1;
+  double q[HX_MAX_JOINTS] = {0}, zero[HX_MAX_JOINTS] = {0};
+  if (pose_from_opts(&sc, &o, q) != 0)
+    return 2;
+  hx_massprops mp;
+  hx_arm_massprops(&sc.arm, q, zero, zero, &mp);
+  print_pose(&sc, q, &mp, o.json);
+  return 0;
+}

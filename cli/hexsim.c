@@ -1,1 +1,68 @@
-int main(void){return 0;}
+/* hexsim: the command-line front end of the co-simulation.
+ *
+ * `hexsim CMD ...` dispatches to one subcommand; each has its own --help.
+ */
+#include "cli.h"
+
+#include <string.h>
+
+static const cli_command commands[] = {
+  {"massprops", "mass, CG and inertia of a scenario's vehicle at a pose, or over the arm's workspace",
+   cli_massprops_main},
+};
+static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
+
+/* print the top-level usage */
+static void usage(FILE *out)
+{
+  fprintf(out,
+          "usage: hexsim COMMAND [OPTIONS] ...\n"
+          "\n"
+          "A co-simulation of a hexacopter carrying a robotic arm.\n"
+          "\n"
+          "commands:\n");
+  for (int i = 0; i < n_commands; i++)
+    fprintf(out, "  %-12s %s\n", commands[i].name, commands[i].summary);
+  fprintf(out,
+          "\n"
+          "`hexsim COMMAND --help` describes one command. See README.md and docs/.\n");
+}
+
+/* find a subcommand by name */
+static const cli_command *find_command(const char *name)
+{
+  for (int i = 0; i < n_commands; i++)
+    if (strcmp(commands[i].name, name) == 0)
+      return &commands[i];
+  return NULL;
+}
+
+int main(int argc, char **argv)
+{
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+    if (argc > 2 && strcmp(argv[1], "help") == 0) {
+      const cli_command *c = find_command(argv[2]);
+      if (c) {
+        char *sub[] = {argv[2], "--help", NULL};
+        return c->main(2, sub);
+      }
+    }
+    usage(stdout);
+    return 0;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
+    printf("hexsim %s\n", HEXSIM_VERSION);
+    return 0;
+  }
+  const cli_command *c = find_command(argv[1]);
+  if (!c) {
+    fprintf(stderr, "hexsim: error: unknown command '%s'\n\n", argv[1]);
+    usage(stderr);
+    return 2;
+  }
+  return c->main(argc - 1, argv + 1);
+}

@@ -1,0 +1,37 @@
+/* cli: the hexsim command line, one file per subcommand. */
+#ifndef CLI_H
+#define CLI_H
+
+#include <stdio.h>
+
+#define CLI_MAX_SETS 64
+
+/* a subcommand: its entry point gets argv from the subcommand's own name on */
+typedef struct {
+  const char *name;      /* as typed after `hexsim` */
+  const char *summary;   /* one line for `hexsim --help` */
+  int (*main)(int argc, char **argv);
+} cli_command;
+
+/* KEY=VALUE settings collected from repeated --set options */
+typedef struct {
+  const char *item[CLI_MAX_SETS]; /* each "KEY=VALUE", pointing into argv */
+  int n;                          /* how many */
+} cli_sets;
+
+/* print "hexsim CMD: error: ..." to stderr */
+void cli_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* add one --set item; returns 0, or -1 (with a message) when it has no '=' or there are too many */
+int cli_sets_add(cli_sets *sets, const char *cmd, const char *item);
+
+/* parse "a,b,c" into at most max doubles; returns the count, or -1 on a malformed list */
+int cli_parse_list(const char *text, double *out, int max);
+
+/* parse a positive integer; returns 0, or -1 if text is not one */
+int cli_parse_count(const char *text, long *out);
+
+/* the massprops subcommand */
+int cli_massprops_main(int argc, char **argv);
+
+#endif
