@@ -8,7 +8,7 @@
  * files and radians here.
  *
  * Every error names the file, the line and the key:
- *   scenarios/x.yaml:12: vehicle.mass: must be > 0 (got -1)
+ *   scenarios/x.yaml:12: airframe.mass: must be > 0 (got -1)
  */
 #ifndef HX_SCENARIO_H
 #define HX_SCENARIO_H

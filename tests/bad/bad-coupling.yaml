@@ -1,0 +1,3 @@
+# bad: no such coupling mode
+base: ../../scenarios/manipulator.yaml
+plant: {coupling: quasistatic}

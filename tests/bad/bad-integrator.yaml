@@ -1,0 +1,4 @@
+# bad: no such integrator
+base: ../../scenarios/paper-table7.yaml
+integrator:
+  kind: rk3

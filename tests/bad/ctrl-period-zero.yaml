@@ -1,0 +1,4 @@
+# bad: the controller must run every >= 1 base steps
+base: ../../scenarios/manipulator.yaml
+controller:
+  period: 0

@@ -1,0 +1,3 @@
+# bad: a.yaml -> b.yaml -> a.yaml
+base: cycle-b.yaml
+name: cycle-a

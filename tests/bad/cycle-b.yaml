@@ -1,0 +1,3 @@
+# bad: the other half of the cycle
+name: cycle-b
+base: cycle-a.yaml

@@ -1,0 +1,2 @@
+# bad: the base file does not exist
+base: no-such-file.yaml
