@@ -31,6 +31,9 @@ int cli_parse_list(const char *text, double *out, int max);
 /* parse a positive integer; returns 0, or -1 if text is not one */
 int cli_parse_count(const char *text, long *out);
 
+/* the run subcommand */
+int cli_run_main(int argc, char **argv);
+
 /* the massprops subcommand */
 int cli_massprops_main(int argc, char **argv);
 

@@ -7,6 +7,7 @@
 #include <string.h>
 
 static const cli_command commands[] = {
+  {"run", "run a scenario as a co-simulation of separate processes over DDS", cli_run_main},
   {"massprops", "mass, CG and inertia of a scenario's vehicle at a pose, or over the arm's workspace",
    cli_massprops_main},
 };

@@ -17,3 +17,4 @@ foreach name, dep : unit_tests
 endforeach
 
 subdir('cli')
+subdir('integration')

@@ -1,0 +1,155 @@
+#define _GNU_SOURCE /* sigabbrev_np */
+/* cli_proc: spawn the services as separate processes and watch them.
+ *
+ * Each child gets its own process group, so a Ctrl-C at the terminal reaches
+ * only the launcher, which then stops the run in order (the clock first, so
+ * every service hears "aborted" and the logger closes its files). Each child
+ * also asks the kernel for SIGTERM should the launcher itself die, so no
+ * service outlives it.
+ */
+#include "cli_proc.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+double cli_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* 1 if path names an executable file */
+static int is_executable(const char *path)
+{
+  struct stat st;
+  return stat(path, &st) == 0 && S_ISREG(st.st_mode) && access(path, X_OK) == 0;
+}
+
+int cli_proc_find(const char *service_exe, char *path, size_t len)
+{
+  char self[PATH_MAX];
+  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0)
+    return -1;
+  self[n] = '\0';
+  char *slash = strrchr(self, '/');
+  if (!slash)
+    return -1;
+  *slash = '\0';
+  /* build tree: build/cli/hexsim next to build/services/; installed: the same bin directory */
+  static const char *const places[] = {"%s/../services/%s", "%s/%s"};
+  for (size_t i = 0; i < sizeof places / sizeof places[0]; i++) {
+    snprintf(path, len, places[i], self, service_exe);
+    if (is_executable(path))
+      return 0;
+  }
+  return -1;
+}
+
+void cli_proc_arg(cli_proc *p, char *arg)
+{
+  if (p->argc < CLI_ARGV_MAX - 1) {
+    p->argv[p->argc++] = arg;
+    p->argv[p->argc] = NULL;
+  }
+}
+
+/* in the child: own process group, death signal, output to the log, then exec */
+static void child_exec(const cli_proc *p, pid_t parent)
+{
+  setpgid(0, 0);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent)   /* the launcher died before prctl took effect */
+    _exit(127);
+  int fd = open(p->log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  int devnull = open("/dev/null", O_RDONLY);
+  if (devnull >= 0) {
+    dup2(devnull, STDIN_FILENO);
+    close(devnull);
+  }
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  execv(p->exe, p->argv);
+  fprintf(stderr, "hexsim run: cannot execute %s: %s\n", p->exe, strerror(errno));
+  _exit(127);
+}
+
+int cli_proc_spawn(cli_proc *p)
+{
+  pid_t parent = getpid();
+  pid_t pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0)
+    child_exec(p, parent);
+  setpgid(pid, pid);   /* also from the parent, so there is no window before the child's own call */
+  p->pid = pid;
+  p->running = 1;
+  return 0;
+}
+
+int cli_proc_reap(cli_proc *procs, int n)
+{
+  int reaped = 0;
+  for (int i = 0; i < n; i++) {
+    if (!procs[i].running)
+      continue;
+    int status;
+    pid_t r = waitpid(procs[i].pid, &status, WNOHANG);
+    if (r == procs[i].pid) {
+      procs[i].running = 0;
+      procs[i].status = status;
+      procs[i].t_exit = cli_now();
+      reaped++;
+    }
+  }
+  return reaped;
+}
+
+int cli_proc_running(const cli_proc *procs, int n)
+{
+  int k = 0;
+  for (int i = 0; i < n; i++)
+    k += procs[i].running;
+  return k;
+}
+
+void cli_proc_signal_all(cli_proc *procs, int n, int sig)
+{
+  for (int i = 0; i < n; i++)
+    if (procs[i].running)
+      kill(procs[i].pid, sig);
+}
+
+int cli_proc_ok(const cli_proc *p)
+{
+  return !p->running && WIFEXITED(p->status) && WEXITSTATUS(p->status) == 0;
+}
+
+void cli_proc_describe(const cli_proc *p, char *buf, size_t len)
+{
+  if (p->running) {
+    snprintf(buf, len, "still running");
+  } else if (WIFSIGNALED(p->status)) {
+    const char *sig = sigabbrev_np(WTERMSIG(p->status));
+    snprintf(buf, len, "killed by SIG%s", sig ? sig : "?");
+  } else {
+    snprintf(buf, len, "exit status %d", WEXITSTATUS(p->status));
+  }
+}

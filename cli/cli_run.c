@@ -1,0 +1,545 @@
+/* cli_run: `hexsim run`, the launcher of a distributed run.
+ *
+ * It checks the scenario, starts the services as separate processes (all of
+ * them, or the `--only` subset this host runs), follows the run through the
+ * clock's RunStatus over DDS to show progress, and ends with one exit status
+ * and, when the logger ran here, the per-loop figures from summary.json.
+ */
+#include "cli.h"
+#include "cli_proc.h"
+#include "hx_scenario.h"
+#include "svc.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <libfyaml.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#define CMD "run"
+#define N_SERVICES 5
+#define GRACE_AFTER_DEATH 2.5   /* s a dead service leaves the clock to abort the run itself */
+#define GRACE_AFTER_STOP 1.5    /* s after a stop request before every service gets SIGTERM */
+#define GRACE_KILL 3.0          /* s after a stop request before SIGKILL */
+
+static const char *const service_names[N_SERVICES] = {"logger", "plant", "arm", "controller", "clock"};
+
+/* the launcher's stop flag, set by SIGINT / SIGTERM */
+static volatile sig_atomic_t run_stop_flag;
+
+typedef struct {
+  const char *scenario;         /* scenario file */
+  cli_sets sets;                /* --set overrides */
+  char out[1024];               /* output directory */
+  const char *only;             /* --only list, or NULL for every service */
+  const char *dds_config;       /* --dds-config, or NULL */
+  char run_id[64];              /* --run-id or a generated one */
+  const char *domain;           /* --domain, as given */
+  const char *window;           /* --window, as given */
+  const char *startup_timeout;  /* --startup-timeout, as given */
+  const char *deadline;         /* --deadline, as given */
+  const char *controller;       /* --controller NAME, or NULL for the scenario's */
+  int quiet;                    /* --quiet: no progress */
+} run_opts;
+
+/* what the launcher knows of the run */
+typedef struct {
+  hexsim_RunStatus last;        /* newest RunStatus seen */
+  int seen;                     /* 1 once a RunStatus arrived */
+  double t_start;               /* monotonic s at launch */
+  double t_progress;            /* monotonic s of the last progress output */
+  double t_death;               /* monotonic s when a service died unexpectedly, 0 if none */
+  double t_stop;                /* monotonic s of the stop request, 0 if none */
+  int tty;                      /* stderr is a terminal */
+} run_watch;
+
+/* signal handler: only sets the flag */
+static void run_on_signal(int sig)
+{
+  (void)sig;
+  run_stop_flag = 1;
+}
+
+/* print the usage of the subcommand */
+static void usage(FILE *out)
+{
+  fprintf(out,
+          "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
+          "                  [--run-id ID] [--domain N] [--dds-config FILE] [--window W]\n"
+          "                  [--startup-timeout S] [--deadline S] [--controller NAME] [--quiet]\n"
+          "\n"
+          "Run a scenario as a co-simulation: clock, plant, arm, controller and logger as separate\n"
+          "processes exchanging samples over Cyclone DDS.\n"
+          "\n"
+          "  --out DIR            output directory (default out/RUN_ID): state.csv, arm.csv,\n"
+          "                       command.csv, summary.json, and logs/SERVICE.log\n"
+          "  --set KEY=VALUE      override a scenario key (dotted, e.g. run.duration=5); repeatable\n"
+          "  --only LIST          start only these of clock,plant,arm,controller,logger (the others\n"
+          "                       run elsewhere with the same --run-id, --domain and scenario)\n"
+          "  --run-id ID          run id, [A-Za-z0-9_.-]{1,63} (default: scenario name, time, pid);\n"
+          "                       runs with different ids share a domain without crosstalk\n"
+          "  --domain N           DDS domain id (default 0)\n"
+          "  --dds-config FILE    Cyclone DDS configuration (default: $CYCLONEDDS_URI, else the\n"
+          "                       shipped loopback-only config/cyclonedds-loopback.xml)\n"
+          "  --window W           steps the clock grants ahead (default 16; 1 = strict lock-step);\n"
+          "                       results are identical for every W\n"
+          "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
+          "  --deadline S         abort when no participant advances for S s (default 5)\n"
+          "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
+          "  --quiet              no progress on stderr\n"
+          "\n"
+          "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
+          "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
+          "was aborted (the reason names the participant); 3 if interrupted.\n");
+}
+
+/* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */
+static void default_run_id(char *id, size_t len, const char *scenario_name)
+{
+  char stamp[32];
+  time_t now = time(NULL);
+  struct tm tm;
+  gmtime_r(&now, &tm);
+  strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%S", &tm);
+  snprintf(id, len, "%.24s-%s-%d", scenario_name, stamp, (int)getpid());
+  for (char *c = id; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+          *c == '_' || *c == '.' || *c == '-'))
+      *c = '_';
+}
+
+/* 1 if name is one of the services */
+static int is_service(const char *name, size_t len)
+{
+  for (int i = 0; i < N_SERVICES; i++)
+    if (strlen(service_names[i]) == len && strncmp(service_names[i], name, len) == 0)
+      return 1;
+  return 0;
+}
+
+/* check the --only list; 0, or -1 with a message */
+static int check_only(const char *list)
+{
+  const char *p = list;
+  while (*p) {
+    size_t n = strcspn(p, ",");
+    if (n == 0 || !is_service(p, n)) {
+      cli_error(CMD, "--only: '%.*s' is not one of clock,plant,arm,controller,logger", (int)n, p);
+      return -1;
+    }
+    p += n;
+    if (*p == ',')
+      p++;
+  }
+  return 0;
+}
+
+/* 1 if this host runs the named service */
+static int runs_here(const run_opts *o, const char *name)
+{
+  if (!o->only)
+    return 1;
+  size_t len = strlen(name);
+  for (const char *p = o->only; *p;) {
+    size_t n = strcspn(p, ",");
+    if (n == len && strncmp(p, name, n) == 0)
+      return 1;
+    p += n;
+    if (*p == ',')
+      p++;
+  }
+  return 0;
+}
+
+/* parse the command line; 0, 1 for --help, -1 on a usage error */
+static int parse_args(int argc, char **argv, run_opts *o)
+{
+  enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_WINDOW, O_STARTUP, O_DEADLINE,
+         O_CONTROLLER, O_QUIET };
+  static const struct option longopts[] = {
+    {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
+    {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
+    {"domain", required_argument, NULL, O_DOMAIN},   {"dds-config", required_argument, NULL, O_DDS},
+    {"window", required_argument, NULL, O_WINDOW},   {"startup-timeout", required_argument, NULL, O_STARTUP},
+    {"deadline", required_argument, NULL, O_DEADLINE}, {"controller", required_argument, NULL, O_CONTROLLER},
+    {"quiet", no_argument, NULL, O_QUIET},           {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}};
+  memset(o, 0, sizeof *o);
+  optind = 1;
+  int ch;
+  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    switch (ch) {
+    case O_OUT: snprintf(o->out, sizeof o->out, "%s", optarg); break;
+    case O_SET:
+      if (cli_sets_add(&o->sets, CMD, optarg) < 0)
+        return -1;
+      break;
+    case O_ONLY:
+      if (check_only(optarg) < 0)
+        return -1;
+      o->only = optarg;
+      break;
+    case O_RUNID: snprintf(o->run_id, sizeof o->run_id, "%s", optarg); break;
+    case O_DOMAIN: o->domain = optarg; break;
+    case O_DDS: o->dds_config = optarg; break;
+    case O_WINDOW: o->window = optarg; break;
+    case O_STARTUP: o->startup_timeout = optarg; break;
+    case O_DEADLINE: o->deadline = optarg; break;
+    case O_CONTROLLER: o->controller = optarg; break;
+    case O_QUIET: o->quiet = 1; break;
+    case 'h': return 1;
+    default: return -1;
+    }
+  }
+  if (optind != argc - 1) {
+    cli_error(CMD, "expected one SCENARIO file");
+    return -1;
+  }
+  o->scenario = argv[optind];
+  if (o->dds_config && access(o->dds_config, R_OK) != 0) {
+    cli_error(CMD, "--dds-config %s: %s", o->dds_config, strerror(errno));
+    return -1;
+  }
+  return 0;
+}
+
+/* mkdir -p; 0 or -1 */
+static int make_dirs(const char *path)
+{
+  char tmp[1200];
+  snprintf(tmp, sizeof tmp, "%s", path);
+  for (char *p = tmp + 1; *p; p++) {
+    if (*p != '/')
+      continue;
+    *p = '\0';
+    if (mkdir(tmp, 0755) != 0 && errno != EEXIST)
+      return -1;
+    *p = '/';
+  }
+  return (mkdir(tmp, 0755) != 0 && errno != EEXIST) ? -1 : 0;
+}
+
+/* the arguments every service takes: run id, domain, configuration, quiet */
+static void common_args(cli_proc *p, run_opts *o)
+{
+  cli_proc_arg(p, p->exe);
+  cli_proc_arg(p, "--run-id");
+  cli_proc_arg(p, o->run_id);
+  if (o->domain) {
+    cli_proc_arg(p, "--domain");
+    cli_proc_arg(p, (char *)o->domain);
+  }
+  if (o->dds_config) {
+    cli_proc_arg(p, "--dds-config");
+    cli_proc_arg(p, (char *)o->dds_config);
+  }
+  if (o->startup_timeout) {
+    cli_proc_arg(p, "--startup-timeout");
+    cli_proc_arg(p, (char *)o->startup_timeout);
+  }
+  cli_proc_arg(p, "--quiet");
+}
+
+/* the clock's own arguments: scenario, settings, window, deadline */
+static void clock_args(cli_proc *p, run_opts *o)
+{
+  cli_proc_arg(p, "--scenario");
+  cli_proc_arg(p, (char *)o->scenario);
+  for (int i = 0; i < o->sets.n; i++) {
+    cli_proc_arg(p, "--set");
+    cli_proc_arg(p, (char *)o->sets.item[i]);
+  }
+  if (o->window) {
+    cli_proc_arg(p, "--window");
+    cli_proc_arg(p, (char *)o->window);
+  }
+  if (o->deadline) {
+    cli_proc_arg(p, "--deadline");
+    cli_proc_arg(p, (char *)o->deadline);
+  }
+}
+
+/* fill the process table with the services this host runs; returns their count or -1 */
+static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
+{
+  static char logs[1100];
+  const char *controller = o->controller ? o->controller : sc->controller;
+  int n = 0;
+  snprintf(logs, sizeof logs, "%s/logs", o->out);
+  if (make_dirs(logs) != 0) {
+    cli_error(CMD, "cannot create %s: %s", logs, strerror(errno));
+    return -1;
+  }
+  for (int i = 0; i < N_SERVICES; i++) {
+    const char *name = service_names[i];
+    if (!runs_here(o, name))
+      continue;
+    cli_proc *p = &procs[n];
+    char exe_name[128];
+    memset(p, 0, sizeof *p);
+    p->name = name;
+    if (strcmp(name, "controller") == 0)
+      snprintf(exe_name, sizeof exe_name, "hexsim-controller-%s", controller);
+    else
+      snprintf(exe_name, sizeof exe_name, "hexsim-%s", name);
+    if (cli_proc_find(exe_name, p->exe, sizeof p->exe) != 0) {
+      cli_error(CMD, "no executable %s next to hexsim (is '%s' a known %s?)", exe_name,
+                strcmp(name, "controller") == 0 ? controller : name, name);
+      return -1;
+    }
+    snprintf(p->log, sizeof p->log, "%s/%s.log", logs, name);
+    unlink(p->log);
+    common_args(p, o);
+    if (strcmp(name, "clock") == 0)
+      clock_args(p, o);
+    if (strcmp(name, "logger") == 0) {
+      cli_proc_arg(p, "--out");
+      cli_proc_arg(p, o->out);
+    }
+    n++;
+  }
+  return n;
+}
+
+/* the DDS side of the launcher: a reader of RunStatus in the run's partition */
+static dds_entity_t status_reader(const svc_args *a, dds_entity_t *pp)
+{
+  *pp = svc_participant(a);
+  dds_entity_t topic = svc_topic(a, *pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
+  return svc_reader(a, *pp, topic, SVC_QOS_STATE, NULL);
+}
+
+/* take any new RunStatus into the watch */
+static void poll_status(dds_entity_t rd, run_watch *w, const char *run_id)
+{
+  hexsim_RunStatus buf[4];
+  dds_sample_info_t info[4];
+  int n;
+  while ((n = svc_take(rd, buf, sizeof buf[0], 4, info)) > 0)
+    for (int i = 0; i < n; i++)
+      if (info[i].valid_data && strcmp(buf[i].run_id, run_id) == 0) {
+        w->last = buf[i];
+        w->seen = 1;
+      }
+}
+
+/* show progress: a live line on a terminal, a plain line every few seconds otherwise */
+static void show_progress(run_watch *w, const hx_scenario *sc, int quiet)
+{
+  double now = cli_now();
+  double every = w->tty ? 0.25 : 5.0;
+  if (quiet || !w->seen || w->last.state != hexsim_RUN_RUNNING || now - w->t_progress < every)
+    return;
+  w->t_progress = now;
+  double done = (double)w->last.step, total = (double)sc->steps;
+  double rate = w->last.wall_time > 0 ? done / w->last.wall_time : 0;
+  double eta = rate > 0 ? (total - done) / rate : 0;
+  char line[256];
+  snprintf(line, sizeof line, "t = %.2f / %.2f s  (%3.0f %%)  %.0f steps/s  ETA %.1f s",
+           w->last.sim_time, sc->duration, total > 0 ? 100.0 * done / total : 0.0, rate, eta);
+  if (w->tty)
+    fprintf(stderr, "\r\033[K%s", line);
+  else
+    fprintf(stderr, "hexsim run: %s\n", line);
+}
+
+/* react to deaths and stop requests: escalate from the clock to everyone, bounded in time */
+static void supervise(cli_proc *procs, int n, run_watch *w)
+{
+  double now = cli_now();
+  if (run_stop_flag && w->t_stop == 0) {
+    w->t_stop = now;
+    cli_proc *clock = NULL;
+    for (int i = 0; i < n; i++)
+      if (strcmp(procs[i].name, "clock") == 0 && procs[i].running)
+        clock = &procs[i];
+    /* the clock aborts the run, so every service hears why and the logger closes its files */
+    if (clock)
+      kill(clock->pid, SIGTERM);
+    else
+      cli_proc_signal_all(procs, n, SIGTERM);
+  }
+  for (int i = 0; i < n && w->t_death == 0; i++)
+    if (!procs[i].running && !cli_proc_ok(&procs[i]))
+      w->t_death = procs[i].t_exit;
+  double since_stop = w->t_stop > 0 ? now - w->t_stop : 0;
+  double since_death = w->t_death > 0 ? now - w->t_death : 0;
+  static int termed, killed;
+  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH)) {
+    termed = 1;
+    cli_proc_signal_all(procs, n, SIGTERM);
+  }
+  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL)) {
+    killed = 1;
+    cli_proc_signal_all(procs, n, SIGKILL);
+  }
+}
+
+/* a scalar of summary.json by path, or NULL */
+static const char *summary_value(struct fy_document *doc, const char *path, char *buf, size_t len)
+{
+  struct fy_node *node = fy_node_by_path(fy_document_root(doc), path, (size_t)-1, FYNWF_DONT_FOLLOW);
+  size_t n;
+  const char *s = node ? fy_node_get_scalar(node, &n) : NULL;
+  if (!s || (n == 4 && strncmp(s, "null", 4) == 0))
+    return NULL;
+  snprintf(buf, len, "%.*s", (int)n, s);
+  return buf;
+}
+
+/* format a number from summary.json with a printf format, or "-" when absent */
+static void summary_cell(struct fy_document *doc, const char *loop, const char *key, const char *fmt,
+                         double scale, char *cell, size_t len)
+{
+  char path[128], buf[64];
+  snprintf(path, sizeof path, "/metrics/%s/%s", loop, key);
+  const char *v = summary_value(doc, path, buf, sizeof buf);
+  if (v)
+    snprintf(cell, len, fmt, strtod(v, NULL) * scale);
+  else
+    snprintf(cell, len, "-");
+}
+
+/* print the per-loop figures of summary.json */
+static void print_metrics(const char *out)
+{
+  char path[1100];
+  snprintf(path, sizeof path, "%s/summary.json", out);
+  struct fy_document *doc = fy_document_build_from_file(NULL, path);
+  if (!doc)
+    return;
+  static const char *const loops[] = {"altitude", "roll", "pitch", "yaw"};
+  static const char *const units[] = {"m", "deg", "deg", "deg"};
+  printf("\n%-9s %18s %13s %24s %14s\n", "loop", "response time (s)", "overshoot (%)",
+         "steady-state error", "rise time (s)");
+  for (int i = 0; i < 4; i++) {
+    char c1[32], c2[32], c3[32], c4[32], sse[48];
+    double to_unit = i == 0 ? 1.0 : 180.0 / 3.14159265358979323846;
+    summary_cell(doc, loops[i], "response_time_s", "%.3f", 1.0, c1, sizeof c1);
+    summary_cell(doc, loops[i], "overshoot", "%.2f", 100.0, c2, sizeof c2);
+    summary_cell(doc, loops[i], "steady_state_error", "%.5g", to_unit, c3, sizeof c3);
+    summary_cell(doc, loops[i], "rise_time_s", "%.3f", 1.0, c4, sizeof c4);
+    snprintf(sse, sizeof sse, "%s %s", c3, units[i]);
+    printf("%-9s %18s %13s %24s %14s\n", loops[i], c1, c2, sse, c4);
+  }
+  printf("(response time: 2 %% settling; '-': the loop did not settle, or its step was zero)\n");
+  fy_document_destroy(doc);
+}
+
+/* print how each service ended, and the tail of the log of those that failed */
+static void report_services(const cli_proc *procs, int n)
+{
+  for (int i = 0; i < n; i++) {
+    if (cli_proc_ok(&procs[i]))
+      continue;
+    char how[64];
+    cli_proc_describe(&procs[i], how, sizeof how);
+    fprintf(stderr, "hexsim run: %s (pid %d): %s; log: %s\n", procs[i].name, (int)procs[i].pid, how,
+            procs[i].log);
+  }
+}
+
+/* the outcome line and exit status */
+static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_watch *w)
+{
+  int all_ok = 1;
+  const cli_proc *clock = NULL;
+  for (int i = 0; i < n; i++) {
+    all_ok &= cli_proc_ok(&procs[i]);
+    if (strcmp(procs[i].name, "clock") == 0)
+      clock = &procs[i];
+  }
+  int completed = w->seen && w->last.state == hexsim_RUN_COMPLETED && all_ok;
+  double wall = cli_now() - w->t_start;
+  if (completed) {
+    printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s); output in %s\n",
+           o->run_id, (long long)w->last.step, w->last.sim_time, w->last.wall_time,
+           w->last.wall_time > 0 ? (double)w->last.step / w->last.wall_time : 0.0, o->out);
+    if (runs_here(o, "logger"))
+      print_metrics(o->out);
+    return 0;
+  }
+  report_services(procs, n);
+  if (w->seen && w->last.state == hexsim_RUN_ABORTED)
+    fprintf(stderr, "hexsim run: run %s aborted at step %lld%s%s: %s\n", o->run_id,
+            (long long)w->last.step, w->last.culprit[0] ? ", culprit: " : "", w->last.culprit,
+            w->last.reason);
+  else
+    fprintf(stderr, "hexsim run: run %s did not complete (%.1f s)%s\n", o->run_id, wall,
+            clock ? "" : "; the clock runs elsewhere");
+  if (run_stop_flag)
+    return 3;
+  return (w->seen && w->last.state == hexsim_RUN_ABORTED) ? 2 : (all_ok ? 2 : 1);
+}
+
+/* launch, watch until every local service has ended, conclude */
+static int launch(run_opts *o, const hx_scenario *sc)
+{
+  cli_proc procs[CLI_PROC_MAX];
+  int n = plan_services(o, sc, procs);
+  if (n < 0)
+    return 1;
+  svc_args a;
+  memset(&a, 0, sizeof a);
+  a.prog = "hexsim run";
+  snprintf(a.run_id, sizeof a.run_id, "%s", o->run_id);
+  a.domain = o->domain ? atoi(o->domain) : 0;
+  a.dds_config = o->dds_config;
+  dds_entity_t pp, rd = status_reader(&a, &pp);
+  run_watch w;
+  memset(&w, 0, sizeof w);
+  w.t_start = cli_now();
+  w.tty = isatty(STDERR_FILENO);
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = run_on_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  if (!o->quiet)
+    fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s; starting %d service%s\n",
+            sc->name, o->run_id, sc->steps, sc->dt, n, n == 1 ? "" : "s");
+  for (int i = 0; i < n; i++)
+    if (cli_proc_spawn(&procs[i]) != 0) {
+      cli_error(CMD, "cannot start %s: %s", procs[i].exe, strerror(errno));
+      run_stop_flag = 1;
+      break;
+    }
+  while (cli_proc_running(procs, n) > 0) {
+    cli_proc_reap(procs, n);
+    poll_status(rd, &w, o->run_id);
+    show_progress(&w, sc, o->quiet);
+    supervise(procs, n, &w);
+    usleep(20000);
+  }
+  poll_status(rd, &w, o->run_id);
+  if (w.tty && !o->quiet && w.t_progress > 0)
+    fprintf(stderr, "\r\033[K");
+  dds_delete(pp);
+  return conclude(o, procs, n, &w);
+}
+
+/* `hexsim run`: see usage() */
+int cli_run_main(int argc, char **argv)
+{
+  run_opts o;
+  int rc = parse_args(argc, argv, &o);
+  if (rc != 0) {
+    usage(rc > 0 ? stdout : stderr);
+    return rc > 0 ? 0 : 2;
+  }
+  static hx_scenario sc;
+  char err[1024];
+  if (hx_scenario_load(o.scenario, o.sets.item, o.sets.n, &sc, err, sizeof err) != 0) {
+    fprintf(stderr, "%s\n", err);
+    return 1;
+  }
+  if (!o.run_id[0])
+    default_run_id(o.run_id, sizeof o.run_id, sc.name);
+  if (!o.out[0])
+    snprintf(o.out, sizeof o.out, "out/%s", o.run_id);
+  return launch(&o, &sc);
+}

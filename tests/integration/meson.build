@@ -1,0 +1,14 @@
+# Integration tests: the real services as separate processes over real Cyclone
+# DDS on the loopback-only configuration. They run one at a time, since each
+# run already keeps both cores busy.
+integration_tests = ['run-default', 'determinism', 'kill-controller', 'missing-participant',
+                     'concurrent-runs']
+service_targets = []
+foreach _, exe : service_exes
+  service_targets += exe
+endforeach
+foreach name : integration_tests
+  test(name, find_program(name + '.sh'), suite : 'integration', is_parallel : false,
+    timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
+    depends : [hexsim] + service_targets)
+endforeach
