@@ -16,5 +16,10 @@ foreach name, dep : unit_tests
     workdir : meson.project_source_root())
 endforeach
 
+service_targets = []
+foreach _, exe : service_exes
+  service_targets += exe
+endforeach
+
 subdir('cli')
 subdir('integration')

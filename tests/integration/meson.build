@@ -3,10 +3,6 @@
 # run already keeps both cores busy.
 integration_tests = ['run-default', 'determinism', 'kill-controller', 'missing-participant',
                      'concurrent-runs']
-service_targets = []
-foreach _, exe : service_exes
-  service_targets += exe
-endforeach
 foreach name : integration_tests
   test(name, find_program(name + '.sh'), suite : 'integration', is_parallel : false,
     timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
