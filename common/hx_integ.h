@@ -1,10 +1,11 @@
 /* hx_integ: one interface over the plant's integrators.
  *
  * MODEL.md section 5. Each call advances the state over one macro step
- * [t0, t0 + dt] with the inputs held: CVODE (BDF, dense Newton, re-initialised
- * at every input change), or fixed-step Heun RK2 or classic RK4 with
- * `substeps` sub-steps. The quaternion is renormalised at the end of each
- * macro step; how far it had drifted is kept in the stats.
+ * [t0, t0 + dt] with the inputs held: CVODE (Adams-Moulton with fixed-point
+ * iteration, since the plant is not stiff; re-initialised at every input
+ * change), or fixed-step Heun RK2 or classic RK4 with `substeps` sub-steps.
+ * The quaternion is renormalised at the end of each macro step; how far it
+ * had drifted is kept in the stats.
  */
 #ifndef HX_INTEG_H
 #define HX_INTEG_H
@@ -32,7 +33,8 @@ typedef struct {
 
 typedef struct hx_integ hx_integ;
 
-/* create an integrator for states of length nx; on failure returns NULL with a message in err */
+/* create an integrator for states of length nx (both configurations are copied); on failure
+ * returns NULL with a message in err */
 hx_integ *hx_integ_create(const hx_integ_cfg *icfg, const hx_plant_cfg *pcfg, int nx, char *err,
                           size_t errlen);
 
@@ -41,6 +43,9 @@ int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, 
 
 /* the counters so far */
 const hx_integ_stats *hx_integ_get_stats(const hx_integ *ig);
+
+/* what the last failed step reported, CVODE's own message included ("" after a successful step) */
+const char *hx_integ_last_error(const hx_integ *ig);
 
 /* name of an integrator kind ("cvode", "rk2", "rk4") */
 const char *hx_integ_name(hx_integ_kind kind);

@@ -468,11 +468,19 @@ static void test_hold(void)
   hx_dyn_massprops_at(&pc, &in, 2.0, &mp);
   CHECK(memcmp(&mp, &s, sizeof(s)) == 0);
 
-  /* quasi-static under foh: the dropped rates stay dropped */
+  /* quasi-static under foh, even from a raw sample: c moves, J_c is held, h_rel stays dropped */
   pc.coupling = HX_COUPLING_QUASI_STATIC;
   hx_dyn_massprops_at(&pc, &in, 2.002, &mp);
+  CHECK_NEAR(mp.c[0], s.c[0] + 0.002 * s.cd[0], 1e-15);
+  CHECK_NEAR(mp.J_c[1], s.J_c[1], 0);
   CHECK_NEAR(mp.h_rel[0], 0, 0);
   CHECK_NEAR(mp.J_c_dot[1], 0, 0);
+
+  /* none under foh: nothing moves */
+  pc.coupling = HX_COUPLING_NONE;
+  hx_dyn_massprops_at(&pc, &in, 2.002, &mp);
+  CHECK_NEAR(mp.c[0], s.c[0], 0);
+  CHECK_NEAR(mp.J_c[1], s.J_c[1], 0);
 }
 
 /* the full-coupling terms enter with the right signs: a single held ḣ_rel spins the body the

@@ -276,7 +276,7 @@ static void test_failures(void)
     hx_plant_cfg pc;
     hx_massprops mp;
     hx_plant_input in;
-    double x[HX_NX_MAX], keep[HX_NX_MAX], p0[3] = {0, 0, -10}, e0[3] = {0, 0, 0};
+    double x[HX_NX_MAX] = {0}, keep[HX_NX_MAX], p0[3] = {0, 0, -10}, e0[3] = {0, 0, 0};
     plant(&pc, 9.806, 1);
     heavy(&mp);
     memset(&in, 0, sizeof(in));
@@ -329,7 +329,7 @@ static void test_failures(void)
   hx_plant_cfg pc;
   hx_massprops mp;
   hx_plant_input in;
-  double x[HX_NX_MAX], keep[HX_NX_MAX], p0[3] = {0, 0, -10}, e0[3] = {0, 0, 0};
+  double x[HX_NX_MAX] = {0}, keep[HX_NX_MAX], p0[3] = {0, 0, -10}, e0[3] = {0, 0, 0};
   char err[256];
   plant(&pc, 9.806, 1);
   heavy(&mp);
