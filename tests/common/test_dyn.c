@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "../hx_check.h"
+#include "hx_testcfg.h"
 #include "hx_arm.h"
 #include "hx_dyn.h"
 #include "hx_integ.h"
@@ -18,33 +19,11 @@
 
 #define G 9.806
 
-/* the paper's hexacopter rotors (Table 7, MODEL.md section 2 geometry) */
-static void hexa_rotors(hx_rotor_cfg *rc)
-{
-  static const double deg[6] = {0, 180, 300, 120, 60, 240};
-  static const int spin[6] = {+1, -1, -1, +1, -1, +1};
-  *rc = (hx_rotor_cfg){0};
-  rc->n = 6;
-  for (int i = 0; i < 6; i++) {
-    rc->angle[i] = hx_deg2rad(deg[i]);
-    rc->spin[i] = spin[i];
-  }
-  rc->arm_length = 0.5;
-  rc->z = -0.05;
-  rc->rho = 1.293;
-  rc->c_t = 0.01458;
-  rc->c_q = 1.037e-3;
-  rc->disc_area = 0.071;
-  rc->radius = 0.15;
-  rc->omega_min = 0;
-  rc->omega_max = 3000;
-}
-
 /* the Table 7 plant: drag on, full coupling, zero-order hold */
 static void plant(hx_plant_cfg *pc)
 {
   *pc = (hx_plant_cfg){0};
-  hexa_rotors(&pc->rotor);
+  hx_test_hexa_rotors(&pc->rotor, 3000);
   pc->gravity = G;
   pc->k_t = 4.8e-3;
   pc->k_r = 6.4e-5;

@@ -3,36 +3,15 @@
 #include <math.h>
 
 #include "../hx_check.h"
+#include "hx_testcfg.h"
 #include "hx_math.h"
 #include "hx_rotor.h"
-
-/* the paper's hexacopter: Table 7 rotors, MODEL.md section 2 geometry */
-static void hexa(hx_rotor_cfg *rc)
-{
-  static const double deg[6] = {0, 180, 300, 120, 60, 240};
-  static const int spin[6] = {+1, -1, -1, +1, -1, +1};
-  *rc = (hx_rotor_cfg){0};
-  rc->n = 6;
-  for (int i = 0; i < 6; i++) {
-    rc->angle[i] = hx_deg2rad(deg[i]);
-    rc->spin[i] = spin[i];
-  }
-  rc->arm_length = 0.5;
-  rc->z = -0.05;
-  rc->rho = 1.293;
-  rc->c_t = 0.01458;
-  rc->c_q = 1.037e-3;
-  rc->disc_area = 0.071;
-  rc->radius = 0.15;
-  rc->omega_min = 0;
-  rc->omega_max = 1000;
-}
 
 /* T = rho C_T A R^2 w^2, Q = rho C_Q A R^3 w^2 with Table 7 numbers */
 static void test_coefficients(void)
 {
   hx_rotor_cfg rc;
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   CHECK_REL(hx_rotor_kt(&rc), 1.293 * 0.01458 * 0.071 * 0.0225, 1e-15, 0);
   CHECK_REL(hx_rotor_kq(&rc), 1.293 * 1.037e-3 * 0.071 * 0.003375, 1e-15, 0);
 }
@@ -42,7 +21,7 @@ static void test_positions(void)
 {
   hx_rotor_cfg rc;
   double p[3];
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   hx_rotor_pos(&rc, 0, p);
   CHECK_NEAR(p[0], 0.5, 1e-15);
   CHECK_NEAR(p[1], 0.0, 1e-15);
@@ -63,7 +42,7 @@ static void test_positions(void)
 static void test_mixer_table(void)
 {
   hx_rotor_cfg rc;
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   const double us[4][4] = {
     {400, 0, 0, 0}, {400, 10, 0, 0}, {400, 0, 10, 0}, {423.1, -7.5, 12.25, -3.3}};
   for (int k = 0; k < 4; k++) {
@@ -97,7 +76,7 @@ static void test_moment_signs(void)
 {
   hx_rotor_cfg rc;
   double f[3], m[3], f0[3], m0[3];
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   double kt = hx_rotor_kt(&rc);
 
   const double hover[4] = {450, 0, 0, 0};
@@ -141,7 +120,7 @@ static void test_moment_about_cg(void)
   hx_rotor_cfg rc;
   double w[6] = {450, 460, 470, 480, 490, 500};
   double o[3] = {0, 0, 0}, c[3] = {0.03, -0.02, 0.2}, fo[3], mo[3], fc[3], mc[3], cxf[3];
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   hx_rotor_wrench(&rc, w, o, fo, mo);
   hx_rotor_wrench(&rc, w, c, fc, mc);
   hx_v3_cross(cxf, c, fo);
@@ -163,7 +142,7 @@ static void test_moment_about_cg(void)
 static void test_clamp(void)
 {
   hx_rotor_cfg rc;
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   rc.omega_min = 100;
   rc.omega_max = 800;
   double w[6] = {50, 100, 500, 800, 900, -3};
@@ -180,7 +159,7 @@ static void test_clamp(void)
 static void test_other_geometry(void)
 {
   hx_rotor_cfg rc;
-  hexa(&rc);
+  hx_test_hexa_rotors(&rc, 1000);
   rc.n = 4;
   const double deg[4] = {0, 90, 180, 270};
   const int spin[4] = {+1, -1, +1, -1};
