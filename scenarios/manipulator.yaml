@@ -100,8 +100,8 @@ plant:
 
 integrator:
   kind: cvode
-  rtol: 1.0e-7
-  atol: 1.0e-9
+  rtol: 1.0e-10                   # tight: CVODE restarts at every 1 ms step (docs/decisions.md)
+  atol: 1.0e-12
   max_steps: 10000
 
 run:
