@@ -22,4 +22,25 @@ hx_scen = static_library('hx_scen', 'hx_scenario.c',
 hx_scen_dep = declare_dependency(link_with : hx_scen, include_directories : inc_common,
   dependencies : [hx_model_dep, hx_ctl_dep, fyaml_dep])
 
-hxcommon_dep = declare_dependency(dependencies : [hx_kin_dep, hx_model_dep, hx_ctl_dep, hx_scen_dep])
+# The participants' step logic (plant, arm, controller, logger's files) and the
+# in-process runner over it: what the services in services/ adapt to DDS.
+hx_sim = static_library('hx_sim', 'hx_msg.c', 'hx_plantsim.c', 'hx_armsim.c', 'hx_ctlsim.c',
+  'hx_records.c', 'hx_cosim.c',
+  dependencies : hx_scen_dep)
+hx_sim_dep = declare_dependency(link_with : hx_sim, include_directories : inc_common,
+  dependencies : hx_scen_dep)
+
+# Identification: compound-pendulum inertia, and geometry fitted to mass-property tables.
+hx_ident = static_library('hx_ident', 'hx_pendulum.c', 'hx_fit.c',
+  dependencies : hx_kin_dep)
+hx_ident_dep = declare_dependency(link_with : hx_ident, include_directories : inc_common,
+  dependencies : hx_kin_dep)
+
+# Swappable controllers: control allocation, the cascade controller, scripted open-loop inputs.
+hx_ctl2 = static_library('hx_ctl2', 'hx_alloc.c', 'hx_cascade.c', 'hx_cascade_cfg.c', 'hx_openloop.c',
+  dependencies : [hx_scen_dep, fyaml_dep])
+hx_ctl2_dep = declare_dependency(link_with : hx_ctl2, include_directories : inc_common,
+  dependencies : [hx_scen_dep, fyaml_dep])
+
+hxcommon_dep = declare_dependency(dependencies : [hx_kin_dep, hx_model_dep, hx_ctl_dep, hx_scen_dep,
+  hx_sim_dep, hx_ident_dep, hx_ctl2_dep])

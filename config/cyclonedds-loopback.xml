@@ -11,9 +11,13 @@
        listeners (on the receive thread), and a writer blocked there on its
        history's high-water mark would block the very thread that processes
        the acknowledgements that would unblock it. hexsim's stream writers
-       keep the last W + 8 samples (W <= 512, samples < 1 kB), so they can
-       never hold more than about 0.5 MB unacknowledged; the high-water mark
-       is fixed well above that.
+       never hold more than W + 1 steps' worth unacknowledged (W <= 512; about
+       350 B of mass properties per step, 650 B per logged record), well
+       under 0.5 MB; the high-water mark is fixed well above that.
+     - A deleted writer lingers at most 100 ms for unacknowledged data (Cyclone's
+       default is 1 s): when a run ends, everything that matters has been
+       acknowledged by the step protocol, and a reader that has just gone away
+       (a killed peer) must not hold a service's exit up.
      - The participant lease is short so that a killed process is noticed in
        about 2 s (the clock also uses writer liveliness and a step deadline).
 
@@ -36,6 +40,7 @@
       <LeaseDuration>2 s</LeaseDuration>
     </Discovery>
     <Internal>
+      <WriterLingerDuration>100 ms</WriterLingerDuration>
       <Watermarks>
         <WhcHigh>2 MB</WhcHigh>
         <WhcHighInit>2 MB</WhcHighInit>

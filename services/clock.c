@@ -10,6 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define CLK_STATUS_PERIOD 0.25   /* s, RunStatus is republished this often while running */
+#define CLK_ABORT_LINGER 1.0     /* s, the clock stays after an abort, for services still starting */
+
 typedef struct {
   const svc_args *args;         /* command line */
   dds_entity_t pp;              /* participant */
@@ -278,14 +281,18 @@ static void clk_deadline_expired(clk *c)
   clk_abort(c, first, msg);
 }
 
-/* print progress about once a second (lock held) */
-static void clk_progress(clk *c, double *t_next)
+/* while running: RunStatus about every CLK_STATUS_PERIOD (the launcher's progress display),
+ * a progress line on stderr about once a second (lock held) */
+static void clk_progress(clk *c, double *t_status, double *t_line)
 {
   double now = svc_now();
-  if (now < *t_next || c->state != hexsim_RUN_RUNNING)
+  if (now < *t_status || c->state != hexsim_RUN_RUNNING)
     return;
-  *t_next = now + 1.0;
+  *t_status = now + CLK_STATUS_PERIOD;
   clk_status(c);
+  if (now < *t_line)
+    return;
+  *t_line = now + 1.0;
   if (!c->args->quiet)
     svc_log(c->args->prog, "run %s: step %lld of %lld, %.0f steps/s", c->args->run_id,
             (long long)(c->min_ack + 1), (long long)c->steps,
@@ -295,7 +302,7 @@ static void clk_progress(clk *c, double *t_next)
 /* main loop until the run completes or aborts; returns the exit code */
 static int clk_loop(clk *c)
 {
-  double t_next = svc_now() + 1.0;
+  double t_status = svc_now() + CLK_STATUS_PERIOD, t_line = svc_now() + 1.0;
   int code = -1;
   while (code < 0) {
     dds_waitset_wait(c->ws, NULL, 0, DDS_MSECS(50));
@@ -307,7 +314,7 @@ static int clk_loop(clk *c)
       clk_startup_expired(c);
     else if (c->state == hexsim_RUN_RUNNING && svc_now() - c->last_progress > c->args->deadline)
       clk_deadline_expired(c);
-    clk_progress(c, &t_next);
+    clk_progress(c, &t_status, &t_line);
     if (c->state == hexsim_RUN_COMPLETED)
       code = SVC_EXIT_OK;
     else if (c->state == hexsim_RUN_ABORTED)
@@ -317,10 +324,25 @@ static int clk_loop(clk *c)
   return code;
 }
 
+/* 1 once every participant has left: its StepAck instance is gone, or it never got ready.
+ * After an abort during the start-up the wait lasts at least CLK_ABORT_LINGER, so that services
+ * still starting get the ABORTED status (durable) from this clock rather than wait for their
+ * own start-up timeout (lock held) */
+static int clk_all_left(const clk *c, double since)
+{
+  int starting = 0;
+  for (int i = 0; i < c->n; i++) {
+    if (!c->gone[i] && c->acked[i] >= -1)
+      return 0;
+    starting |= !c->gone[i] && c->acked[i] < -1;
+  }
+  return !(starting && c->state == hexsim_RUN_ABORTED && svc_now() - since < CLK_ABORT_LINGER);
+}
+
 /* the final line on stdout, and a bounded wait for the participants to leave */
 static void clk_finish(clk *c)
 {
-  double wall = svc_now() - c->t_start, t_end = svc_now() + 3.0;
+  double now = svc_now(), wall = now - c->t_start, t_end = now + 3.0;
   int64_t done = c->min_ack + 1;
   if (c->state == hexsim_RUN_COMPLETED)
     printf("run %s completed: %lld steps in %.3f s, %.1f steps/s, %.2f us/step\n", c->args->run_id,
@@ -331,9 +353,7 @@ static void clk_finish(clk *c)
   for (int left = 0; !left && svc_now() < t_end;) {
     dds_sleepfor(DDS_MSECS(20));
     pthread_mutex_lock(&c->lock);
-    left = 1;
-    for (int i = 0; i < c->n; i++)
-      left &= c->gone[i] || c->acked[i] < -1;
+    left = clk_all_left(c, now);
     pthread_mutex_unlock(&c->lock);
   }
 }

@@ -84,7 +84,7 @@ static void svc_usage(const char *prog, unsigned which, const char *what)
     printf("  --out DIR              output directory (created; default \"out\")\n");
   if (which & SVC_OPT_CLOCK)
     printf("  --window W             steps granted ahead of the slowest acknowledgement, 1..%d\n"
-           "                         (default 16; 1 = strict lock-step); results do not depend on it\n"
+           "                         (default 64; 1 = strict lock-step); results do not depend on it\n"
            "  --ack-every N          steps between batched acknowledgements (default W/2, >= 1)\n"
            "  --deadline S           step deadline: abort if no participant advances for S s (default 5)\n"
            "  --timeout S            services give up after S s without progress (default 15)\n"
@@ -128,7 +128,7 @@ static void svc_args_defaults(svc_args *a, const char *prog)
   a->prog = prog;
   strcpy(a->run_id, "default");
   a->out_dir = "out";
-  a->window = 16;
+  a->window = 64;   /* wide enough that acknowledgements and grants cost little (docs/protocol.md) */
   a->deadline = 5.0;
   a->startup_timeout = 30.0;
   a->timeout = 15.0;
@@ -368,4 +368,11 @@ int svc_take(dds_entity_t rd, void *buf, size_t elem_size, int max, dds_sample_i
   for (int i = 0; i < max; i++)
     ptr[i] = (char *)buf + (size_t)i * elem_size;
   return dds_take(rd, ptr, info, (size_t)max, (uint32_t)max);
+}
+
+int svc_take_loan(dds_entity_t rd, void **ptr, dds_sample_info_t *info)
+{
+  for (int i = 0; i < SVC_TAKE_MAX; i++)
+    ptr[i] = NULL;
+  return dds_take(rd, ptr, info, SVC_TAKE_MAX, SVC_TAKE_MAX);
 }

@@ -6,6 +6,12 @@
  * - svc_peer: a gating participant's side of the step protocol
  *   (docs/protocol.md): run parameters, grants, batched acknowledgements,
  *   run status, the start-up match barrier and a bounded main loop.
+ * - svc_msg: copies between the IDL samples and the plain C payloads of
+ *   common/hx_msg.h, which the participants' step logic in common/ works on.
+ *
+ * A service is a thin adapter: it takes samples, checks their run and step,
+ * calls its participant's functions in common/ (hx_plantsim, hx_armsim,
+ * hx_ctlsim, hx_records) and writes what they return.
  *
  * All the state of a service sits in its own context struct, handed to the
  * Cyclone listeners by argument; the only global is the signal flag. Step
@@ -21,6 +27,7 @@
 #include <dds/dds.h>
 #include "hexsim.h"
 #include "hx_metrics.h"
+#include "hx_msg.h"
 #include "hx_scenario.h"
 
 #define SVC_RING 1024          /* per-step ring buffers; the window is at most SVC_RING / 2 */
@@ -28,6 +35,8 @@
 #define SVC_TAKE_MAX 16        /* samples taken per dds_take in a listener */
 #define SVC_MAX_SETS 64        /* --set options */
 #define SVC_MAX_PEERS 8        /* = hexsim_MAX_PARTICIPANTS */
+#define SVC_LINGER 2           /* s, how long a failed service waits for the clock to get its reason */
+#define SVC_LEAVE_MS 500       /* ms, how long a leaving service waits for the clock to see it go */
 
 /* exit codes of every service */
 enum { SVC_EXIT_OK = 0, SVC_EXIT_SETUP = 1, SVC_EXIT_ABORT = 2, SVC_EXIT_SIGNAL = 3 };
@@ -96,6 +105,9 @@ dds_entity_t svc_writer(const svc_args *a, dds_entity_t pp, dds_entity_t topic, 
 dds_listener_t *svc_data_listener(dds_on_data_available_fn fn, void *arg);
 /* take up to max samples into buf (elements of elem_size bytes, fixed-size types only) */
 int svc_take(dds_entity_t rd, void *buf, size_t elem_size, int max, dds_sample_info_t *info);
+/* take up to SVC_TAKE_MAX samples on loan into ptr (types with sequences); hand them back with
+ * dds_return_loan(rd, ptr, n) */
+int svc_take_loan(dds_entity_t rd, void **ptr, dds_sample_info_t *info);
 
 /* ---- svc_peer ---- */
 
@@ -117,7 +129,7 @@ struct svc_peer {
   dds_entity_t pp;            /* participant */
   dds_entity_t rd_params;     /* RunParams reader */
   dds_entity_t rd_status;     /* RunStatus reader */
-  dds_entity_t rd_grant;      /* StepGrant reader */
+  dds_entity_t rd_grant;      /* StepGrant reader (0 unless SVC_PEER_GRANTS) */
   dds_entity_t wr_ack;        /* StepAck writer */
   dds_entity_t ws;            /* waitset of the main loop */
   dds_entity_t guard;         /* wakes the main loop */
@@ -134,20 +146,32 @@ struct svc_peer {
   int n_peers;                /* gating participants in the run */
   char peers[SVC_MAX_PEERS][32]; /* their names */
 
-  int64_t grant;              /* highest step granted, -1 = none */
+  int reads_grants;           /* 1: SVC_PEER_GRANTS */
+  int64_t grant;              /* highest step granted, -1 = none (only with SVC_PEER_GRANTS) */
   int64_t done;               /* every step <= done is finished by this service */
   int64_t acked;              /* last step acknowledged (-2 before "ready") */
   int state;                  /* hexsim_RunState as last seen */
   char reason[256];           /* abort reason seen or made */
   int failed;                 /* 1: this service gave up (reason says why) */
+  int clock_gone;             /* 1: the clock's writers left or lost liveliness */
+  int was_ready;              /* 1 once this service acknowledged "ready" */
   int finished;               /* 1: this service has done every step */
   double last_progress;       /* monotonic s of the last step done or grant seen */
   double t_first;             /* monotonic s of the first step done, 0 before */
   double wall_time;           /* s, run time as the clock last reported it */
+  int64_t run_step;           /* steps every participant has acknowledged, as RunStatus last said */
+};
+
+/* svc_peer_init flags */
+enum {
+  SVC_PEER_GRANTS = 1u   /* the service reads StepGrant: it starts steps on its own (plant, arm);
+                          * without it, a service works only on the data it gets, which already
+                          * follows the grant (controller, logger), and the clock sends it nothing */
 };
 
 /* participant, run-control endpoints and listeners; exits on DDS setup errors */
-void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, svc_pump_fn pump, void *svc);
+void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned flags,
+                   svc_pump_fn pump, void *svc);
 /* wait (bounded) for the run parameters and load their scenario; 0, or -1 with a message */
 int svc_peer_params(svc_peer *p);
 /* 1 if `role` takes part in the run */
@@ -165,9 +189,36 @@ void svc_peer_fail(svc_peer *p, const char *fmt, ...) __attribute__((format(prin
 int svc_peer_check(svc_peer *p, const char *run_id, int64_t step, int64_t expect, const char *topic);
 /* 1 while the run goes on (not completed, aborted or failed) (lock held) */
 int svc_peer_live(const svc_peer *p);
-/* main loop until the run ends; returns the exit code */
+/* the exit code after a start-up step failed: aborted (2) if the clock aborted the run or went
+ * away meanwhile, interrupted (3) after a signal, else a setup error (1) */
+int svc_peer_exit_setup(svc_peer *p);
+/* main loop until the run ends (it also calls the pump about every 100 ms); returns the exit code */
 int svc_peer_run(svc_peer *p);
-/* delete everything (participant cascade) */
+/* delete everything (participant cascade); after a failure, first wait (bounded) until the
+ * clock has the StepAck that says why, so that the run aborts with that reason at once */
 void svc_peer_fini(svc_peer *p);
+
+/* ---- svc_msg ---- */
+
+/* VehicleState sample of run run_id from a state */
+void svc_vehicle_to(const char *run_id, const hx_vehicle_msg *m, hexsim_VehicleState *s);
+/* state from a VehicleState sample */
+void svc_vehicle_from(const hexsim_VehicleState *s, hx_vehicle_msg *m);
+/* ActuatorCommand sample from a command */
+void svc_cmd_to(const char *run_id, const hx_cmd_msg *m, hexsim_ActuatorCommand *s);
+/* command from an ActuatorCommand sample */
+void svc_cmd_from(const hexsim_ActuatorCommand *s, hx_cmd_msg *m);
+/* PlantRecord (an element of PlantRecords) from a plant record; run_id goes into its state and command */
+void svc_record_to(const char *run_id, const hx_plant_record *m, hexsim_PlantRecord *s);
+/* plant record from a PlantRecord element */
+void svc_record_from(const hexsim_PlantRecord *s, hx_plant_record *m);
+/* MassProps (IDL) from mass properties */
+void svc_mp_to(const hx_massprops *m, hexsim_MassProps *s);
+/* mass properties from MassProps (IDL) */
+void svc_mp_from(const hexsim_MassProps *s, hx_massprops *m);
+/* ArmState (an element of ArmStates) from an arm record */
+void svc_arm_to(const hx_arm_msg *m, hexsim_ArmState *s);
+/* arm record from an ArmState element */
+void svc_arm_from(const hexsim_ArmState *s, hx_arm_msg *m);
 
 #endif

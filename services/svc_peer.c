@@ -40,6 +40,24 @@ void svc_peer_unlock(svc_peer *p)
   pthread_mutex_unlock(&p->lock);
 }
 
+/* 1 once the run is over for this service before it even started: the clock aborted it or
+ * went away (takes the lock) */
+static int svc_peer_ended(svc_peer *p)
+{
+  int ended;
+  svc_peer_lock(p);
+  ended = p->state == hexsim_RUN_ABORTED || p->clock_gone;
+  svc_peer_unlock(p);
+  return ended;
+}
+
+int svc_peer_exit_setup(svc_peer *p)
+{
+  if (svc_stopping())
+    return SVC_EXIT_SIGNAL;
+  return svc_peer_ended(p) ? SVC_EXIT_ABORT : SVC_EXIT_SETUP;
+}
+
 int svc_peer_live(const svc_peer *p)
 {
   return !p->failed && p->state != hexsim_RUN_COMPLETED && p->state != hexsim_RUN_ABORTED;
@@ -81,7 +99,7 @@ void svc_peer_done(svc_peer *p, int64_t k)
     p->t_first = now;
   if (k >= p->steps - 1)
     p->finished = 1;
-  if (k - p->acked >= p->ack_every || k >= p->grant || p->finished)
+  if (k - p->acked >= p->ack_every || (p->reads_grants && k >= p->grant) || p->finished)
     svc_peer_ack(p, k, "");
 }
 
@@ -103,8 +121,10 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0) {
     for (int i = 0; i < n; i++) {
       if (!info[i].valid_data) {
-        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p))
+        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p)) {
+          p->clock_gone = 1;
           svc_peer_fail(p, "the clock is gone (its StepGrant writer left or lost liveliness)");
+        }
         continue;
       }
       if (strcmp(buf[i].run_id, p->args->run_id) != 0) {
@@ -132,8 +152,10 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0) {
     for (int i = 0; i < n; i++) {
       if (!info[i].valid_data) {
-        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p))
+        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p)) {
+          p->clock_gone = 1;
           svc_peer_fail(p, "the clock is gone (its RunStatus writer left or lost liveliness)");
+        }
         continue;
       }
       if (strcmp(buf[i].run_id, p->args->run_id) != 0)
@@ -142,6 +164,12 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
         continue;
       p->state = (int)buf[i].state;
       p->wall_time = buf[i].wall_time;
+      /* the run moving on counts as progress: a service that reads no grants may have nothing
+       * of its own to do for longer than the timeout (a long controller or log period) */
+      if (buf[i].step > p->run_step) {
+        p->run_step = buf[i].step;
+        p->last_progress = svc_now();
+      }
       if (p->state == hexsim_RUN_ABORTED)
         snprintf(p->reason, sizeof(p->reason), "%s", buf[i].reason);
       if (p->state == hexsim_RUN_COMPLETED || p->state == hexsim_RUN_ABORTED)
@@ -164,17 +192,21 @@ static void svc_peer_endpoints(svc_peer *p)
   l = svc_data_listener(svc_peer_on_status, p);
   p->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);
   dds_delete_listener(l);
-  l = svc_data_listener(svc_peer_on_grant, p);
-  p->rd_grant = svc_reader(a, p->pp, t_grant, SVC_QOS_STATE, l);
-  dds_delete_listener(l);
+  if (p->reads_grants) {
+    l = svc_data_listener(svc_peer_on_grant, p);
+    p->rd_grant = svc_reader(a, p->pp, t_grant, SVC_QOS_STATE, l);
+    dds_delete_listener(l);
+  }
   p->wr_ack = svc_writer(a, p->pp, t_ack, SVC_QOS_STATE, 0);
 }
 
-void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, svc_pump_fn pump, void *svc)
+void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned flags,
+                   svc_pump_fn pump, void *svc)
 {
   memset(p, 0, sizeof(*p));
   p->args = a;
   p->name = name;
+  p->reads_grants = (flags & SVC_PEER_GRANTS) != 0;
   p->pump = pump;
   p->svc = svc;
   p->grant = -1;
@@ -200,23 +232,28 @@ int svc_peer_has(const svc_peer *p, const char *role)
   return 0;
 }
 
-/* copy the run parameters out of a sample; 0 or -1 with a message */
-static int svc_peer_take_params(svc_peer *p, const hexsim_RunParams *rp)
+/* copy the run parameters out of a sample; 0, or -1 with the reason in err */
+static int svc_peer_take_params(svc_peer *p, const hexsim_RunParams *rp, char *err, size_t errlen)
 {
-  char err[512];
+  char why[512];
   if (rp->protocol != hexsim_PROTOCOL_VERSION) {
-    svc_log(p->args->prog, "fatal: RunParams speak protocol %d, this service %d", (int)rp->protocol,
-            (int)hexsim_PROTOCOL_VERSION);
+    snprintf(err, errlen, "RunParams speak protocol %d, this service %d", (int)rp->protocol,
+             (int)hexsim_PROTOCOL_VERSION);
     return -1;
   }
   if (rp->steps < 1 || rp->window < 1 || rp->window > SVC_WINDOW_MAX || rp->ack_every < 1) {
-    svc_log(p->args->prog, "fatal: RunParams out of range (steps %lld, window %d, ack_every %d)",
-            (long long)rp->steps, (int)rp->window, (int)rp->ack_every);
+    snprintf(err, errlen, "RunParams out of range (steps %lld, window %d, ack_every %d)",
+             (long long)rp->steps, (int)rp->window, (int)rp->ack_every);
     return -1;
   }
-  if (hx_scenario_load_string(rp->scenario, strlen(rp->scenario), "RunParams.scenario", &p->sc, err,
-                              sizeof(err)) < 0) {
-    svc_log(p->args->prog, "fatal: the run's scenario does not load: %s", err);
+  if (hx_scenario_load_string(rp->scenario, strlen(rp->scenario), "RunParams.scenario", &p->sc, why,
+                              sizeof(why)) < 0) {
+    snprintf(err, errlen, "the run's scenario does not load: %s", why);
+    return -1;
+  }
+  if (p->sc.steps != rp->steps || p->sc.dt != rp->dt) {
+    snprintf(err, errlen, "RunParams say %lld steps of %g s, their scenario %ld of %g s",
+             (long long)rp->steps, rp->dt, p->sc.steps, p->sc.dt);
     return -1;
   }
   p->steps = rp->steps;
@@ -239,23 +276,33 @@ int svc_peer_params(svc_peer *p)
   double t_end = svc_now() + a->startup_timeout;
   int res = -1, got = 0;
   SVC_CHECK(a->prog, dds_waitset_attach(ws, rc, 0), "dds_waitset_attach");
-  while (!got && !svc_stopping() && svc_now() < t_end) {
+  while (!got && !svc_stopping() && !svc_peer_ended(p) && svc_now() < t_end) {
     void *ptr[1] = {NULL};
     dds_sample_info_t info;
     dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
     if (dds_take(p->rd_params, ptr, &info, 1, 1) > 0) {
       const hexsim_RunParams *rp = ptr[0];
       if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0) {
+        char err[640];
         got = 1;
-        res = svc_peer_take_params(p, rp);
-        if (res == 0 && !a->quiet)
+        res = svc_peer_take_params(p, rp, err, sizeof(err));
+        if (res < 0) {
+          /* the clock is there and waits for us: tell it why at once, so that the run aborts
+           * with this reason rather than at the start-up timeout */
+          svc_peer_lock(p);
+          svc_peer_fail(p, "%s", err);
+          svc_peer_unlock(p);
+        } else if (!a->quiet) {
           svc_log(a->prog, "run %s: scenario %s, %lld steps of %g s, window %d", a->run_id,
                   rp->scenario_name, (long long)rp->steps, rp->dt, (int)rp->window);
+        }
       }
       dds_return_loan(p->rd_params, ptr, 1);
     }
   }
-  if (!got)
+  if (!got && svc_peer_ended(p))
+    svc_log(a->prog, "run %s aborted before it started: %s", a->run_id, p->reason);
+  else if (!got)
     svc_log(a->prog, "fatal: %s: no run parameters for run \"%s\" on domain %d within %g s (is the clock running with --run-id %s?)",
             svc_stopping() ? "interrupted" : "start-up", a->run_id, a->domain, a->startup_timeout,
             a->run_id);
@@ -285,11 +332,21 @@ static int svc_match_need(const svc_peer *p, const svc_match *m)
   return need;
 }
 
+/* the names of an endpoint's peers that take part in the run, comma-separated, into buf: a
+ * failed match names whom it waited for */
+static void svc_match_roles(const svc_peer *p, const svc_match *m, char *buf, size_t len)
+{
+  buf[0] = 0;
+  for (int i = 0; i < 4 && m->roles[i]; i++)
+    if (svc_peer_has(p, m->roles[i]))
+      snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", buf[0] ? ", " : "", m->roles[i]);
+}
+
 int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
 {
   double t_end = svc_now() + p->args->startup_timeout;
   int missing = -1;
-  while (!svc_stopping()) {
+  while (!svc_stopping() && !svc_peer_ended(p)) {
     missing = -1;
     for (int i = 0; i < n && missing < 0; i++)
       if (svc_matched(&m[i]) < svc_match_need(p, &m[i]))
@@ -298,16 +355,23 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
       break;
     dds_sleepfor(DDS_MSECS(2));
   }
+  if (svc_peer_ended(p)) {
+    svc_log(p->args->prog, "run %s aborted before it started: %s", p->args->run_id, p->reason);
+    return -1;
+  }
   if (missing >= 0) {
+    char roles[128];
     svc_peer_lock(p);
-    svc_peer_fail(p, "start-up: %s %s matched %d of %d peers within %g s", m[missing].what,
+    svc_match_roles(p, &m[missing], roles, sizeof(roles));
+    svc_peer_fail(p, "start-up: %s %s matched %d of %d peers (%s) within %g s", m[missing].what,
                   m[missing].is_writer ? "writer" : "reader", svc_matched(&m[missing]),
-                  svc_match_need(p, &m[missing]), p->args->startup_timeout);
+                  svc_match_need(p, &m[missing]), roles, p->args->startup_timeout);
     svc_peer_unlock(p);
     return -1;
   }
   svc_peer_lock(p);
   p->last_progress = svc_now();
+  p->was_ready = 1;
   svc_peer_ack(p, -1, "");
   svc_peer_pump(p);
   svc_peer_unlock(p);
@@ -330,8 +394,8 @@ static int svc_peer_check_loop(svc_peer *p)
   if (p->state == hexsim_RUN_COMPLETED)
     return p->finished ? SVC_EXIT_OK : SVC_EXIT_ABORT;
   if (svc_now() - p->last_progress > p->timeout) {
-    svc_peer_fail(p, "no progress for %g s (done through step %lld, granted through %lld)", p->timeout,
-                  (long long)p->done, (long long)p->grant);
+    svc_peer_fail(p, "no progress for %g s (done through step %lld, waiting for data%s)",
+                  p->timeout, (long long)p->done, p->reads_grants ? " or a grant" : "");
     return SVC_EXIT_ABORT;
   }
   return -1;
@@ -345,13 +409,60 @@ int svc_peer_run(svc_peer *p)
     dds_set_guardcondition(p->guard, false);
     svc_peer_lock(p);
     code = svc_peer_check_loop(p);
+    /* a pump now and then lets a service act on time alone (the plant's waiting records) */
+    if (code < 0)
+      svc_peer_pump(p);
     svc_peer_unlock(p);
   }
   return code;
 }
 
+/* after a failure: wait (bounded) until the clock has the StepAck that says why, so that deleting
+ * the participant cannot lose it. Not needed once the clock has ended the run or is gone; and a
+ * service that never said "ready" may fail before the clock's StepAck reader has even matched
+ * its writer, so only then is the match waited for */
+static void svc_peer_linger(svc_peer *p)
+{
+  svc_match m = {p->wr_ack, 1, {NULL}, "StepAck"};
+  double t_end = svc_now() + SVC_LINGER;
+  int needed, was_ready;
+  svc_peer_lock(p);
+  needed = p->failed && !p->clock_gone && p->wr_ack > 0 && p->state != hexsim_RUN_ABORTED &&
+           p->state != hexsim_RUN_COMPLETED;
+  was_ready = p->was_ready;
+  svc_peer_unlock(p);
+  if (!needed)
+    return;
+  while (!was_ready && svc_matched(&m) < 1 && svc_now() < t_end)
+    dds_sleepfor(DDS_MSECS(5));
+  if (svc_matched(&m) >= 1)
+    dds_wait_for_acks(p->wr_ack, DDS_SECS(SVC_LINGER));
+}
+
+/* say goodbye: unregister this service's StepAck instance and wait (bounded) until the clock
+ * has it. Deleting the participant alone is not always seen at once (the clock then notices
+ * the departure only when the lease runs out, 2 s later), and the clock waits for everyone to
+ * leave before it exits */
+static void svc_peer_leave(svc_peer *p)
+{
+  hexsim_StepAck key;
+  int gone;
+  svc_peer_lock(p);
+  gone = p->clock_gone;
+  svc_peer_unlock(p);
+  if (gone || p->wr_ack <= 0 || p->acked < -1)
+    return;
+  memset(&key, 0, sizeof(key));
+  snprintf(key.run_id, sizeof(key.run_id), "%s", p->args->run_id);
+  snprintf(key.participant, sizeof(key.participant), "%s", p->name);
+  if (dds_unregister_instance(p->wr_ack, &key) == 0)
+    dds_wait_for_acks(p->wr_ack, DDS_MSECS(SVC_LEAVE_MS));
+}
+
 void svc_peer_fini(svc_peer *p)
 {
+  svc_peer_linger(p);
+  svc_peer_leave(p);
   dds_delete(p->pp);
   pthread_mutex_destroy(&p->lock);
 }

@@ -9,6 +9,17 @@ unit_tests = {
   'traj' : hx_ctl_dep,
   'metrics' : hx_ctl_dep,
   'scenario' : hx_scen_dep,
+  'msg' : hx_sim_dep,
+  'plantsim' : hx_sim_dep,
+  'armsim' : hx_sim_dep,
+  'ctlsim' : hx_sim_dep,
+  'records' : hx_sim_dep,
+  'cosim' : hx_sim_dep,
+  'alloc' : hx_ctl2_dep,
+  'cascade' : hx_ctl2_dep,
+  'openloop' : hx_ctl2_dep,
+  'pendulum' : hx_ident_dep,
+  'fit' : hx_ident_dep,
 }
 foreach name, dep : unit_tests
   exe = executable('test_' + name, 'common' / 'test_' + name + '.c', dependencies : dep)
@@ -23,3 +34,5 @@ endforeach
 
 subdir('cli')
 subdir('integration')
+subdir('crash')
+subdir('multihost')

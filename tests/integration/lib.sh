@@ -21,7 +21,7 @@ cleanup() {
   for pid in $(service_pids_of_any_run); do
     kill -KILL "$pid" 2>/dev/null
   done
-  rm -rf "$TMP"
+  [ -n "${KEEP_TMP:-}" ] && echo "kept $TMP" || rm -rf "$TMP"
 }
 trap cleanup EXIT
 
@@ -48,8 +48,8 @@ service_pids() {
   for d in /proc/[0-9]*; do
     pid=${d#/proc/}
     [ -r "$d/cmdline" ] || continue
-    if tr '\0' ' ' < "$d/cmdline" 2>/dev/null | grep -q -- "--run-id $id "; then
-      case "$(tr '\0' ' ' < "$d/cmdline")" in
+    if tr '\0' ' ' 2>/dev/null < "$d/cmdline" | grep -q -- "--run-id $id "; then
+      case "$(tr '\0' ' ' 2>/dev/null < "$d/cmdline")" in
         *hexsim-*) echo "$pid" ;;
       esac
     fi
@@ -61,8 +61,8 @@ service_pids_of_any_run() {
   local d pid
   for d in /proc/[0-9]*; do
     pid=${d#/proc/}
-    tr '\0' ' ' < "$d/cmdline" 2>/dev/null | grep -q -- "--run-id t$$-" && \
-      tr '\0' ' ' < "$d/cmdline" | grep -q "hexsim-" && echo "$pid"
+    tr '\0' ' ' 2>/dev/null < "$d/cmdline" | grep -q -- "--run-id t$$-" && \
+      tr '\0' ' ' 2>/dev/null < "$d/cmdline" | grep -q "hexsim-" && echo "$pid"
   done
 }
 

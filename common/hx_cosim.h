@@ -1,0 +1,38 @@
+/* hx_cosim: a whole run in one process, over the very same step functions
+ * as the distributed services.
+ *
+ * The services (services/) are thin adapters: each reads its samples, calls
+ * its participant's step functions in common/ (hx_plantsim, hx_armsim,
+ * hx_ctlsim, hx_records) and writes its samples. This runner calls the same
+ * functions with the same data, in the order the step protocol defines
+ * (docs/protocol.md):
+ *   plant start (step 0's mass properties) -> state 0;
+ *   step k: controller update on the state at t_k where a command starts ->
+ *   arm mass properties of k -> plant step k -> the log records due (the
+ *   plant's, and the arm's from the state at t_k) -> the next state.
+ * So its state.csv, arm.csv and command.csv are byte-identical to a
+ * distributed run of the same scenario; summary.json differs only in the
+ * run id, the window and the wall-clock figures. No DDS, no threads.
+ */
+#ifndef HX_COSIM_H
+#define HX_COSIM_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "hx_scenario.h"
+
+/* how a run in process ended */
+typedef struct {
+  int started;            /* 1 once the files are open and the run began (0: a setup error) */
+  int completed;          /* 1: every step done */
+  int64_t steps;          /* steps done */
+  double wall_time;       /* s, wall-clock time of the steps */
+  char reason[256];       /* why it stopped early ("" when completed) */
+} hx_cosim_result;
+
+/* run the scenario in process, writing the log files into out_dir (created) under run id
+ * run_id (NULL: "inprocess"); 0 when completed, -1 with res->reason when it failed (the files
+ * then hold every complete row up to the failure and summary.json says "aborted") */
+int hx_cosim_run(const hx_scenario *sc, const char *run_id, const char *out_dir, hx_cosim_result *res);
+
+#endif

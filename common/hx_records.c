@@ -1,0 +1,450 @@
+/* hx_records: the files of a run (see the header). */
+#include "hx_records.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ---- rows ---- */
+
+/* append a number: %.17g gives back the exact double */
+static void row_num(hx_row *r, double v)
+{
+  r->n += (size_t)snprintf(r->s + r->n, HX_ROW_MAX - r->n, r->n ? ",%.17g" : "%.17g", v);
+}
+
+/* append an integer */
+static void row_int(hx_row *r, long long v)
+{
+  r->n += (size_t)snprintf(r->s + r->n, HX_ROW_MAX - r->n, r->n ? ",%lld" : "%lld", v);
+}
+
+/* append n numbers */
+static void row_nums(hx_row *r, const double *v, int n)
+{
+  for (int i = 0; i < n; i++)
+    row_num(r, v[i]);
+}
+
+/* append the six independent elements of a symmetric 3x3 (row-major): xx yy zz xy xz yz */
+static void row_sym(hx_row *r, const double *m)
+{
+  static const int idx[6] = {0, 4, 8, 1, 2, 5};
+  for (int i = 0; i < 6; i++)
+    row_num(r, m[idx[i]]);
+}
+
+/* append a header cell "name[unit]"; name may hold one %d (an index from 1) */
+static void row_col(hx_row *r, const char *name, int idx, const char *unit)
+{
+  char cell[64];
+  if (r->n)
+    r->s[r->n++] = ',';
+  snprintf(cell, sizeof(cell), name, idx);
+  r->n += (size_t)snprintf(r->s + r->n, HX_ROW_MAX - r->n, "%s[%s]", cell, unit);
+}
+
+/* append header cells name_x, name_y, name_z */
+static void row_col3(hx_row *r, const char *name, const char *unit)
+{
+  static const char *ax[3] = {"x", "y", "z"};
+  char cell[64];
+  for (int i = 0; i < 3; i++) {
+    snprintf(cell, sizeof(cell), "%s_%s", name, ax[i]);
+    row_col(r, cell, 0, unit);
+  }
+}
+
+/* append the header cells of the six independent elements of a symmetric tensor */
+static void row_col_sym(hx_row *r, const char *name, const char *unit)
+{
+  static const char *el[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  char cell[64];
+  for (int i = 0; i < 6; i++) {
+    snprintf(cell, sizeof(cell), "%s_%s", name, el[i]);
+    row_col(r, cell, 0, unit);
+  }
+}
+
+/* end a row */
+static void row_end(hx_row *r)
+{
+  r->s[r->n++] = '\n';
+}
+
+void hx_records_head_state(const hx_scenario *sc, hx_row *r)
+{
+  r->n = 0;
+  row_col(r, "step", 0, "-");
+  row_col(r, "t", 0, "s");
+  row_col3(r, "pos_c", "m");
+  row_col3(r, "vel_c", "m/s");
+  row_col(r, "q_w", 0, "-");
+  row_col(r, "q_x", 0, "-");
+  row_col(r, "q_y", 0, "-");
+  row_col(r, "q_z", 0, "-");
+  row_col3(r, "rates", "rad/s");
+  row_col(r, "roll", 0, "rad");
+  row_col(r, "pitch", 0, "rad");
+  row_col(r, "yaw", 0, "rad");
+  row_col3(r, "pos_o", "m");
+  row_col3(r, "vel_o", "m/s");
+  row_col(r, "altitude", 0, "m");
+  for (int i = 0; i < sc->plant.rotor.n; i++)
+    row_col(r, "rotor%d", i + 1, "rad/s");
+  row_col(r, "thrust", 0, "N");
+  row_col3(r, "accel_c", "m/s^2");
+  row_col3(r, "ang_accel", "rad/s^2");
+  row_col3(r, "spec_force_o", "m/s^2");
+  row_col(r, "integ_failures", 0, "-");
+  row_end(r);
+}
+
+void hx_records_head_arm(const hx_scenario *sc, hx_row *r)
+{
+  int nj = sc->arm.n_joints;
+  r->n = 0;
+  row_col(r, "step", 0, "-");
+  row_col(r, "t", 0, "s");
+  for (int j = 0; j < nj; j++)
+    row_col(r, "q%d", j + 1, "rad");
+  for (int j = 0; j < nj; j++)
+    row_col(r, "qd%d", j + 1, "rad/s");
+  for (int j = 0; j < nj; j++)
+    row_col(r, "qdd%d", j + 1, "rad/s^2");
+  row_col(r, "mass", 0, "kg");
+  row_col3(r, "c", "m");
+  row_col3(r, "cd", "m/s");
+  row_col3(r, "cdd", "m/s^2");
+  row_col_sym(r, "J_c", "kg m^2");
+  row_col_sym(r, "J_c_dot", "kg m^2/s");
+  row_col3(r, "h_rel", "kg m^2/s");
+  row_col3(r, "h_rel_dot", "kg m^2/s^2");
+  row_col3(r, "F_dist", "N");
+  row_col3(r, "M_dist", "N m");
+  row_end(r);
+}
+
+void hx_records_head_cmd(const hx_scenario *sc, hx_row *r)
+{
+  r->n = 0;
+  row_col(r, "step", 0, "-");
+  row_col(r, "t", 0, "s");
+  row_col(r, "ctrl_step", 0, "-");
+  row_col(r, "u_T", 0, "rad/s");
+  row_col(r, "u_p", 0, "rad/s");
+  row_col(r, "u_r", 0, "rad/s");
+  row_col(r, "u_y", 0, "rad/s");
+  for (int i = 0; i < sc->plant.rotor.n; i++)
+    row_col(r, "omega%d", i + 1, "rad/s");
+  row_col(r, "clamped", 0, "-");
+  row_end(r);
+}
+
+void hx_records_row_state(const hx_scenario *sc, const hx_vehicle_msg *s, hx_row *r)
+{
+  r->n = 0;
+  row_int(r, (long long)s->step);
+  row_num(r, s->t);
+  row_nums(r, s->pos_c, 3);
+  row_nums(r, s->vel_c, 3);
+  row_nums(r, s->quat, 4);
+  row_nums(r, s->rates, 3);
+  row_nums(r, s->euler, 3);
+  row_nums(r, s->pos_o, 3);
+  row_nums(r, s->vel_o, 3);
+  row_num(r, s->altitude);
+  row_nums(r, s->rotor_speed, sc->plant.rotor.n);
+  row_num(r, s->thrust);
+  row_nums(r, s->accel_c, 3);
+  row_nums(r, s->ang_accel, 3);
+  row_nums(r, s->spec_force_o, 3);
+  row_int(r, s->integ_failures);
+  row_end(r);
+}
+
+void hx_records_row_arm(const hx_scenario *sc, const hx_arm_msg *a, hx_row *r)
+{
+  int nj = sc->arm.n_joints;
+  r->n = 0;
+  row_int(r, (long long)a->step);
+  row_num(r, a->t);
+  row_nums(r, a->q, nj);
+  row_nums(r, a->qd, nj);
+  row_nums(r, a->qdd, nj);
+  row_num(r, a->mp.mass);
+  row_nums(r, a->mp.c, 3);
+  row_nums(r, a->mp.cd, 3);
+  row_nums(r, a->mp.cdd, 3);
+  row_sym(r, a->mp.J_c);
+  row_sym(r, a->mp.J_c_dot);
+  row_nums(r, a->mp.h_rel, 3);
+  row_nums(r, a->mp.h_rel_dot, 3);
+  row_nums(r, a->force, 3);
+  row_nums(r, a->moment, 3);
+  row_end(r);
+}
+
+void hx_records_row_cmd(const hx_scenario *sc, int64_t k, const hx_cmd_msg *c, hx_row *r)
+{
+  int n = c->n_rotors < 0 ? 0 : (c->n_rotors > HX_MAX_ROTORS ? HX_MAX_ROTORS : c->n_rotors);
+  r->n = 0;
+  row_int(r, (long long)k);
+  row_num(r, (double)k * sc->dt);
+  row_int(r, (long long)c->step);
+  row_nums(r, c->u, 4);
+  row_nums(r, c->omega, n);
+  row_int(r, c->clamped);
+  row_end(r);
+}
+
+/* ---- whole-row files ---- */
+
+int hx_csv_flush(hx_csv *f)
+{
+  size_t off = 0;
+  while (f->fd >= 0 && off < f->len) {
+    ssize_t w = write(f->fd, f->buf + off, f->len - off);
+    if (w < 0 && errno == EINTR)
+      continue;
+    if (w <= 0) {
+      f->error = 1;
+      f->len = 0;
+      return -1;
+    }
+    off += (size_t)w;
+  }
+  f->len = 0;
+  return f->error ? -1 : 0;
+}
+
+void hx_csv_put(hx_csv *f, const hx_row *r)
+{
+  if (f->len + r->n > HX_CSV_BUF)
+    hx_csv_flush(f);
+  memcpy(f->buf + f->len, r->s, r->n);
+  f->len += r->n;
+}
+
+int hx_csv_open(hx_csv *f, const char *dir, const char *name, const hx_row *head, char *err,
+                size_t errlen)
+{
+  char path[HX_PATH_MAX + 32];
+  snprintf(path, sizeof(path), "%s/%s", dir, name);
+  f->len = 0;
+  f->error = 0;
+  if ((f->fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)) < 0) {
+    snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    return -1;
+  }
+  hx_csv_put(f, head);
+  if (hx_csv_flush(f) < 0) {
+    snprintf(err, errlen, "%s: writing the header failed", path);
+    return -1;
+  }
+  return 0;
+}
+
+int hx_csv_close(hx_csv *f)
+{
+  int bad = hx_csv_flush(f);
+  if (f->fd >= 0 && close(f->fd) != 0)
+    bad = -1;
+  f->fd = -1;
+  return bad < 0 || f->error ? -1 : 0;
+}
+
+/* ---- the run's records ---- */
+
+/* time of a reference's last change: the step the figures describe */
+static double rec_step_time(const hx_traj *tr)
+{
+  if (tr->kind == HX_TRAJ_STEPS && tr->n >= 2)
+    return tr->t0 + tr->t[tr->n - 1];
+  if (tr->kind == HX_TRAJ_WAYPOINTS && tr->n >= 2)
+    return tr->t0 + tr->t[tr->n - 2];
+  return tr->t0;
+}
+
+int hx_records_mkdir(const char *dir, char *err, size_t errlen)
+{
+  struct stat st;
+  if (mkdir(dir, 0777) < 0 && errno != EEXIST) {
+    snprintf(err, errlen, "%s: %s", dir, strerror(errno));
+    return -1;
+  }
+  if (stat(dir, &st) < 0 || !S_ISDIR(st.st_mode) || access(dir, W_OK) < 0) {
+    snprintf(err, errlen, "%s: not a writable directory", dir);
+    return -1;
+  }
+  return 0;
+}
+
+int hx_records_open(const hx_scenario *sc, hx_records *rec, const char *dir, char *err,
+                    size_t errlen)
+{
+  hx_row head;
+  memset(rec, 0, sizeof(*rec));
+  rec->state.fd = rec->arm.fd = rec->cmd.fd = -1;
+  if (strlen(dir) >= sizeof(rec->dir)) {
+    snprintf(err, errlen, "%s: path too long", dir);
+    return -1;
+  }
+  snprintf(rec->dir, sizeof(rec->dir), "%s", dir);
+  for (int i = 0; i < HX_NLOOPS; i++)
+    rec->t_step[i] = rec_step_time(&sc->ref[i]);
+  if (hx_records_mkdir(dir, err, errlen) < 0)
+    return -1;
+  hx_records_head_state(sc, &head);
+  if (hx_csv_open(&rec->state, dir, "state.csv", &head, err, errlen) < 0)
+    return -1;
+  hx_records_head_arm(sc, &head);
+  if (hx_csv_open(&rec->arm, dir, "arm.csv", &head, err, errlen) < 0)
+    return -1;
+  hx_records_head_cmd(sc, &head);
+  return hx_csv_open(&rec->cmd, dir, "command.csv", &head, err, errlen);
+}
+
+/* feed the step-response trackers with one state */
+static void rec_metrics_add(const hx_scenario *sc, hx_records *rec, const hx_vehicle_msg *s)
+{
+  double y[HX_NLOOPS] = {s->altitude, s->euler[0], s->euler[1], s->euler[2]};
+  double t_end = (double)sc->steps * sc->dt;
+  for (int i = 0; i < HX_NLOOPS; i++) {
+    if (!rec->mt_on[i] && s->t >= rec->t_step[i] - 1e-9) {
+      double ref;
+      hx_traj_eval(&sc->ref[i], t_end, &ref, NULL, NULL);
+      hx_metric_begin(&rec->mt[i], rec->t_step[i], t_end, rec->n_states > 0 ? rec->y_prev[i] : y[i],
+                      ref, sc->metric_band[i]);
+      rec->mt_on[i] = 1;
+    }
+    if (rec->mt_on[i])
+      hx_metric_add(&rec->mt[i], s->t, y[i]);
+    rec->y_prev[i] = y[i];
+  }
+  rec->n_states++;
+}
+
+void hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_record *pr)
+{
+  hx_row r;
+  if (hx_msg_logged(sc, pr->step)) {
+    hx_records_row_state(sc, &pr->state, &r);
+    hx_csv_put(&rec->state, &r);
+    if (pr->has_command) {
+      hx_records_row_cmd(sc, pr->step, &pr->command, &r);
+      hx_csv_put(&rec->cmd, &r);
+    }
+  }
+  rec_metrics_add(sc, rec, &pr->state);
+}
+
+void hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a)
+{
+  hx_row r;
+  hx_records_row_arm(sc, a, &r);
+  hx_csv_put(&rec->arm, &r);
+}
+
+int hx_records_flush(hx_records *rec)
+{
+  int a = hx_csv_flush(&rec->state), b = hx_csv_flush(&rec->arm), c = hx_csv_flush(&rec->cmd);
+  return a < 0 || b < 0 || c < 0 ? -1 : 0;
+}
+
+int hx_records_close(hx_records *rec)
+{
+  int a = hx_csv_close(&rec->state), b = hx_csv_close(&rec->arm), c = hx_csv_close(&rec->cmd);
+  return a < 0 || b < 0 || c < 0 ? -1 : 0;
+}
+
+/* ---- summary.json ---- */
+
+/* write a JSON number, or null when not finite */
+static void json_num(FILE *f, double v)
+{
+  if (isfinite(v))
+    fprintf(f, "%.17g", v);
+  else
+    fputs("null", f);
+}
+
+/* write a JSON string with escapes */
+static void json_str(FILE *f, const char *s)
+{
+  fputc('"', f);
+  for (; *s; s++) {
+    if (*s == '"' || *s == '\\')
+      fprintf(f, "\\%c", *s);
+    else if ((unsigned char)*s < 0x20)
+      fprintf(f, "\\u%04x", (unsigned char)*s);
+    else
+      fputc(*s, f);
+  }
+  fputc('"', f);
+}
+
+/* the metrics object of summary.json */
+static void json_metrics(FILE *f, const hx_records *rec)
+{
+  static const char *unit[HX_NLOOPS] = {"m", "rad", "rad", "rad"};
+  fputs("  \"metrics\": {\n", f);
+  for (int i = 0; i < HX_NLOOPS; i++) {
+    hx_step_metrics m = {NAN, NAN, NAN, NAN, NAN};
+    if (rec->mt_on[i])
+      hx_metric_finish(&rec->mt[i], &m);
+    fprintf(f, "    \"%s\": {\"response_time_s\": ", hx_loop_name(i));
+    json_num(f, m.response_time);
+    fputs(", \"overshoot\": ", f);
+    json_num(f, m.overshoot);
+    fputs(", \"steady_state_error\": ", f);
+    json_num(f, m.steady_state_error);
+    fputs(", \"rise_time_s\": ", f);
+    json_num(f, m.rise_time);
+    fputs(", \"max_abs_error\": ", f);
+    json_num(f, m.max_abs_error);
+    fputs(", \"t_step_s\": ", f);
+    json_num(f, rec->t_step[i]);
+    fprintf(f, ", \"unit\": \"%s\"}%s\n", unit[i], i + 1 < HX_NLOOPS ? "," : "");
+  }
+  fputs("  }\n", f);
+}
+
+int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum)
+{
+  char path[HX_PATH_MAX + 32], tmp[HX_PATH_MAX + 40];
+  double wall = sum->wall_time;
+  FILE *f;
+  snprintf(path, sizeof(path), "%s/summary.json", rec->dir);
+  snprintf(tmp, sizeof(tmp), "%s.tmp", path);
+  if (!(f = fopen(tmp, "w")))
+    return -1;
+  fputs("{\n  \"run_id\": ", f);
+  json_str(f, sum->run_id ? sum->run_id : "");
+  fputs(",\n  \"scenario\": ", f);
+  json_str(f, sc->name);
+  fprintf(f, ",\n  \"status\": \"%s\",\n  \"abort_reason\": ", sum->completed ? "completed" : "aborted");
+  if (sum->completed)
+    fputs("null", f);
+  else
+    json_str(f, sum->reason && sum->reason[0] ? sum->reason : "unknown");
+  fprintf(f, ",\n  \"steps\": %lld,\n  \"steps_planned\": %lld,\n  \"dt_s\": ", (long long)sum->steps,
+          (long long)sc->steps);
+  json_num(f, sc->dt);
+  fputs(",\n  \"sim_time_s\": ", f);
+  json_num(f, (double)sum->steps * sc->dt);
+  fputs(",\n  \"wall_time_s\": ", f);
+  json_num(f, wall);
+  fputs(",\n  \"steps_per_s\": ", f);
+  json_num(f, wall > 0 ? (double)sum->steps / wall : NAN);
+  fprintf(f, ",\n  \"log_every\": %d,\n  \"window\": %d,\n", sc->log_every, sum->window);
+  json_metrics(f, rec);
+  fputs("}\n", f);
+  if (fclose(f) != 0)
+    return -1;
+  return rename(tmp, path);
+}

@@ -1,0 +1,109 @@
+/* hx_records: the files of a run, without DDS: state.csv, arm.csv,
+ * command.csv and summary.json.
+ *
+ * One row every log_every steps: state.csv the state at t_k (k = 0..N),
+ * arm.csv the arm's record (k = 0..N-1), command.csv the command in force at
+ * step k (k = 0..N-1). Each header names every column with its unit as
+ * "name[unit]"; numbers are printed with %.17g, so a row holds the exact
+ * doubles. Every row's bytes come from one function (hx_records_row_*), and
+ * the files are fed through hx_records_plant / hx_records_arm, which both
+ * services/logger.c and the in-process runner (hx_cosim) call: the two write
+ * byte-identical CSVs. Rows are built whole and written in blocks of whole
+ * rows, so a file never holds a partial line.
+ *
+ * summary.json: status, abort reason, steps and times, and the step-response
+ * figures (hx_metrics) of the four loops against the scenario's references,
+ * computed from the states the log holds (every logged step and the final
+ * state), so they can be recomputed from state.csv.
+ */
+#ifndef HX_RECORDS_H
+#define HX_RECORDS_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "hx_metrics.h"
+#include "hx_msg.h"
+#include "hx_pid.h"
+#include "hx_scenario.h"
+
+#define HX_ROW_MAX 8192            /* bytes of the longest row */
+#define HX_CSV_BUF (1 << 16)       /* bytes of whole rows buffered per file */
+
+/* one CSV row (or header) being built */
+typedef struct {
+  size_t n;                        /* characters so far */
+  char s[HX_ROW_MAX];              /* text, ending in '\n' once complete (not NUL-terminated) */
+} hx_row;
+
+/* one CSV file written in whole rows */
+typedef struct {
+  int fd;                          /* open file, -1 if none */
+  int error;                       /* 1 after a write failed */
+  size_t len;                      /* bytes buffered */
+  char buf[HX_CSV_BUF];            /* whole rows not yet written */
+} hx_csv;
+
+/* the files of one run and the step-response trackers */
+typedef struct {
+  char dir[HX_PATH_MAX];           /* output directory */
+  hx_csv state, arm, cmd;          /* state.csv, arm.csv, command.csv */
+  hx_metric_tracker mt[HX_NLOOPS]; /* step-response figures of each loop */
+  int mt_on[HX_NLOOPS];            /* 1 once a tracker has begun */
+  double t_step[HX_NLOOPS];        /* s, time of each reference's (last) change */
+  double y_prev[HX_NLOOPS];        /* last measurement of each loop (m, rad) */
+  int64_t n_states;                /* state samples the trackers have seen */
+} hx_records;
+
+/* how a run ended, for summary.json */
+typedef struct {
+  const char *run_id;              /* the run's id */
+  int completed;                   /* 1: every step done; 0: aborted */
+  const char *reason;              /* why it was aborted (NULL or "" when completed) */
+  int64_t steps;                   /* steps done (N when completed) */
+  double wall_time;                /* s, wall-clock time of the run (0: unknown) */
+  int window;                      /* W the run used (0 in process) */
+} hx_run_summary;
+
+/* header of state.csv */
+void hx_records_head_state(const hx_scenario *sc, hx_row *r);
+/* header of arm.csv */
+void hx_records_head_arm(const hx_scenario *sc, hx_row *r);
+/* header of command.csv */
+void hx_records_head_cmd(const hx_scenario *sc, hx_row *r);
+
+/* the state.csv row of a state */
+void hx_records_row_state(const hx_scenario *sc, const hx_vehicle_msg *s, hx_row *r);
+/* the arm.csv row of an arm record */
+void hx_records_row_arm(const hx_scenario *sc, const hx_arm_msg *a, hx_row *r);
+/* the command.csv row of step k under command c */
+void hx_records_row_cmd(const hx_scenario *sc, int64_t k, const hx_cmd_msg *c, hx_row *r);
+
+/* open a CSV file dir/name (truncated) and write its header; 0, or -1 with a message in err */
+int hx_csv_open(hx_csv *f, const char *dir, const char *name, const hx_row *head, char *err,
+                size_t errlen);
+/* add one whole row, writing the buffered whole rows out first if it would not fit */
+void hx_csv_put(hx_csv *f, const hx_row *r);
+/* write the buffered rows out; 0, or -1 (f->error set) */
+int hx_csv_flush(hx_csv *f);
+/* flush and close; 0, or -1 if any write failed */
+int hx_csv_close(hx_csv *f);
+
+/* create the directory dir (one level) if it is not there and check that it is writable;
+ * 0, or -1 with a message in err */
+int hx_records_mkdir(const char *dir, char *err, size_t errlen);
+/* create the output directory (one level) and open the three files with their headers;
+ * 0, or -1 with a message in err */
+int hx_records_open(const hx_scenario *sc, hx_records *rec, const char *dir, char *err,
+                    size_t errlen);
+/* one PlantRecord: its state.csv and command.csv rows where logged, and the trackers */
+void hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_record *pr);
+/* one arm record: its arm.csv row */
+void hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a);
+/* write every buffered row out; 0, or -1 if any write failed */
+int hx_records_flush(hx_records *rec);
+/* write summary.json (to a temporary name, renamed into place); 0 or -1 */
+int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
+/* flush and close the files; 0, or -1 if any write failed */
+int hx_records_close(hx_records *rec);
+
+#endif

@@ -1,0 +1,135 @@
+/* test_cosim: a whole run in one process.
+ *
+ * - A short hover-arm run completes, and its files have one row per logged
+ *   step (state.csv: 0..N, arm.csv and command.csv: 0..N-1).
+ * - Two runs of the same scenario give byte-identical CSVs (the runner has no
+ *   source of variation but the scenario). Byte identity with the distributed
+ *   services is checked by tests/integration/inprocess-identical.sh.
+ * - A run whose start fails (no hover trim within rotor limits set too low)
+ *   returns -1 with the reason, and its summary.json says "aborted".
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "hx_check.h"
+#include "hx_cosim.h"
+
+/* a fresh scratch directory under $TMPDIR (or /tmp) into buf; 0 or -1 */
+static int scratch_dir(char *buf, size_t len, const char *tag)
+{
+  const char *tmp = getenv("TMPDIR");
+  snprintf(buf, len, "%s/hx-test-%s.XXXXXX", tmp && *tmp ? tmp : "/tmp", tag);
+  return mkdtemp(buf) ? 0 : -1;
+}
+
+/* the whole of dir/name into a malloc'd buffer (NUL-terminated), its length in *len */
+static char *slurp(const char *dir, const char *name, size_t *len)
+{
+  char path[700];
+  FILE *f;
+  char *buf;
+  long n;
+  snprintf(path, sizeof(path), "%s/%s", dir, name);
+  if (!(f = fopen(path, "rb")))
+    return NULL;
+  fseek(f, 0, SEEK_END);
+  n = ftell(f);
+  rewind(f);
+  buf = malloc((size_t)n + 1);
+  *len = fread(buf, 1, (size_t)n, f);
+  buf[*len] = 0;
+  fclose(f);
+  return buf;
+}
+
+/* lines in a text */
+static long lines(const char *s)
+{
+  long n = 0;
+  for (; *s; s++)
+    n += *s == '\n';
+  return n;
+}
+
+/* remove the files of a run and its directory */
+static void remove_run(const char *dir)
+{
+  char path[700];
+  for (const char *n = "state.csv\0arm.csv\0command.csv\0summary.json\0"; *n; n += strlen(n) + 1) {
+    snprintf(path, sizeof(path), "%s/%s", dir, n);
+    unlink(path);
+  }
+  rmdir(dir);
+}
+
+/* load hover-arm with settings, or fail the test */
+static int load(const char *const *sets, int n, hx_scenario *sc)
+{
+  char err[512];
+  if (hx_scenario_load("scenarios/hover-arm.yaml", sets, n, sc, err, sizeof(err)) < 0) {
+    fprintf(stderr, "%s\n", err);
+    CHECK(0);
+    return -1;
+  }
+  return 0;
+}
+
+/* two runs: complete, the right rows, identical bytes */
+static void test_runs(void)
+{
+  static hx_scenario sc;
+  static const char *const sets[] = {"run.duration=0.305", "run.log_every=10"};
+  static const char *const files[] = {"state.csv", "arm.csv", "command.csv"};
+  char a[512], b[512];
+  hx_cosim_result ra, rb;
+  if (load(sets, 2, &sc) < 0 || scratch_dir(a, sizeof(a), "cosim") < 0 ||
+      scratch_dir(b, sizeof(b), "cosim") < 0) {
+    CHECK(0);
+    return;
+  }
+  CHECK(hx_cosim_run(&sc, "one", a, &ra) == 0);
+  CHECK(hx_cosim_run(&sc, "two", b, &rb) == 0);
+  CHECK(ra.completed && ra.steps == 305 && ra.reason[0] == 0);
+  for (int i = 0; i < 3; i++) {
+    size_t na = 0, nb = 0;
+    char *ta = slurp(a, files[i], &na), *tb = slurp(b, files[i], &nb);
+    CHECK(ta && tb && na == nb && na > 0 && memcmp(ta, tb, na) == 0);
+    /* header + rows 0, 10, ..., 300 (state.csv: the final state 305 is not a multiple of 10) */
+    CHECK(ta && lines(ta) == 1 + 31);
+    free(ta);
+    free(tb);
+  }
+  remove_run(a);
+  remove_run(b);
+}
+
+/* a start that cannot trim: -1, the reason, an "aborted" summary */
+static void test_abort(void)
+{
+  static hx_scenario sc;
+  static const char *const sets[] = {"run.duration=0.1", "plant.rotors.omega_max=60"};
+  char dir[512];
+  size_t n = 0;
+  char *sum;
+  hx_cosim_result r;
+  if (load(sets, 2, &sc) < 0 || scratch_dir(dir, sizeof(dir), "cosim-abort") < 0) {
+    CHECK(0);
+    return;
+  }
+  CHECK(hx_cosim_run(&sc, NULL, dir, &r) < 0);
+  CHECK(!r.completed && r.steps == 0);
+  CHECK(strstr(r.reason, "trim") != NULL);
+  sum = slurp(dir, "summary.json", &n);
+  CHECK(sum && strstr(sum, "\"status\": \"aborted\"") && strstr(sum, "trim"));
+  free(sum);
+  remove_run(dir);
+}
+
+int main(void)
+{
+  test_runs();
+  test_abort();
+  return hx_check_done();
+}

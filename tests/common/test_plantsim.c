@@ -1,0 +1,240 @@
+/* test_plantsim: the plant participant's step functions.
+ *
+ * - Start: the state at t_0 goes to the controller, O at the scenario's
+ *   initial position, no record yet (the record of step 0 holds the command
+ *   over step 0, not known before it).
+ * - Which samples each step makes, over a 25-step run with the controller
+ *   every 5 steps and a log row every 10: the state for the controller exactly
+ *   where a command runs out (5, 10, 15, 20), a record at 0, 10, 20 holding
+ *   the state at t_k and the command in force, and the final record 25
+ *   without a command; the record's state is bit for bit the one the
+ *   controller got for the same step.
+ * - Hover: at the trim, with the arm held still (manipulator.yaml), the
+ *   vehicle does not move: altitude and attitude stay put to round-off.
+ * - Bad commands are refused with a message: none where one is due, one
+ *   starting at another step, another number of rotors, no hold.
+ * - Two plants fed the same inputs give the same bits.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hx_armsim.h"
+#include "hx_check.h"
+#include "hx_dyn.h"
+#include "hx_plantsim.h"
+
+#define ERRLEN 256
+
+/* load a shipped scenario with settings, or fail the test */
+static int load(const char *path, const char *const *sets, int n, hx_scenario *sc)
+{
+  char err[512];
+  if (hx_scenario_load(path, sets, n, sc, err, sizeof(err)) < 0) {
+    fprintf(stderr, "%s\n", err);
+    CHECK(0);
+    return -1;
+  }
+  return 0;
+}
+
+/* the hover-trim command of step 0's mass properties, starting at k and held for `hold` steps */
+static hx_cmd_msg trim_cmd(const hx_scenario *sc, int64_t k, int hold)
+{
+  hx_cmd_msg c;
+  hx_massprops raw, mp;
+  memset(&c, 0, sizeof(c));
+  hx_armsim_massprops(sc, 0, &raw);
+  hx_dyn_couple(&sc->plant, &raw, &raw, &mp);
+  CHECK(hx_dyn_trim(&sc->plant, &mp, c.u, c.omega) == 0);
+  c.step = k;
+  c.t = (double)k * sc->dt;
+  c.hold_steps = hold;
+  c.n_rotors = sc->plant.rotor.n;
+  return c;
+}
+
+/* start the plant with step 0's mass properties; 0 or -1 */
+static int start(const hx_scenario *sc, hx_plantsim *p, hx_plantsim_out *out)
+{
+  char err[ERRLEN];
+  hx_massprops mp0;
+  if (hx_plantsim_init(sc, p, err, sizeof(err)) < 0) {
+    fprintf(stderr, "%s\n", err);
+    CHECK(0);
+    return -1;
+  }
+  hx_armsim_massprops(sc, 0, &mp0);
+  CHECK(hx_plantsim_start(sc, p, &mp0, out, err, sizeof(err)) == 0);
+  return 0;
+}
+
+/* one step k with its own mass properties and, where due, a trim command of hold `hold` */
+static int step(const hx_scenario *sc, hx_plantsim *p, int hold, hx_plantsim_out *out)
+{
+  char err[ERRLEN];
+  hx_massprops mp;
+  hx_cmd_msg c = trim_cmd(sc, p->next, hold);
+  int r;
+  hx_armsim_massprops(sc, p->next, &mp);
+  r = hx_plantsim_step(sc, p, &c, &mp, out, err, sizeof(err));
+  if (r < 0)
+    fprintf(stderr, "%s\n", err);
+  return r;
+}
+
+/* the start's outputs */
+static void test_start(const hx_scenario *sc)
+{
+  hx_plantsim p;
+  hx_plantsim_out out;
+  if (start(sc, &p, &out) < 0)
+    return;
+  CHECK(out.send_state == 1);
+  CHECK(out.n_records == 0);
+  CHECK(out.state.step == 0 && out.state.t == 0);
+  CHECK_NEAR(out.state.altitude, -sc->init_pos[2], 1e-12);
+  CHECK(out.state.n_rotors == sc->plant.rotor.n);
+  CHECK(hx_plantsim_needs_command(&p));
+  hx_plantsim_free(&p);
+}
+
+/* which samples each step of a 25-step run makes (controller every 5, log every 10) */
+static void test_schedule(void)
+{
+  static hx_scenario sc;
+  static const char *const sets[] = {"run.duration=0.025", "controller.period=5", "run.log_every=10"};
+  hx_plantsim p;
+  hx_plantsim_out out;
+  hx_vehicle_msg sent[32];
+  int n_sent = 0, n_rec = 0;
+  int64_t rec_steps[8];
+  if (load("scenarios/hover-arm.yaml", sets, 3, &sc) < 0 || start(&sc, &p, &out) < 0)
+    return;
+  CHECK(sc.steps == 25);
+  sent[n_sent++] = out.state;
+  for (int64_t k = 0; k < 25; k++) {
+    CHECK(hx_plantsim_needs_command(&p) == (k % 5 == 0));
+    if (step(&sc, &p, 5, &out) < 0) {
+      CHECK(0);
+      break;
+    }
+    CHECK(out.send_state == ((k + 1) % 5 == 0 && k + 1 < 25));
+    if (out.send_state) {
+      CHECK(out.state.step == k + 1);
+      sent[n_sent++] = out.state;
+    }
+    for (int i = 0; i < out.n_records; i++) {
+      const hx_plant_record *r = &out.record[i];
+      rec_steps[n_rec < 8 ? n_rec : 7] = r->step;
+      n_rec++;
+      CHECK(r->state.step == r->step);
+      CHECK(r->has_command == (r->step < 25));
+      if (r->has_command)
+        CHECK(r->command.step == r->step - r->step % 5 && r->command.hold_steps == 5);
+      /* the controller got the state of every record's step (0, 10, 20), bit for bit */
+      for (int j = 0; j < n_sent; j++)
+        if (sent[j].step == r->step)
+          CHECK(memcmp(&sent[j], &r->state, sizeof(sent[j])) == 0);
+    }
+  }
+  CHECK(n_sent == 5);
+  CHECK(n_rec == 4);
+  CHECK(rec_steps[0] == 0 && rec_steps[1] == 10 && rec_steps[2] == 20 && rec_steps[3] == 25);
+  CHECK(p.next == 25);
+  {
+    char err[ERRLEN];
+    hx_massprops mp;
+    hx_armsim_massprops(&sc, 24, &mp);
+    CHECK(hx_plantsim_step(&sc, &p, NULL, &mp, &out, err, sizeof(err)) < 0);
+  }
+  hx_plantsim_free(&p);
+}
+
+/* at the trim with the arm held still the vehicle stays put */
+static void test_hover(void)
+{
+  static hx_scenario sc;
+  static const char *const sets[] = {"run.duration=0.2"};
+  hx_plantsim p;
+  hx_plantsim_out out;
+  hx_vehicle_msg last;
+  if (load("scenarios/manipulator.yaml", sets, 1, &sc) < 0 || start(&sc, &p, &out) < 0)
+    return;
+  last = out.state;
+  for (int64_t k = 0; k < sc.steps; k++) {
+    if (step(&sc, &p, 1000, &out) < 0) {
+      CHECK(0);
+      break;
+    }
+    for (int i = 0; i < out.n_records; i++)
+      last = out.record[i].state;
+  }
+  CHECK(last.step == sc.steps);
+  CHECK_NEAR(last.altitude, 10.0, 1e-6);
+  for (int i = 0; i < 3; i++) {
+    CHECK_NEAR(last.euler[i], 0, 1e-6);
+    CHECK_NEAR(last.rates[i], 0, 1e-6);
+  }
+  CHECK(last.integ_failures == 0);
+  hx_plantsim_free(&p);
+}
+
+/* bad commands are refused and leave the plant where it was */
+static void test_bad_commands(const hx_scenario *sc)
+{
+  hx_plantsim p;
+  hx_plantsim_out out;
+  hx_massprops mp;
+  hx_cmd_msg c;
+  char err[ERRLEN];
+  if (start(sc, &p, &out) < 0)
+    return;
+  hx_armsim_massprops(sc, 0, &mp);
+  CHECK(hx_plantsim_step(sc, &p, NULL, &mp, &out, err, sizeof(err)) < 0);
+  CHECK(strstr(err, "needs a command") != NULL);
+  c = trim_cmd(sc, 1, 10);
+  CHECK(hx_plantsim_step(sc, &p, &c, &mp, &out, err, sizeof(err)) < 0);
+  c = trim_cmd(sc, 0, 10);
+  c.n_rotors = sc->plant.rotor.n - 1;
+  CHECK(hx_plantsim_step(sc, &p, &c, &mp, &out, err, sizeof(err)) < 0);
+  CHECK(strstr(err, "rotors") != NULL);
+  c = trim_cmd(sc, 0, 0);
+  CHECK(hx_plantsim_step(sc, &p, &c, &mp, &out, err, sizeof(err)) < 0);
+  CHECK(p.next == 0);
+  c = trim_cmd(sc, 0, 10);
+  CHECK(hx_plantsim_step(sc, &p, &c, &mp, &out, err, sizeof(err)) == 0);
+  CHECK(p.next == 1);
+  hx_plantsim_free(&p);
+}
+
+/* two plants, same inputs, same bits */
+static void test_deterministic(const hx_scenario *sc)
+{
+  hx_plantsim a, b;
+  hx_plantsim_out oa, ob;
+  if (start(sc, &a, &oa) < 0 || start(sc, &b, &ob) < 0)
+    return;
+  for (int k = 0; k < 120; k++) {
+    CHECK(step(sc, &a, 7, &oa) == 0 && step(sc, &b, 7, &ob) == 0);
+    CHECK(memcmp(a.x, b.x, sizeof(a.x)) == 0);
+    CHECK(oa.send_state == ob.send_state && oa.n_records == ob.n_records);
+    for (int i = 0; i < oa.n_records; i++)
+      CHECK(memcmp(&oa.record[i], &ob.record[i], sizeof(oa.record[i])) == 0);
+  }
+  hx_plantsim_free(&a);
+  hx_plantsim_free(&b);
+}
+
+int main(void)
+{
+  static hx_scenario sc;
+  if (load("scenarios/hover-arm.yaml", NULL, 0, &sc) < 0)
+    return hx_check_done();
+  test_start(&sc);
+  test_schedule();
+  test_hover();
+  test_bad_commands(&sc);
+  test_deterministic(&sc);
+  return hx_check_done();
+}

@@ -1,0 +1,227 @@
+/* test_records: the run's files.
+ *
+ * - Every header cell is "name[unit]", and every row has as many cells as
+ *   its header (for 6 rotors and 3 joints, as in hover-arm.yaml).
+ * - Numbers are printed so that they read back as the very same doubles.
+ * - hx_records_plant writes a state.csv row and a command.csv row only at the
+ *   logged steps (the final state: a state row only, and only if logged), and
+ *   feeds the step-response trackers with every record.
+ * - The files hold whole lines only, also across the buffer's flushes; the
+ *   summary says how the run ended.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "hx_check.h"
+#include "hx_records.h"
+
+/* a fresh scratch directory under $TMPDIR (or /tmp) into buf; 0 or -1 */
+static int scratch_dir(char *buf, size_t len, const char *tag)
+{
+  const char *tmp = getenv("TMPDIR");
+  snprintf(buf, len, "%s/hx-test-%s.XXXXXX", tmp && *tmp ? tmp : "/tmp", tag);
+  return mkdtemp(buf) ? 0 : -1;
+}
+
+/* cells of a row (commas + 1) */
+static int cells(const hx_row *r)
+{
+  int n = 1;
+  for (size_t i = 0; i < r->n; i++)
+    n += r->s[i] == ',';
+  return n;
+}
+
+/* 1 if every header cell looks like name[unit] */
+static int all_units(const hx_row *r)
+{
+  char buf[HX_ROW_MAX + 1];
+  memcpy(buf, r->s, r->n);
+  buf[r->n] = 0;
+  buf[strcspn(buf, "\n")] = 0;
+  for (char *save = NULL, *c = strtok_r(buf, ",", &save); c; c = strtok_r(NULL, ",", &save)) {
+    size_t n = strlen(c);
+    if (n < 4 || c[n - 1] != ']' || !strchr(c, '['))
+      return 0;
+  }
+  return 1;
+}
+
+/* a state with distinct awkward values */
+static hx_vehicle_msg some_state(int64_t k)
+{
+  hx_vehicle_msg s;
+  memset(&s, 0, sizeof(s));
+  s.step = k;
+  s.t = (double)k * 0.001;
+  s.pos_c[0] = 0.1;
+  s.vel_c[1] = -1.0 / 3.0;
+  s.quat[0] = 1;
+  s.euler[2] = 2.5e-300;
+  s.altitude = 10.000000000000002;
+  s.n_rotors = 6;
+  for (int i = 0; i < 6; i++)
+    s.rotor_speed[i] = 191.6 + i / 7.0;
+  s.thrust = 333.3;
+  s.integ_failures = 2;
+  return s;
+}
+
+/* headers and rows agree, every header cell has a unit */
+static void test_shapes(const hx_scenario *sc)
+{
+  hx_row h, r;
+  hx_vehicle_msg s = some_state(10);
+  hx_arm_msg a;
+  hx_cmd_msg c;
+  memset(&a, 0, sizeof(a));
+  memset(&c, 0, sizeof(c));
+  a.n_joints = sc->arm.n_joints;
+  c.n_rotors = sc->plant.rotor.n;
+  hx_records_head_state(sc, &h);
+  hx_records_row_state(sc, &s, &r);
+  CHECK(all_units(&h) && cells(&h) == cells(&r) && cells(&h) == 42);
+  CHECK(r.s[r.n - 1] == '\n' && h.s[h.n - 1] == '\n');
+  hx_records_head_arm(sc, &h);
+  hx_records_row_arm(sc, &a, &r);
+  CHECK(all_units(&h) && cells(&h) == cells(&r) && cells(&h) == 2 + 3 * 3 + 1 + 9 + 12 + 6 + 6);
+  hx_records_head_cmd(sc, &h);
+  hx_records_row_cmd(sc, 7, &c, &r);
+  CHECK(all_units(&h) && cells(&h) == cells(&r) && cells(&h) == 8 + 6);
+}
+
+/* numbers read back exactly */
+static void test_round_trip(const hx_scenario *sc)
+{
+  hx_vehicle_msg s = some_state(3);
+  hx_row r;
+  char buf[HX_ROW_MAX + 1], *p, *end;
+  double v[64];
+  int n = 0;
+  hx_records_row_state(sc, &s, &r);
+  memcpy(buf, r.s, r.n);
+  buf[r.n] = 0;
+  for (p = buf; *p && *p != '\n' && n < 64; p = *end ? end + 1 : end)
+    v[n++] = strtod(p, &end);
+  CHECK(n == 42);
+  CHECK(v[0] == 3 && v[1] == s.t && v[2] == s.pos_c[0] && v[6] == s.vel_c[1]);
+  CHECK(v[17] == s.euler[2] && v[24] == s.altitude && v[25] == s.rotor_speed[0] && v[30] == s.rotor_speed[5]);
+  CHECK(v[41] == 2);
+}
+
+/* lines of a file, and whether it ends in a newline */
+static int count_lines(const char *path, int *whole)
+{
+  FILE *f = fopen(path, "r");
+  int c, last = '\n', n = 0;
+  if (!f)
+    return -1;
+  while ((c = fgetc(f)) != EOF) {
+    n += c == '\n';
+    last = c;
+  }
+  fclose(f);
+  *whole = last == '\n';
+  return n;
+}
+
+/* the files of a 25-step run logged every 10, and its summary */
+static void test_files(hx_scenario *sc)
+{
+  static hx_records rec;
+  char dir[512], path[600], err[512];
+  hx_run_summary sum = {"test", 1, NULL, 25, 0.5, 4};
+  int whole = 0;
+  FILE *f;
+  char text[8192];
+  size_t len;
+  sc->steps = 25;
+  sc->log_every = 10;
+  CHECK(scratch_dir(dir, sizeof(dir), "records") == 0);
+  CHECK(hx_records_open(sc, &rec, dir, err, sizeof(err)) == 0);
+  for (int64_t k = 0; k <= 25; k = k == 20 ? 25 : k + 10) {
+    hx_plant_record pr;
+    hx_arm_msg a;
+    memset(&pr, 0, sizeof(pr));
+    memset(&a, 0, sizeof(a));
+    pr.step = k;
+    pr.state = some_state(k);
+    pr.has_command = k < 25;
+    pr.command.n_rotors = 6;
+    hx_records_plant(sc, &rec, &pr);
+    if (k < 25) {
+      a.step = k;
+      a.n_joints = sc->arm.n_joints;
+      hx_records_arm(sc, &rec, &a);
+    }
+  }
+  CHECK(rec.n_states == 4);
+  CHECK(hx_records_close(&rec) == 0);
+  CHECK(hx_records_summary(sc, &rec, &sum) == 0);
+  snprintf(path, sizeof(path), "%s/state.csv", dir);
+  CHECK(count_lines(path, &whole) == 1 + 3 && whole);
+  snprintf(path, sizeof(path), "%s/command.csv", dir);
+  CHECK(count_lines(path, &whole) == 1 + 3 && whole);
+  snprintf(path, sizeof(path), "%s/arm.csv", dir);
+  CHECK(count_lines(path, &whole) == 1 + 3 && whole);
+  snprintf(path, sizeof(path), "%s/summary.json", dir);
+  f = fopen(path, "r");
+  CHECK(f != NULL);
+  if (f) {
+    len = fread(text, 1, sizeof(text) - 1, f);
+    text[len] = 0;
+    fclose(f);
+    CHECK(strstr(text, "\"status\": \"completed\"") != NULL);
+    CHECK(strstr(text, "\"steps\": 25,") != NULL);
+    CHECK(strstr(text, "\"window\": 4,") != NULL);
+    CHECK(strstr(text, "\"altitude\": {\"response_time_s\": ") != NULL);
+  }
+  for (const char *n = "state.csv\0arm.csv\0command.csv\0summary.json\0"; *n; n += strlen(n) + 1) {
+    snprintf(path, sizeof(path), "%s/%s", dir, n);
+    unlink(path);
+  }
+  rmdir(dir);
+}
+
+/* many rows: the buffer is flushed only between whole rows */
+static void test_whole_rows(const hx_scenario *sc)
+{
+  static hx_csv f;
+  char dir[512], path[600], err[512];
+  hx_row h, r;
+  int whole = 0, rows = 5000;
+  CHECK(scratch_dir(dir, sizeof(dir), "rows") == 0);
+  hx_records_head_state(sc, &h);
+  CHECK(hx_csv_open(&f, dir, "big.csv", &h, err, sizeof(err)) == 0);
+  for (int k = 0; k < rows; k++) {
+    hx_vehicle_msg s = some_state(k);
+    hx_records_row_state(sc, &s, &r);
+    hx_csv_put(&f, &r);
+    if (k == rows / 2) {
+      snprintf(path, sizeof(path), "%s/big.csv", dir);
+      CHECK(count_lines(path, &whole) > 1 && whole);
+    }
+  }
+  CHECK(hx_csv_close(&f) == 0);
+  snprintf(path, sizeof(path), "%s/big.csv", dir);
+  CHECK(count_lines(path, &whole) == rows + 1 && whole);
+  unlink(path);
+  rmdir(dir);
+}
+
+int main(void)
+{
+  static hx_scenario sc;
+  char err[512];
+  if (hx_scenario_load("scenarios/hover-arm.yaml", NULL, 0, &sc, err, sizeof(err)) < 0) {
+    fprintf(stderr, "%s\n", err);
+    return 1;
+  }
+  test_shapes(&sc);
+  test_round_trip(&sc);
+  test_whole_rows(&sc);
+  test_files(&sc);
+  return hx_check_done();
+}
