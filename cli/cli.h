@@ -37,4 +37,18 @@ int cli_run_main(int argc, char **argv);
 /* the massprops subcommand */
 int cli_massprops_main(int argc, char **argv);
 
+/* the report subcommand */
+int cli_report_main(int argc, char **argv);
+
+/* write DIR/report.html and its plots (DIR/plots/, PNG and SVG, drawn by gnuplot) from the
+ * output folder of a run; quiet: no progress and no closing line. Returns 0, or -1 with a
+ * message on stderr naming the file and what is missing */
+int cli_report_write(const char *dir, int quiet);
+
+/* the pendulum subcommand */
+int cli_pendulum_main(int argc, char **argv);
+
+/* the fit-geometry subcommand */
+int cli_fit_main(int argc, char **argv);
+
 #endif

@@ -10,6 +10,9 @@ static const cli_command commands[] = {
   {"run", "run a scenario as a co-simulation of separate processes over DDS", cli_run_main},
   {"massprops", "mass, CG and inertia of a scenario's vehicle at a pose, or over the arm's workspace",
    cli_massprops_main},
+  {"report", "plots and an HTML report of a run's output folder", cli_report_main},
+  {"pendulum", "a moment of inertia from a compound-pendulum swing period", cli_pendulum_main},
+  {"fit-geometry", "fit a scenario's unknown dimensions to the paper's Tables 2 and 3", cli_fit_main},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
 

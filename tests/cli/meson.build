@@ -1,3 +1,10 @@
 # Tests of the hexsim command line (no DDS traffic: massprops and --help).
 test('cli-massprops', find_program('massprops.sh'), suite : 'cli', timeout : 120,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
+test('cli-pendulum', find_program('pendulum.sh'), suite : 'cli', timeout : 60,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
+test('cli-fit-geometry', find_program('fit.sh'), suite : 'cli', timeout : 180,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
+# `hexsim report` after a short real run over DDS (loopback-only configuration).
+test('cli-report', find_program('report.sh'), suite : 'cli', timeout : 180, is_parallel : false,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
