@@ -85,6 +85,9 @@ static void child_exec(const cli_proc *p, pid_t parent)
   }
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
+  /* nothing else of the launcher's: its DDS participant's sockets are not close-on-exec,
+     and a service holding them would keep the launcher's ports bound */
+  closefrom(STDERR_FILENO + 1);
   execv(p->exe, p->argv);
   fprintf(stderr, "hexsim run: cannot execute %s: %s\n", p->exe, strerror(errno));
   _exit(127);
