@@ -7,6 +7,7 @@
  */
 #include "cli.h"
 #include "cli_proc.h"
+#include "hx_cosim.h"
 #include "hx_scenario.h"
 #include "svc.h"
 
@@ -17,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -44,6 +46,8 @@ typedef struct {
   const char *deadline;         /* --deadline, as given */
   const char *controller;       /* --controller NAME, or NULL for the scenario's */
   int quiet;                    /* --quiet: no progress */
+  int no_report;                /* --no-report: no plots and report.html */
+  int inprocess;                /* --inprocess: one process, no DDS */
 } run_opts;
 
 /* what the launcher knows of the run */
@@ -71,6 +75,7 @@ static void usage(FILE *out)
           "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
           "                  [--run-id ID] [--domain N] [--dds-config FILE] [--window W]\n"
           "                  [--startup-timeout S] [--deadline S] [--controller NAME] [--quiet]\n"
+          "                  [--no-report] [--inprocess]\n"
           "\n"
           "Run a scenario as a co-simulation: clock, plant, arm, controller and logger as separate\n"
           "processes exchanging samples over Cyclone DDS.\n"
@@ -85,12 +90,16 @@ static void usage(FILE *out)
           "  --domain N           DDS domain id (default 0)\n"
           "  --dds-config FILE    Cyclone DDS configuration (default: $CYCLONEDDS_URI, else the\n"
           "                       shipped loopback-only config/cyclonedds-loopback.xml)\n"
-          "  --window W           steps the clock grants ahead (default 16; 1 = strict lock-step);\n"
+          "  --window W           steps the clock grants ahead (default 64; 1 = strict lock-step);\n"
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"
           "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
           "  --quiet              no progress on stderr\n"
+          "  --no-report          do not draw the plots and report.html (`hexsim report DIR` does later)\n"
+          "  --inprocess          run every participant in this one process, without DDS: the same\n"
+          "                       step functions in the protocol's order, byte-identical CSVs; for\n"
+          "                       tuning, sweeps and batches\n"
           "\n"
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
@@ -159,14 +168,15 @@ static int runs_here(const run_opts *o, const char *name)
 static int parse_args(int argc, char **argv, run_opts *o)
 {
   enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_WINDOW, O_STARTUP, O_DEADLINE,
-         O_CONTROLLER, O_QUIET };
+         O_CONTROLLER, O_QUIET, O_NO_REPORT, O_INPROCESS };
   static const struct option longopts[] = {
     {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
     {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
     {"domain", required_argument, NULL, O_DOMAIN},   {"dds-config", required_argument, NULL, O_DDS},
     {"window", required_argument, NULL, O_WINDOW},   {"startup-timeout", required_argument, NULL, O_STARTUP},
     {"deadline", required_argument, NULL, O_DEADLINE}, {"controller", required_argument, NULL, O_CONTROLLER},
-    {"quiet", no_argument, NULL, O_QUIET},           {"help", no_argument, NULL, 'h'},
+    {"quiet", no_argument, NULL, O_QUIET},           {"no-report", no_argument, NULL, O_NO_REPORT},
+    {"inprocess", no_argument, NULL, O_INPROCESS},   {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   optind = 1;
@@ -191,6 +201,8 @@ static int parse_args(int argc, char **argv, run_opts *o)
     case O_DEADLINE: o->deadline = optarg; break;
     case O_CONTROLLER: o->controller = optarg; break;
     case O_QUIET: o->quiet = 1; break;
+    case O_NO_REPORT: o->no_report = 1; break;
+    case O_INPROCESS: o->inprocess = 1; break;
     case 'h': return 1;
     default: return -1;
     }
@@ -430,26 +442,49 @@ static void print_metrics(const char *out)
   fy_document_destroy(doc);
 }
 
+/* the last non-empty line of a file (at most len - 1 characters of it), or "" */
+static void last_line(const char *path, char *line, size_t len)
+{
+  char buf[2048];
+  line[0] = '\0';
+  FILE *f = fopen(path, "r");
+  if (!f)
+    return;
+  long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+  long from = size > (long)sizeof buf - 1 ? size - (long)sizeof buf + 1 : 0;
+  size_t n = size > 0 && fseek(f, from, SEEK_SET) == 0 ? fread(buf, 1, sizeof buf - 1, f) : 0;
+  fclose(f);
+  buf[n] = '\0';
+  while (n > 0 && (buf[n - 1] == '\n' || buf[n - 1] == '\r'))
+    buf[--n] = '\0';
+  char *start = strrchr(buf, '\n');
+  snprintf(line, len, "%s", start ? start + 1 : buf);
+}
+
 /* print how each service ended, and the tail of the log of those that failed */
 static void report_services(const cli_proc *procs, int n)
 {
   for (int i = 0; i < n; i++) {
     if (cli_proc_ok(&procs[i]))
       continue;
-    char how[64];
+    char how[64], tail[512];
     cli_proc_describe(&procs[i], how, sizeof how);
+    last_line(procs[i].log, tail, sizeof tail);
     fprintf(stderr, "hexsim run: %s (pid %d): %s; log: %s\n", procs[i].name, (int)procs[i].pid, how,
             procs[i].log);
+    if (tail[0])
+      fprintf(stderr, "hexsim run:   %s\n", tail);
   }
 }
 
 /* the outcome line and exit status */
 static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_watch *w)
 {
-  int all_ok = 1;
+  int all_ok = 1, setup_failed = 0;
   const cli_proc *clock = NULL;
   for (int i = 0; i < n; i++) {
     all_ok &= cli_proc_ok(&procs[i]);
+    setup_failed |= !procs[i].running && WIFEXITED(procs[i].status) && WEXITSTATUS(procs[i].status) == 1;
     if (strcmp(procs[i].name, "clock") == 0)
       clock = &procs[i];
   }
@@ -459,8 +494,12 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
     printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s); output in %s\n",
            o->run_id, (long long)w->last.step, w->last.sim_time, w->last.wall_time,
            w->last.wall_time > 0 ? (double)w->last.step / w->last.wall_time : 0.0, o->out);
-    if (runs_here(o, "logger"))
+    if (runs_here(o, "logger")) {
       print_metrics(o->out);
+      /* the report is a view of the files; a failure to draw it is said but does not fail the run */
+      if (!o->no_report)
+        cli_report_write(o->out, o->quiet);
+    }
     return 0;
   }
   report_services(procs, n);
@@ -473,7 +512,11 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
             clock ? "" : "; the clock runs elsewhere");
   if (run_stop_flag)
     return 3;
-  return (w->seen && w->last.state == hexsim_RUN_ABORTED) ? 2 : (all_ok ? 2 : 1);
+  /* 1 only when a service failed to set up (its exit status 1) and the run was not aborted;
+     a service that aborted (2), was interrupted (3) or was killed makes the run aborted (2) */
+  if (w->seen && w->last.state == hexsim_RUN_ABORTED)
+    return 2;
+  return setup_failed ? 1 : 2;
 }
 
 /* launch, watch until every local service has ended, conclude */
@@ -522,6 +565,35 @@ static int launch(run_opts *o, const hx_scenario *sc)
   return conclude(o, procs, n, &w);
 }
 
+/* the run in this process (hx_cosim): the outcome line, the table and the report as for a distributed run */
+static int run_inprocess(const run_opts *o, const hx_scenario *sc)
+{
+  if (o->only || o->dds_config || o->domain || o->window) {
+    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --domain, --window");
+    return 2;
+  }
+  if (!o->quiet)
+    fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s, in process\n", sc->name, o->run_id,
+            sc->steps, sc->dt);
+  hx_cosim_result res;
+  if (hx_cosim_run(sc, o->run_id, o->out, &res) < 0) {
+    if (!res.started) {
+      cli_error(CMD, "%s", res.reason);
+      return 1;
+    }
+    fprintf(stderr, "hexsim run: run %s aborted at step %lld: %s\n", o->run_id, (long long)res.steps,
+            res.reason);
+    return 2;
+  }
+  printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s), in process; "
+         "output in %s\n", o->run_id, (long long)res.steps, (double)res.steps * sc->dt, res.wall_time,
+         res.wall_time > 0 ? (double)res.steps / res.wall_time : 0.0, o->out);
+  print_metrics(o->out);
+  if (!o->no_report)
+    cli_report_write(o->out, o->quiet);
+  return 0;
+}
+
 /* `hexsim run`: see usage() */
 int cli_run_main(int argc, char **argv)
 {
@@ -541,5 +613,5 @@ int cli_run_main(int argc, char **argv)
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/%s", o.run_id);
-  return launch(&o, &sc);
+  return o.inprocess ? run_inprocess(&o, &sc) : launch(&o, &sc);
 }

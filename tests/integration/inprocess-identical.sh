@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# The in-process runner (common/hx_cosim: the services' own step functions,
+# `hexsim run --inprocess` (common/hx_cosim: the services' own step functions,
 # called in the protocol's order in one process) writes byte-identical CSVs to
 # a distributed run of the same scenario: the default scenario (controller at
 # 20 Hz), the controller at every step, and a run whose controller period does
 # not divide the log period and whose last step is not logged, in strict
 # lock-step (W = 1) and with a wide window.
 source "$(dirname "$0")/lib.sh"
-: "${HEXSIM_INPROCESS:?HEXSIM_INPROCESS must name the hexsim-inprocess binary}"
 
 # same_as_inprocess NAME SCENARIO [--set K=V]... -- [hexsim run options]
 same_as_inprocess() {
@@ -21,8 +20,8 @@ same_as_inprocess() {
     cat "$TMP/err-$name-dds" >&2
     return
   fi
-  if ! "$HEXSIM_INPROCESS" "$scenario" "${sets[@]}" --out "$TMP/$name-inprocess" \
-      > /dev/null 2> "$TMP/err-$name-inprocess"; then
+  if ! "$HEXSIM" run --inprocess --no-report --quiet "$scenario" "${sets[@]}" \
+      --out "$TMP/$name-inprocess" > /dev/null 2> "$TMP/err-$name-inprocess"; then
     fail "$name: the in-process run failed"
     cat "$TMP/err-$name-inprocess" >&2
     return

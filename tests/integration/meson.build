@@ -9,9 +9,7 @@ foreach name : integration_tests
     depends : [hexsim] + service_targets)
 endforeach
 
-# The in-process runner (common/hx_cosim) against the distributed services, byte for byte.
-hexsim_inprocess = executable('hexsim-inprocess', 'hexsim_inprocess.c', dependencies : hxcommon_dep)
+# `hexsim run --inprocess` (common/hx_cosim) against the distributed services, byte for byte.
 test('inprocess-identical', find_program('inprocess-identical.sh'), suite : 'integration',
-  is_parallel : false, timeout : 300,
-  env : ['HEXSIM=' + hexsim.full_path(), 'HEXSIM_INPROCESS=' + hexsim_inprocess.full_path()],
-  depends : [hexsim, hexsim_inprocess] + service_targets)
+  is_parallel : false, timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
+  depends : [hexsim] + service_targets)
