@@ -92,10 +92,13 @@ static int arm_answer_batch(armsvc *s, const hexsim_PlantRecords *b)
 static void arm_progress(armsvc *s)
 {
   int64_t d = s->mp_next - 1, r = hx_msg_arm_next(&s->peer.sc, s->rec_next) - 1;
+  int by_records = r < d;
   if (r < d)
     d = r;
   if (d > s->peer.done)
     svc_peer_done(&s->peer, d);
+  /* held back by the plant's records (the mass properties only wait for the clock's grant) */
+  svc_peer_wait(&s->peer, by_records && d < s->peer.steps - 1 ? "plant" : NULL);
 }
 
 /* pump: the mass properties as far as granted, in batches (lock held) */

@@ -28,6 +28,8 @@ typedef struct {
   char name[SVC_MAX_PEERS][32]; /* their names */
   int64_t acked[SVC_MAX_PEERS]; /* last step each acknowledged; -2 = not ready */
   int gone[SVC_MAX_PEERS];      /* 1 once its StepAck instance has no writer */
+  int heard[SVC_MAX_PEERS];     /* 1 once any StepAck of it came (present, ready, ...) */
+  char waiting[SVC_MAX_PEERS][32]; /* whom it said it waits for, from its last StepAck ("" = nobody) */
 
   int64_t steps;                /* N */
   double dt;                    /* s */
@@ -144,11 +146,17 @@ static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_inf
     c->gone[i] = 1;
     if (c->acked[i] >= c->steps - 1)
       return;
-    snprintf(msg, sizeof(msg), "participant \"%s\" is gone after step %lld: its process ended or "
-             "stopped answering (DDS liveliness lost)", c->name[i], (long long)c->acked[i]);
+    if (c->acked[i] < -1)
+      snprintf(msg, sizeof(msg), "participant \"%s\" is gone before it was ready: its process ended "
+               "or stopped answering (DDS liveliness lost)", c->name[i]);
+    else
+      snprintf(msg, sizeof(msg), "participant \"%s\" is gone after step %lld: its process ended or "
+               "stopped answering (DDS liveliness lost)", c->name[i], (long long)c->acked[i]);
     clk_abort(c, c->name[i], msg);
     return;
   }
+  c->heard[i] = 1;
+  snprintf(c->waiting[i], sizeof(c->waiting[i]), "%s", a->waiting_on);
   if (a->error[0]) {
     snprintf(msg, sizeof(msg), "participant \"%s\" failed: %s", c->name[i], a->error);
     clk_abort(c, c->name[i], msg);
@@ -249,36 +257,102 @@ static void clk_endpoints(clk *c)
   SVC_CHECK(a->prog, dds_waitset_attach(c->ws, c->guard, 0), "dds_waitset_attach");
 }
 
-/* the start-up barrier timed out: name who is missing (lock held) */
-static void clk_startup_expired(clk *c)
+/* 1 if participant i said it waits for participant j (lock held) */
+static int clk_waits_for(const clk *c, int i, int j)
 {
-  char missing[160] = "", msg[256];
-  const char *first = "";
-  for (int i = 0; i < c->n; i++)
-    if (c->acked[i] < -1) {
-      if (!*first)
-        first = c->name[i];
-      snprintf(missing + strlen(missing), sizeof(missing) - strlen(missing), "%s%s",
-               missing[0] ? ", " : "", c->name[i]);
-    }
-  snprintf(msg, sizeof(msg), "start-up: not ready within %g s: %s", c->args->startup_timeout, missing);
-  clk_abort(c, first, msg);
+  const char *w = c->waiting[i];
+  size_t len = strlen(c->name[j]);
+  while (*w) {
+    size_t n = strcspn(w, ",");
+    if (n == len && strncmp(w, c->name[j], n) == 0)
+      return 1;
+    w += n + (w[n] == ',');
+  }
+  return 0;
 }
 
-/* the step deadline passed: name the slowest participants (lock held) */
+/* the participant at the end of the waiting chain among those in `stuck` (1 = still owes
+ * something): one that a stuck participant waits for and that itself waits for nobody, or never
+ * appeared, or is gone; the first in the participants list on a tie; -1 if none (lock held) */
+static int clk_chain_end(const clk *c, const int *stuck)
+{
+  for (int j = 0; j < c->n; j++) {
+    int waited = 0;
+    if (!stuck[j])
+      continue;
+    for (int i = 0; i < c->n && !waited; i++)
+      waited = i != j && stuck[i] && clk_waits_for(c, i, j);
+    if (waited && (!c->heard[j] || c->gone[j] || !c->waiting[j][0]))
+      return j;
+  }
+  return -1;
+}
+
+/* "; P waits for X" for every stuck participant that said whom it waits for (lock held) */
+static void clk_waits(const clk *c, const int *stuck, char *buf, size_t len)
+{
+  for (int i = 0; i < c->n; i++)
+    if (stuck[i] && c->heard[i] && !c->gone[i] && c->waiting[i][0])
+      snprintf(buf + strlen(buf), len - strlen(buf), "%s%s waits for %s", buf[0] ? "; " : "",
+               c->name[i], c->waiting[i]);
+}
+
+/* the start-up barrier timed out: name who never appeared and whom the others wait for; the
+ * culprit is the end of the waiting chain (lock held) */
+static void clk_startup_expired(clk *c)
+{
+  char absent[160] = "", missing[160] = "", msg[256];
+  int stuck[SVC_MAX_PEERS], j, first_absent = -1, first = -1;
+  for (int i = 0; i < c->n; i++) {
+    stuck[i] = c->acked[i] < -1;
+    if (!stuck[i])
+      continue;
+    if (first < 0)
+      first = i;
+    snprintf(missing + strlen(missing), sizeof(missing) - strlen(missing), "%s%s",
+             missing[0] ? ", " : "", c->name[i]);
+    if (!c->heard[i]) {
+      if (first_absent < 0)
+        first_absent = i;
+      snprintf(absent + strlen(absent), sizeof(absent) - strlen(absent), "%s%s",
+               absent[0] ? ", " : "", c->name[i]);
+    }
+  }
+  if ((j = clk_chain_end(c, stuck)) < 0)
+    j = first_absent >= 0 ? first_absent : first;
+  if (absent[0])
+    snprintf(absent + strlen(absent), sizeof(absent) - strlen(absent), " never appeared");
+  clk_waits(c, stuck, absent, sizeof(absent));
+  snprintf(msg, sizeof(msg), "start-up: not ready within %g s: %s", c->args->startup_timeout,
+           absent[0] ? absent : missing);
+  clk_abort(c, j >= 0 ? c->name[j] : "", msg);
+}
+
+/* the step deadline passed: name whom each participant waits for; the culprit is the end of the
+ * waiting chain, else (nobody said) the first of the slowest (lock held) */
 static void clk_deadline_expired(clk *c)
 {
-  char who[160] = "", msg[256];
-  const char *first = "";
-  for (int i = 0; i < c->n; i++)
-    if (c->acked[i] == c->min_ack) {
-      if (!*first)
-        first = c->name[i];
-      snprintf(who + strlen(who), sizeof(who) - strlen(who), "%s%s", who[0] ? ", " : "", c->name[i]);
-    }
-  snprintf(msg, sizeof(msg), "step deadline: no progress for %g s; silent at step %lld: %s",
-           c->args->deadline, (long long)(c->min_ack + 1), who);
-  clk_abort(c, first, msg);
+  char who[200] = "", msg[256];
+  int stuck[SVC_MAX_PEERS], j, first = -1;
+  for (int i = 0; i < c->n; i++) {
+    stuck[i] = c->acked[i] < c->steps - 1;
+    if (c->acked[i] == c->min_ack && first < 0)
+      first = i;
+  }
+  clk_waits(c, stuck, who, sizeof(who));
+  if ((j = clk_chain_end(c, stuck)) < 0)   /* nobody said, or a cycle */
+    j = first;
+  if (who[0]) {
+    snprintf(msg, sizeof(msg), "step deadline: no progress for %g s at step %lld: %s",
+             c->args->deadline, (long long)(c->min_ack + 1), who);
+  } else {
+    for (int i = 0; i < c->n; i++)
+      if (c->acked[i] == c->min_ack)
+        snprintf(who + strlen(who), sizeof(who) - strlen(who), "%s%s", who[0] ? ", " : "", c->name[i]);
+    snprintf(msg, sizeof(msg), "step deadline: no progress for %g s; silent at step %lld: %s",
+             c->args->deadline, (long long)(c->min_ack + 1), who);
+  }
+  clk_abort(c, j >= 0 ? c->name[j] : "", msg);
 }
 
 /* while running: RunStatus about every CLK_STATUS_PERIOD (the launcher's progress display),

@@ -31,10 +31,15 @@ static void lg_progress(void *arg)
   logger *lg = arg;
   int64_t n = lg->peer.steps;
   int64_t d = lg->rec_next > n ? n - 1 : (lg->rec_next - 1 < n - 2 ? lg->rec_next - 1 : n - 2);
-  if (lg->arm_next - 1 < d)
+  const char *by = "plant";
+  if (lg->arm_next - 1 < d) {
     d = lg->arm_next - 1;
+    by = "arm";
+  }
   if (d > lg->peer.done)
     svc_peer_done(&lg->peer, d);
+  /* whose records the logger waits for */
+  svc_peer_wait(&lg->peer, d < n - 1 ? by : NULL);
 }
 
 /* one PlantRecords batch: each record must be the next one expected (lock held); 0 or -1 */

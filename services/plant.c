@@ -172,6 +172,17 @@ static void plant_pump(void *arg)
     return;
   while ((w = plant_step(p)) == PLANT_STEPPED)
     ;
+  /* whom the plant waits for, should it stay stuck: the controller's command, or the arm's mass
+   * properties (a missing grant is the clock's to know) */
+  if (w == PLANT_NO_COMMAND)
+    svc_peer_wait(&p->peer, "controller");
+  else if (w == PLANT_NO_WINDOW && p->sim.next >= 0 && p->sim.next <= p->peer.grant &&
+           p->sim.next >= p->mp_next)
+    svc_peer_wait(&p->peer, "arm");
+  else if (p->sim.next < 0 && p->peer.grant >= 0 && p->mp_next == 0)
+    svc_peer_wait(&p->peer, "arm");
+  else
+    svc_peer_wait(&p->peer, NULL);
   if (svc_peer_live(&p->peer) && p->n_pend > 0 &&
       (w == PLANT_NO_WINDOW || svc_now() - p->pend_since > PLANT_FLUSH_AGE))
     plant_flush(p);

@@ -37,6 +37,7 @@
 #define SVC_MAX_PEERS 8        /* = hexsim_MAX_PARTICIPANTS */
 #define SVC_LINGER 2           /* s, how long a failed service waits for the clock to get its reason */
 #define SVC_LEAVE_MS 500       /* ms, how long a leaving service waits for the clock to see it go */
+#define SVC_NOTE_AGE 0.25      /* s, stuck this long, a service tells the clock what it waits for */
 
 /* exit codes of every service */
 enum { SVC_EXIT_OK = 0, SVC_EXIT_SETUP = 1, SVC_EXIT_ABORT = 2, SVC_EXIT_SIGNAL = 3 };
@@ -160,6 +161,9 @@ struct svc_peer {
   double t_first;             /* monotonic s of the first step done, 0 before */
   double wall_time;           /* s, run time as the clock last reported it */
   int64_t run_step;           /* steps every participant has acknowledged, as RunStatus last said */
+  char note[32];              /* whom this service waits for now ("" = nobody): svc_peer_wait */
+  char note_sent[32];         /* the waiting_on of the last StepAck written */
+  double t_step;              /* monotonic s of the last step done (or "ready") */
 };
 
 /* svc_peer_init flags */
@@ -183,6 +187,10 @@ void svc_peer_lock(svc_peer *p);
 void svc_peer_unlock(svc_peer *p);
 /* record that every step <= k is done, acknowledge when due (lock held) */
 void svc_peer_done(svc_peer *p, int64_t k);
+/* note whom the service waits for: the role whose input is missing, NULL or "" = nobody (the
+ * clock, or nothing to wait for). Cleared by svc_peer_done; the main loop tells the clock once
+ * the service has been stuck for SVC_NOTE_AGE (lock held) */
+void svc_peer_wait(svc_peer *p, const char *role);
 /* give up: say why to the clock and stop (lock held) */
 void svc_peer_fail(svc_peer *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* check a sample's run id and step against the expected step; 0, or -1 after svc_peer_fail (lock held) */

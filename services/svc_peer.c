@@ -23,6 +23,9 @@ static void svc_peer_ack(svc_peer *p, int64_t step, const char *error)
   snprintf(ack.participant, sizeof(ack.participant), "%s", p->name);
   ack.step = step;
   snprintf(ack.error, sizeof(ack.error), "%s", error);
+  /* a step acknowledged means progress: the note goes out only once the service is stuck */
+  snprintf(ack.waiting_on, sizeof(ack.waiting_on), "%s", step == p->acked ? p->note : "");
+  snprintf(p->note_sent, sizeof(p->note_sent), "%s", ack.waiting_on);
   if ((rc = dds_write(p->wr_ack, &ack)) < 0 && !p->failed) {
     p->failed = 1;
     snprintf(p->reason, sizeof(p->reason), "writing StepAck: %s", dds_strretcode(-rc));
@@ -90,17 +93,36 @@ int svc_peer_check(svc_peer *p, const char *run_id, int64_t step, int64_t expect
   return 0;
 }
 
+void svc_peer_wait(svc_peer *p, const char *role)
+{
+  snprintf(p->note, sizeof(p->note), "%s", role ? role : "");
+}
+
 void svc_peer_done(svc_peer *p, int64_t k)
 {
   double now = svc_now();
   p->done = k;
   p->last_progress = now;
+  p->t_step = now;
+  p->note[0] = 0;
   if (p->t_first == 0)
     p->t_first = now;
   if (k >= p->steps - 1)
     p->finished = 1;
-  if (k - p->acked >= p->ack_every || (p->reads_grants && k >= p->grant) || p->finished)
+  /* after the clock was told whom this service waits for, the first progress clears it at once */
+  if (k - p->acked >= p->ack_every || (p->reads_grants && k >= p->grant) || p->finished ||
+      p->note_sent[0])
     svc_peer_ack(p, k, "");
+}
+
+/* stuck for SVC_NOTE_AGE and the note changed: republish the acknowledgement (same step) with
+ * whom this service waits for, so that a step deadline names the right one (lock held) */
+static void svc_peer_note(svc_peer *p)
+{
+  if (p->acked < -1 || !svc_peer_live(p) || p->finished || strcmp(p->note, p->note_sent) == 0 ||
+      svc_now() - p->t_step < SVC_NOTE_AGE)
+    return;
+  svc_peer_ack(p, p->acked, "");
 }
 
 /* call the service's pump once it is running (lock held) */
@@ -342,17 +364,49 @@ static void svc_match_roles(const svc_peer *p, const svc_match *m, char *buf, si
       snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", buf[0] ? ", " : "", m->roles[i]);
 }
 
+/* the run's peers some endpoint still has to match, comma-separated in the run's order, into
+ * buf (an endpoint short of a match names all its peers: the count does not say which) */
+static void svc_unmatched(const svc_peer *p, const svc_match *m, int n, char *buf, size_t len)
+{
+  buf[0] = 0;
+  for (int r = 0; r < p->n_peers; r++) {
+    int short_of = 0;
+    for (int i = 0; i < n && !short_of; i++)
+      for (int j = 0; j < 4 && m[i].roles[j] && !short_of; j++)
+        short_of = strcmp(m[i].roles[j], p->peers[r]) == 0 && svc_matched(&m[i]) < svc_match_need(p, &m[i]);
+    if (short_of)
+      snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", buf[0] ? "," : "", p->peers[r]);
+  }
+}
+
+/* the "present" acknowledgement: this service has the run parameters and is matching its peers
+ * (those in waiting); written at once, then when the list changes, at most every SVC_NOTE_AGE */
+static void svc_peer_present(svc_peer *p, const char *waiting, double *t_sent)
+{
+  double now = svc_now();
+  svc_peer_lock(p);
+  if (*t_sent == 0 || (strcmp(waiting, p->note_sent) != 0 && now - *t_sent >= SVC_NOTE_AGE)) {
+    svc_peer_wait(p, waiting);
+    svc_peer_ack(p, hexsim_ACK_PRESENT, "");
+    *t_sent = now;
+  }
+  svc_peer_unlock(p);
+}
+
 int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
 {
-  double t_end = svc_now() + p->args->startup_timeout;
+  double t_end = svc_now() + p->args->startup_timeout, t_sent = 0;
   int missing = -1;
   while (!svc_stopping() && !svc_peer_ended(p)) {
+    char waiting[128];
     missing = -1;
     for (int i = 0; i < n && missing < 0; i++)
       if (svc_matched(&m[i]) < svc_match_need(p, &m[i]))
         missing = i;
     if (missing < 0 || svc_now() > t_end)
       break;
+    svc_unmatched(p, m, n, waiting, sizeof(waiting));
+    svc_peer_present(p, waiting, &t_sent);
     dds_sleepfor(DDS_MSECS(2));
   }
   if (svc_peer_ended(p)) {
@@ -370,8 +424,9 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     return -1;
   }
   svc_peer_lock(p);
-  p->last_progress = svc_now();
+  p->last_progress = p->t_step = svc_now();
   p->was_ready = 1;
+  svc_peer_wait(p, NULL);
   svc_peer_ack(p, -1, "");
   svc_peer_pump(p);
   svc_peer_unlock(p);
@@ -410,8 +465,10 @@ int svc_peer_run(svc_peer *p)
     svc_peer_lock(p);
     code = svc_peer_check_loop(p);
     /* a pump now and then lets a service act on time alone (the plant's waiting records) */
-    if (code < 0)
+    if (code < 0) {
       svc_peer_pump(p);
+      svc_peer_note(p);
+    }
     svc_peer_unlock(p);
   }
   return code;

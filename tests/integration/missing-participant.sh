@@ -15,5 +15,6 @@ grep -i "controller" "$TMP/stderr" | head -3
 [ "$rc" -ne 0 ] || fail "hexsim run exited 0 without a controller"
 awk -v e="$elapsed" 'BEGIN { exit !(e < 3.0 + 3.0) }' || fail "took $elapsed s (start-up timeout 3 s)"
 grep -q "controller" "$TMP/stderr" || fail "the error output does not name the missing controller"
+grep -q "culprit: controller" "$TMP/stderr" || fail "the abort does not name the controller as the culprit"
 check_no_leftovers "$id"
 finish
