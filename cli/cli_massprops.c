@@ -81,8 +81,8 @@ static int parse_args(int argc, char **argv, massprops_opts *o)
     case 'j': o->json = 1; break;
     case 'w': o->sweep = 1; break;
     case 'n':
-      if (cli_parse_count(optarg, &o->steps) < 0 || o->steps < 2) {
-        cli_error(CMD, "--steps takes an integer >= 2 (got '%s')", optarg);
+      if (cli_parse_count(optarg, &o->steps) < 0 || o->steps < 2 || o->steps > 100000) {
+        cli_error(CMD, "--steps takes an integer from 2 to 100000 (got '%s')", optarg);
         return -1;
       }
       break;
@@ -266,26 +266,6 @@ static void csv_row(FILE *csv, const hx_massprops *mp, const double f[N_FIGURES]
   fprintf(csv, "\n");
 }
 
-/* the grid pose of odometer index idx: steps points per joint, both limits included */
-static void grid_pose(const hx_arm_cfg *arm, const long *idx, long steps, double *q)
-{
-  for (int j = 0; j < arm->n_joints; j++) {
-    const hx_joint_cfg *jc = &arm->joint[j];
-    q[j] = jc->q_min + (jc->q_max - jc->q_min) * (double)idx[j] / (double)(steps - 1);
-  }
-}
-
-/* advance the odometer; returns 0 when every pose has been visited */
-static int grid_next(long *idx, int n, long steps)
-{
-  for (int j = n - 1; j >= 0; j--) {
-    if (++idx[j] < steps)
-      return 1;
-    idx[j] = 0;
-  }
-  return 0;
-}
-
 /* visit the grid, fold the extremes and write the CSV; returns 0, or -1 if FILE cannot be written */
 static int sweep(const hx_scenario *sc, const massprops_opts *o)
 {
@@ -301,10 +281,10 @@ static int sweep(const hx_scenario *sc, const massprops_opts *o)
   }
   sweep_extremes ex;
   memset(&ex, 0, sizeof ex);
-  long idx[HX_MAX_JOINTS] = {0};
+  int idx[HX_MAX_JOINTS] = {0};
   double q[HX_MAX_JOINTS] = {0}, zero[HX_MAX_JOINTS] = {0};
   do {
-    grid_pose(arm, idx, o->steps, q);
+    hx_arm_grid_pose(arm, idx, (int)o->steps, q);
     hx_massprops mp;
     double f[N_FIGURES];
     hx_arm_massprops(arm, q, zero, zero, &mp);
@@ -312,7 +292,7 @@ static int sweep(const hx_scenario *sc, const massprops_opts *o)
     record_extremes(&ex, f, q, arm->n_joints);
     if (csv)
       csv_row(csv, &mp, f, q, arm->n_joints);
-  } while (grid_next(idx, arm->n_joints, o->steps));
+  } while (hx_arm_grid_next(idx, arm->n_joints, (int)o->steps));
   if (csv && fclose(csv) != 0) {
     cli_error(CMD, "error writing %s", o->csv);
     return -1;

@@ -7,51 +7,13 @@
  * collective alone fits, and a bisection on it is exact to its tolerance.
  */
 #include "hx_alloc.h"
+#include "hx_math.h"
 
 #include <math.h>
 #include <string.h>
 
 /* bisection steps for the roll/pitch scale: 2^-40 of the moment */
 #define ALLOC_BISECT 40
-
-/* solve the 4x4 system a x = b by Gaussian elimination with partial pivoting */
-int hx_solve4(const double a_in[16], const double b_in[4], double x[4])
-{
-  double a[16], b[4], big = 0;
-  memcpy(a, a_in, sizeof(a));
-  memcpy(b, b_in, sizeof(b));
-  for (int i = 0; i < 16; i++)
-    big = fmax(big, fabs(a[i]));
-  for (int k = 0; k < 4; k++) {
-    int p = k;
-    for (int i = k + 1; i < 4; i++)
-      if (fabs(a[4 * i + k]) > fabs(a[4 * p + k]))
-        p = i;
-    if (!(fabs(a[4 * p + k]) > 1e-13 * big))
-      return -1;
-    for (int j = 0; j < 4 && p != k; j++) {
-      double t = a[4 * k + j];
-      a[4 * k + j] = a[4 * p + j];
-      a[4 * p + j] = t;
-    }
-    double t = b[k];
-    b[k] = b[p];
-    b[p] = t;
-    for (int i = k + 1; i < 4; i++) {
-      double f = a[4 * i + k] / a[4 * k + k];
-      for (int j = k; j < 4; j++)
-        a[4 * i + j] -= f * a[4 * k + j];
-      b[i] -= f * b[k];
-    }
-  }
-  for (int k = 3; k >= 0; k--) {
-    double s = b[k];
-    for (int j = k + 1; j < 4; j++)
-      s -= a[4 * k + j] * x[j];
-    x[k] = s / a[4 * k + k];
-  }
-  return 0;
-}
 
 /* the effectiveness rows of rotor i about point p */
 static void alloc_column(const hx_rotor_cfg *rc, int i, const double p[3], double kq_kt, double col[4])
@@ -98,7 +60,7 @@ int hx_alloc_build(hx_alloc *al, const hx_rotor_cfg *rc, const double point[3])
   for (int j = 0; j < 4; j++) {
     double e[4] = {0}, x[4];
     e[j] = 1;
-    if (hx_solve4(g, e, x) != 0)
+    if (hx_m4_solve(x, g, e) != 0)
       return -1;
     for (int r = 0; r < 4; r++)
       ginv[4 * r + j] = x[r];
@@ -311,6 +273,6 @@ void hx_alloc_virtual(const hx_rotor_cfg *rc, const double *omega, double u[4])
         a[4 * r + c] += row[r] * row[c];
     }
   }
-  if (hx_solve4(a, b, u) != 0)
+  if (hx_m4_solve(u, a, b) != 0)
     u[0] = u[1] = u[2] = u[3] = 0;
 }

@@ -71,7 +71,5 @@ double hx_alloc_max_moment(const hx_alloc *al, double collective, int axis, int 
  * for rotor speeds omega (rad/s, n): exact when omega is in the mixer's range */
 void hx_alloc_virtual(const hx_rotor_cfg *rc, const double *omega, double u[4]);
 
-/* solve the 4x4 system a x = b (a row-major, both untouched); returns 0, or -1 if singular */
-int hx_solve4(const double a[16], const double b[4], double x[4]);
 
 #endif

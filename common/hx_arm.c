@@ -299,3 +299,21 @@ void hx_arm_wrench(const hx_arm_cfg *cfg, const hx_arm_kin *kin, const double a_
   hx_v3_copy(force, F);
   hx_v3_copy(moment, Mo);
 }
+
+void hx_arm_grid_pose(const hx_arm_cfg *cfg, const int *idx, int steps, double *q)
+{
+  for (int j = 0; j < cfg->n_joints; j++) {
+    const hx_joint_cfg *jc = &cfg->joint[j];
+    q[j] = jc->q_min + (jc->q_max - jc->q_min) * (double)idx[j] / (double)(steps - 1);
+  }
+}
+
+int hx_arm_grid_next(int *idx, int n, int steps)
+{
+  for (int j = n - 1; j >= 0; j--) {
+    if (++idx[j] < steps)
+      return 1;
+    idx[j] = 0;
+  }
+  return 0;
+}

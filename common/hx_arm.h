@@ -105,4 +105,10 @@ void hx_arm_massprops(const hx_arm_cfg *cfg, const double *q, const double *qd,
 void hx_arm_wrench(const hx_arm_cfg *cfg, const hx_arm_kin *kin, const double a_o_minus_g[3],
                    const double w[3], const double wd[3], double force[3], double moment[3]);
 
+/* the pose at grid index idx (n_joints entries): steps points per joint over its limits, both included */
+void hx_arm_grid_pose(const hx_arm_cfg *cfg, const int *idx, int steps, double *q);
+
+/* advance the grid index idx over n joints; returns 0 once every pose has been visited */
+int hx_arm_grid_next(int *idx, int n, int steps);
+
 #endif

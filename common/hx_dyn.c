@@ -203,42 +203,6 @@ void hx_dyn_init_state(const hx_plant_cfg *cfg, const hx_massprops *mp, const do
     x[i] = omega0 ? omega0[i - HX_NX_BASE] : 0.0;
 }
 
-/* solve the 4x4 system a x = b by Gaussian elimination with partial pivoting; -1 if singular */
-static int solve4(double a[16], double b[4], double x[4])
-{
-  for (int k = 0; k < 4; k++) {
-    int p = k;
-    for (int i = k + 1; i < 4; i++)
-      if (fabs(a[4 * i + k]) > fabs(a[4 * p + k]))
-        p = i;
-    if (fabs(a[4 * p + k]) < 1e-300)
-      return -1;
-    if (p != k) {
-      for (int j = 0; j < 4; j++) {
-        double t = a[4 * k + j];
-        a[4 * k + j] = a[4 * p + j];
-        a[4 * p + j] = t;
-      }
-      double t = b[k];
-      b[k] = b[p];
-      b[p] = t;
-    }
-    for (int i = k + 1; i < 4; i++) {
-      double f = a[4 * i + k] / a[4 * k + k];
-      for (int j = k; j < 4; j++)
-        a[4 * i + j] -= f * a[4 * k + j];
-      b[i] -= f * b[k];
-    }
-  }
-  for (int k = 3; k >= 0; k--) {
-    double s = b[k];
-    for (int j = k + 1; j < 4; j++)
-      s -= a[4 * k + j] * x[j];
-    x[k] = s / a[4 * k + k];
-  }
-  return 0;
-}
-
 /* trim residual (total thrust - M g, moment about c), scaled to N and N m, from the same
  * hx_rotor_wrench the equations use, so that a converged trim leaves no force or moment */
 static void trim_residual(const hx_plant_cfg *cfg, const hx_massprops *mp, const double u[4],
@@ -291,7 +255,7 @@ int hx_dyn_trim(const hx_plant_cfg *cfg, const hx_massprops *mp, double u[4], do
         jac[12 + j] += rc->spin[i] * dq * b[j];
       }
     }
-    if (solve4(jac, r, du) != 0)
+    if (hx_m4_solve(du, jac, r) != 0)
       return -1;
     for (int j = 0; j < 4; j++)
       u[j] -= du[j];

@@ -38,26 +38,6 @@ void hx_fit_figures(const hx_massprops *mp, hx_fit_about about, double f[HX_FIT_
   f[8] = J[5];
 }
 
-/* the grid pose of odometer index idx: steps points per joint, both limits included */
-static void grid_pose(const hx_arm_cfg *arm, const int *idx, int steps, double *q)
-{
-  for (int j = 0; j < arm->n_joints; j++) {
-    const hx_joint_cfg *jc = &arm->joint[j];
-    q[j] = jc->q_min + (jc->q_max - jc->q_min) * (double)idx[j] / (double)(steps - 1);
-  }
-}
-
-/* advance the odometer; returns 0 when every pose has been visited */
-static int grid_next(int *idx, int n, int steps)
-{
-  for (int j = n - 1; j >= 0; j--) {
-    if (++idx[j] < steps)
-      return 1;
-    idx[j] = 0;
-  }
-  return 0;
-}
-
 /* fold one pose's figures into the extremes */
 static void fold(hx_fit_extremes *ex, const double f[HX_FIT_NFIG], const double *q, int nj)
 {
@@ -81,13 +61,13 @@ void hx_fit_sweep(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_e
   int idx[HX_MAX_JOINTS] = {0};
   double q[HX_MAX_JOINTS] = {0};
   do {
-    grid_pose(arm, idx, steps, q);
+    hx_arm_grid_pose(arm, idx, steps, q);
     hx_massprops mp;
     double f[HX_FIT_NFIG];
     hx_arm_massprops(arm, q, NULL, NULL, &mp);
     hx_fit_figures(&mp, about, f);
     fold(ex, f, q, arm->n_joints);
-  } while (grid_next(idx, arm->n_joints, steps));
+  } while (hx_arm_grid_next(idx, arm->n_joints, steps));
 }
 
 /* weighted, scaled differences: r[2i] the max of figure i, r[2i+1] its min */

@@ -2,6 +2,7 @@
 #include "hx_math.h"
 
 #include <math.h>
+#include <string.h>
 
 /* below this |cos(pitch)| the ZYX angles are at gimbal lock: roll is set to 0 */
 #define HX_GIMBAL_EPS 1e-12
@@ -411,4 +412,43 @@ void hx_q_deriv(double qdot[4], const double q[4], const double w[3])
   for (int i = 0; i < 4; i++) {
     qdot[i] = 0.5 * r[i];
   }
+}
+
+/* x = a^-1 b for a 4x4 system, Gaussian elimination with partial pivoting; -1 if singular */
+int hx_m4_solve(double x[4], const double a_in[16], const double b_in[4])
+{
+  double a[16], b[4], big = 0;
+  memcpy(a, a_in, sizeof(a));
+  memcpy(b, b_in, sizeof(b));
+  for (int i = 0; i < 16; i++)
+    big = fmax(big, fabs(a[i]));
+  for (int k = 0; k < 4; k++) {
+    int p = k;
+    for (int i = k + 1; i < 4; i++)
+      if (fabs(a[4 * i + k]) > fabs(a[4 * p + k]))
+        p = i;
+    if (!(fabs(a[4 * p + k]) > 1e-13 * big))
+      return -1;
+    for (int j = 0; j < 4 && p != k; j++) {
+      double t = a[4 * k + j];
+      a[4 * k + j] = a[4 * p + j];
+      a[4 * p + j] = t;
+    }
+    double t = b[k];
+    b[k] = b[p];
+    b[p] = t;
+    for (int i = k + 1; i < 4; i++) {
+      double f = a[4 * i + k] / a[4 * k + k];
+      for (int j = k; j < 4; j++)
+        a[4 * i + j] -= f * a[4 * k + j];
+      b[i] -= f * b[k];
+    }
+  }
+  for (int k = 3; k >= 0; k--) {
+    double s = b[k];
+    for (int j = k + 1; j < 4; j++)
+      s -= a[4 * k + j] * x[j];
+    x[k] = s / a[4 * k + k];
+  }
+  return 0;
 }
