@@ -343,8 +343,9 @@ static void poll_status(dds_entity_t rd, run_watch *w, const char *run_id)
 static void show_progress(run_watch *w, const hx_scenario *sc, int quiet)
 {
   double now = cli_now();
-  double every = w->tty ? 0.25 : 5.0;
-  if (quiet || !w->seen || w->last.state != hexsim_RUN_RUNNING || now - w->t_progress < every)
+  double every = w->tty ? 0.25 : 2.0;
+  if (quiet || !w->seen || w->last.state != hexsim_RUN_RUNNING || w->last.step <= 0 ||
+      now - w->t_progress < every)
     return;
   w->t_progress = now;
   double done = (double)w->last.step, total = (double)sc->steps;
@@ -496,6 +497,7 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
            w->last.wall_time > 0 ? (double)w->last.step / w->last.wall_time : 0.0, o->out);
     if (runs_here(o, "logger")) {
       print_metrics(o->out);
+      fflush(stdout);
       /* the report is a view of the files; a failure to draw it is said but does not fail the run */
       if (!o->no_report)
         cli_report_write(o->out, o->quiet);
@@ -536,6 +538,7 @@ static int launch(run_opts *o, const hx_scenario *sc)
   run_watch w;
   memset(&w, 0, sizeof w);
   w.t_start = cli_now();
+  w.t_progress = w.t_start;   /* the first progress line comes one period in, not at once */
   w.tty = isatty(STDERR_FILENO);
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
@@ -559,7 +562,7 @@ static int launch(run_opts *o, const hx_scenario *sc)
     usleep(20000);
   }
   poll_status(rd, &w, o->run_id);
-  if (w.tty && !o->quiet && w.t_progress > 0)
+  if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
   dds_delete(pp);
   return conclude(o, procs, n, &w);
@@ -589,6 +592,7 @@ static int run_inprocess(const run_opts *o, const hx_scenario *sc)
          "output in %s\n", o->run_id, (long long)res.steps, (double)res.steps * sc->dt, res.wall_time,
          res.wall_time > 0 ? (double)res.steps / res.wall_time : 0.0, o->out);
   print_metrics(o->out);
+  fflush(stdout);
   if (!o->no_report)
     cli_report_write(o->out, o->quiet);
   return 0;
