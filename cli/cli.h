@@ -51,4 +51,10 @@ int cli_pendulum_main(int argc, char **argv);
 /* the fit-geometry subcommand */
 int cli_fit_main(int argc, char **argv);
 
+/* the tune subcommand */
+int cli_tune_main(int argc, char **argv);
+
+/* the security subcommand */
+int cli_security_main(int argc, char **argv);
+
 #endif

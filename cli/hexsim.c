@@ -13,6 +13,8 @@ static const cli_command commands[] = {
   {"report", "plots and an HTML report of a run's output folder", cli_report_main},
   {"pendulum", "a moment of inertia from a compound-pendulum swing period", cli_pendulum_main},
   {"fit-geometry", "fit a scenario's unknown dimensions to the paper's Tables 2 and 3", cli_fit_main},
+  {"tune", "Ziegler-Nichols tuning of one of a scenario's PID loops", cli_tune_main},
+  {"security", "generate a DDS Security set: CA, identities, governance, permissions", cli_security_main},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
 

@@ -42,5 +42,10 @@ hx_ctl2 = static_library('hx_ctl2', 'hx_alloc.c', 'hx_cascade.c', 'hx_cascade_cf
 hx_ctl2_dep = declare_dependency(link_with : hx_ctl2, include_directories : inc_common,
   dependencies : [hx_scen_dep, fyaml_dep])
 
+# Ziegler-Nichols closed-loop tuning over the in-process step functions.
+hx_tune = static_library('hx_tune', 'hx_tune.c', dependencies : hx_sim_dep)
+hx_tune_dep = declare_dependency(link_with : hx_tune, include_directories : inc_common,
+  dependencies : hx_sim_dep)
+
 hxcommon_dep = declare_dependency(dependencies : [hx_kin_dep, hx_model_dep, hx_ctl_dep, hx_scen_dep,
-  hx_sim_dep, hx_ident_dep, hx_ctl2_dep])
+  hx_sim_dep, hx_ident_dep, hx_ctl2_dep, hx_tune_dep])

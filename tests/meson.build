@@ -20,6 +20,7 @@ unit_tests = {
   'openloop' : hx_ctl2_dep,
   'pendulum' : hx_ident_dep,
   'fit' : hx_ident_dep,
+  'tune' : hx_tune_dep,
 }
 foreach name, dep : unit_tests
   exe = executable('test_' + name, 'common' / 'test_' + name + '.c', dependencies : dep)

@@ -5,6 +5,14 @@ test('cli-pendulum', find_program('pendulum.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 test('cli-fit-geometry', find_program('fit.sh'), suite : 'cli', timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
+test('cli-tune', find_program('tune.sh'), suite : 'cli', timeout : 180,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 # `hexsim report` after a short real run over DDS (loopback-only configuration).
 test('cli-report', find_program('report.sh'), suite : 'cli', timeout : 180, is_parallel : false,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
+# `hexsim security init`: the generated DDS Security set (openssl; skipped without it), and
+# Cyclone's security plugins enforcing it (security_probe, loopback only).
+security_probe = executable('security_probe', 'security_probe.c', dependencies : hexsim_idl_dep)
+test('cli-security', find_program('security.sh'), suite : 'cli', timeout : 60,
+  env : ['HEXSIM=' + hexsim.full_path(), 'SECURITY_PROBE=' + security_probe.full_path()],
+  depends : [hexsim, security_probe])
