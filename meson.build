@@ -20,4 +20,9 @@ subdir('common')
 subdir('idl')
 subdir('services')
 subdir('cli')
+
+# build/hexsim: the command users type.
+hexsim = executable('hexsim', hexsim_sources, c_args : hexsim_c_args,
+  dependencies : [hxcommon_dep, svc_dep], install : true)
+
 subdir('tests')

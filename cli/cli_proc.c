@@ -47,8 +47,8 @@ int cli_proc_find(const char *service_exe, char *path, size_t len)
   if (!slash)
     return -1;
   *slash = '\0';
-  /* build tree: build/cli/hexsim next to build/services/; installed: the same bin directory */
-  static const char *const places[] = {"%s/../services/%s", "%s/%s"};
+  /* build tree: build/hexsim beside build/services/; installed: the same bin directory */
+  static const char *const places[] = {"%s/services/%s", "%s/%s"};
   for (size_t i = 0; i < sizeof places / sizeof places[0]; i++) {
     snprintf(path, len, places[i], self, service_exe);
     if (is_executable(path))

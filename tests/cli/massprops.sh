@@ -60,7 +60,7 @@ for sub in "" massprops run; do
   grep -q "usage:" "$TMP/help" || fail "hexsim $sub --help printed no usage"
 done
 for svc in clock plant arm controller-pid logger; do
-  exe="$(dirname "$HEXSIM")/../services/hexsim-$svc"
+  exe="$(dirname "$HEXSIM")/services/hexsim-$svc"
   "$exe" --help > "$TMP/help" 2>&1 || fail "hexsim-$svc --help exited non-zero"
   grep -q "usage:" "$TMP/help" || fail "hexsim-$svc --help printed no usage"
 done
