@@ -21,6 +21,7 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include <wordexp.h>
 
 #define CMD "run"
 #define N_SERVICES 5
@@ -45,6 +46,8 @@ typedef struct {
   const char *startup_timeout;  /* --startup-timeout, as given */
   const char *deadline;         /* --deadline, as given */
   const char *controller;       /* --controller NAME, or NULL for the scenario's */
+  const char *controller_cmd;   /* --controller-cmd COMMAND, or NULL */
+  wordexp_t cmd_words;          /* its words, once split (cmd_split) */
   int quiet;                    /* --quiet: no progress */
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
@@ -74,7 +77,8 @@ static void usage(FILE *out)
   fprintf(out,
           "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
           "                  [--run-id ID] [--domain N] [--dds-config FILE] [--window W]\n"
-          "                  [--startup-timeout S] [--deadline S] [--controller NAME] [--quiet]\n"
+          "                  [--startup-timeout S] [--deadline S] [--controller NAME]\n"
+          "                  [--controller-cmd COMMAND] [--quiet]\n"
           "                  [--no-report] [--inprocess]\n"
           "\n"
           "Run a scenario as a co-simulation: clock, plant, arm, controller and logger as separate\n"
@@ -95,6 +99,9 @@ static void usage(FILE *out)
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"
           "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
+          "  --controller-cmd C   run the command C (split into words as by the shell, without\n"
+          "                       substitutions) as the controller, with the standard service\n"
+          "                       arguments appended: a controller in any language\n"
           "  --quiet              no progress on stderr\n"
           "  --no-report          do not draw the plots and report.html (`hexsim report DIR` does later)\n"
           "  --inprocess          run every participant in this one process, without DDS: the same\n"
@@ -168,13 +175,14 @@ static int runs_here(const run_opts *o, const char *name)
 static int parse_args(int argc, char **argv, run_opts *o)
 {
   enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_WINDOW, O_STARTUP, O_DEADLINE,
-         O_CONTROLLER, O_QUIET, O_NO_REPORT, O_INPROCESS };
+         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS };
   static const struct option longopts[] = {
     {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
     {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
     {"domain", required_argument, NULL, O_DOMAIN},   {"dds-config", required_argument, NULL, O_DDS},
     {"window", required_argument, NULL, O_WINDOW},   {"startup-timeout", required_argument, NULL, O_STARTUP},
     {"deadline", required_argument, NULL, O_DEADLINE}, {"controller", required_argument, NULL, O_CONTROLLER},
+    {"controller-cmd", required_argument, NULL, O_CONTROLLER_CMD},
     {"quiet", no_argument, NULL, O_QUIET},           {"no-report", no_argument, NULL, O_NO_REPORT},
     {"inprocess", no_argument, NULL, O_INPROCESS},   {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}};
@@ -200,6 +208,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     case O_STARTUP: o->startup_timeout = optarg; break;
     case O_DEADLINE: o->deadline = optarg; break;
     case O_CONTROLLER: o->controller = optarg; break;
+    case O_CONTROLLER_CMD: o->controller_cmd = optarg; break;
     case O_QUIET: o->quiet = 1; break;
     case O_NO_REPORT: o->no_report = 1; break;
     case O_INPROCESS: o->inprocess = 1; break;
@@ -212,6 +221,10 @@ static int parse_args(int argc, char **argv, run_opts *o)
     return -1;
   }
   o->scenario = argv[optind];
+  if (o->controller && o->controller_cmd) {
+    cli_error(CMD, "--controller and --controller-cmd exclude each other");
+    return -1;
+  }
   if (o->dds_config && access(o->dds_config, R_OK) != 0) {
     cli_error(CMD, "--dds-config %s: %s", o->dds_config, strerror(errno));
     return -1;
@@ -238,7 +251,6 @@ static int make_dirs(const char *path)
 /* the arguments every service takes: run id, domain, configuration, quiet */
 static void common_args(cli_proc *p, run_opts *o)
 {
-  cli_proc_arg(p, p->exe);
   cli_proc_arg(p, "--run-id");
   cli_proc_arg(p, o->run_id);
   if (o->domain) {
@@ -275,6 +287,65 @@ static void clock_args(cli_proc *p, run_opts *o)
   }
 }
 
+/* find a command word without a slash on PATH, like the shell; 0, or -1 */
+static int cmd_resolve(const char *word, char *path, size_t len)
+{
+  const char *d = getenv("PATH");
+  if (strchr(word, '/') || !d) {
+    snprintf(path, len, "%s", word);
+    return 0;
+  }
+  while (*d) {
+    size_t n = strcspn(d, ":");
+    snprintf(path, len, "%.*s/%s", (int)n, d, word);
+    if (access(path, X_OK) == 0)
+      return 0;
+    d += d[n] ? n + 1 : n;
+  }
+  return -1;
+}
+
+/* --controller-cmd: split it (no command substitution), take its words as exe and first
+ * arguments; 0, or -1 with a message */
+static int cmd_split(run_opts *o, cli_proc *p)
+{
+  int rc = wordexp(o->controller_cmd, &o->cmd_words, WRDE_NOCMD);
+  if (rc == WRDE_NOSPACE || (rc == 0 && o->cmd_words.we_wordc == 0))
+    wordfree(&o->cmd_words);
+  if (rc != 0 || o->cmd_words.we_wordc == 0) {
+    memset(&o->cmd_words, 0, sizeof o->cmd_words);
+    cli_error(CMD, "--controller-cmd '%s': not a command (no words, or a substitution)",
+              o->controller_cmd);
+    return -1;
+  }
+  if (cmd_resolve(o->cmd_words.we_wordv[0], p->exe, sizeof p->exe) != 0) {
+    cli_error(CMD, "--controller-cmd: %s not found on PATH", o->cmd_words.we_wordv[0]);
+    return -1;
+  }
+  for (size_t i = 0; i < o->cmd_words.we_wordc; i++)
+    cli_proc_arg(p, o->cmd_words.we_wordv[i]);
+  return 0;
+}
+
+/* the executable of service `name` (controller: hexsim-controller-CONTROLLER) next to hexsim,
+ * as p->exe and argv[0]; 0, or -1 with a message */
+static int service_exe(const char *name, const char *controller, cli_proc *p)
+{
+  char exe_name[128];
+  int is_ctl = strcmp(name, "controller") == 0;
+  if (is_ctl)
+    snprintf(exe_name, sizeof exe_name, "hexsim-controller-%s", controller);
+  else
+    snprintf(exe_name, sizeof exe_name, "hexsim-%s", name);
+  if (cli_proc_find(exe_name, p->exe, sizeof p->exe) != 0) {
+    cli_error(CMD, "no executable %s next to hexsim (is '%s' a known %s?)", exe_name,
+              is_ctl ? controller : name, name);
+    return -1;
+  }
+  cli_proc_arg(p, p->exe);
+  return 0;
+}
+
 /* fill the process table with the services this host runs; returns their count or -1 */
 static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
 {
@@ -291,18 +362,11 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
     if (!runs_here(o, name))
       continue;
     cli_proc *p = &procs[n];
-    char exe_name[128];
     memset(p, 0, sizeof *p);
     p->name = name;
-    if (strcmp(name, "controller") == 0)
-      snprintf(exe_name, sizeof exe_name, "hexsim-controller-%s", controller);
-    else
-      snprintf(exe_name, sizeof exe_name, "hexsim-%s", name);
-    if (cli_proc_find(exe_name, p->exe, sizeof p->exe) != 0) {
-      cli_error(CMD, "no executable %s next to hexsim (is '%s' a known %s?)", exe_name,
-                strcmp(name, "controller") == 0 ? controller : name, name);
+    if (strcmp(name, "controller") == 0 && o->controller_cmd ? cmd_split(o, p) != 0
+                                                               : service_exe(name, controller, p) != 0)
       return -1;
-    }
     snprintf(p->log, sizeof p->log, "%s/%s.log", logs, name);
     unlink(p->log);
     common_args(p, o);
@@ -571,8 +635,9 @@ static int launch(run_opts *o, const hx_scenario *sc)
 /* the run in this process (hx_cosim): the outcome line, the table and the report as for a distributed run */
 static int run_inprocess(const run_opts *o, const hx_scenario *sc)
 {
-  if (o->only || o->dds_config || o->domain || o->window) {
-    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --domain, --window");
+  if (o->only || o->dds_config || o->domain || o->window || o->controller_cmd) {
+    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --domain, --window, "
+              "--controller-cmd");
     return 2;
   }
   if (!o->quiet)
@@ -617,5 +682,8 @@ int cli_run_main(int argc, char **argv)
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/%s", o.run_id);
-  return o.inprocess ? run_inprocess(&o, &sc) : launch(&o, &sc);
+  rc = o.inprocess ? run_inprocess(&o, &sc) : launch(&o, &sc);
+  if (o.cmd_words.we_wordv)
+    wordfree(&o.cmd_words);
+  return rc;
 }

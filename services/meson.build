@@ -10,6 +10,9 @@ services = {
   'plant' : 'plant.c',
   'arm' : 'arm.c',
   'controller-pid' : 'controller_pid.c',
+  'controller-template' : 'controller_template.c',
+  'controller-cascade' : 'controller_cascade.c',
+  'controller-openloop' : 'controller_openloop.c',
   'logger' : 'logger.c',
 }
 service_exes = {}

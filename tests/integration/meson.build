@@ -2,7 +2,8 @@
 # DDS on the loopback-only configuration. They run one at a time, since each
 # run already keeps both cores busy.
 integration_tests = ['run-default', 'determinism', 'kill-controller', 'missing-participant',
-                     'concurrent-runs']
+                     'concurrent-runs', 'controller-template',
+                     'controller-cmd', 'controller-cascade']
 foreach name : integration_tests
   test(name, find_program(name + '.sh'), suite : 'integration', is_parallel : false,
     timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
