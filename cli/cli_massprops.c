@@ -4,8 +4,11 @@
 #include "cli.h"
 #include "hx_arm.h"
 #include "hx_math.h"
+#include "hx_quad.h"
 #include "hx_scenario.h"
 
+#include <ctype.h>
+#include <math.h>
 #include <getopt.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,6 +17,10 @@
 #define N_FIGURES 9   /* cx, cy, cz, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz */
 
 static const char *figure_name[N_FIGURES] = {"X_B", "Y_B", "Z_B", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz"};
+
+/* the six inertia elements in the paper's Table 4 order, as indices into a row-major 3x3 */
+static const char *t4_name[6] = {"Jxx", "Jyy", "Jzz", "Jyz", "Jxy", "Jxz"};
+static const int t4_index[6] = {0, 4, 8, 5, 1, 2};
 
 typedef struct {
   const char *scenario;     /* path of the scenario file */
@@ -24,6 +31,7 @@ typedef struct {
   int sweep;                /* --sweep */
   long steps;               /* --steps: grid points per joint */
   const char *csv;          /* --csv FILE, or NULL */
+  long numeric;             /* --numeric [N]: Gauss-Legendre points per cell and axis (0: off) */
 } massprops_opts;
 
 /* extremes of each figure over a sweep, with the pose where each occurs */
@@ -37,7 +45,7 @@ typedef struct {
 static void usage(FILE *out)
 {
   fprintf(out,
-          "usage: hexsim massprops SCENARIO [--q A1,A2,...] [--json] [--set KEY=VALUE]...\n"
+          "usage: hexsim massprops SCENARIO [--q A1,A2,...] [--json] [--numeric [N]] [--set KEY=VALUE]...\n"
           "       hexsim massprops SCENARIO --sweep [--steps N] [--csv FILE] [--set KEY=VALUE]...\n"
           "\n"
           "Mass properties of the vehicle (airframe plus arm) of a scenario.\n"
@@ -45,6 +53,13 @@ static void usage(FILE *out)
           "  --q A1,A2,...   joint angles in degrees, one per joint (default: the\n"
           "                  initial pose of the scenario's joint trajectories)\n"
           "  --json          print {\"mass\", \"cg\", \"inertia_cg\", \"inertia_o\"} as JSON\n"
+          "  --numeric [N]   also integrate the same solids numerically (point masses on\n"
+          "                  N Gauss-Legendre points per cell and axis, default %d, 1..%d)\n"
+          "                  and print that inertia about the CG beside the analytic one\n"
+          "                  with the %% error per element (the paper's Table 4 layout);\n"
+          "                  (an element zero by symmetry: %% of 1e-9 x the largest diagonal\n"
+          "                  element); with --json adds \"inertia_cg_numeric\" and\n"
+          "                  \"numeric_error_pct\"\n"
           "  --sweep         visit a grid over every joint's range and print the\n"
           "                  minimum and maximum of the CG (the paper's Table 2) and\n"
           "                  of the six inertia elements (Table 3)\n"
@@ -53,7 +68,33 @@ static void usage(FILE *out)
           "  --set KEY=VALUE override a scenario key (repeatable)\n"
           "\n"
           "Units: mass kg; CG m in the body frame B (FRD, origin O at the airframe's\n"
-          "own CG); inertia kg m^2 in B, as the tensor (off-diagonal J_xy = -sum m x y).\n");
+          "own CG); inertia kg m^2 in B, as the tensor (off-diagonal J_xy = -sum m x y).\n",
+          HX_QUAD_DEFAULT_N, HX_QUAD_MAX_N);
+}
+
+/* true if s is a non-empty run of digits */
+static int all_digits(const char *s)
+{
+  if (!*s)
+    return 0;
+  for (; *s; s++)
+    if (!isdigit((unsigned char)*s))
+      return 0;
+  return 1;
+}
+
+/* --numeric [N]: N from --numeric=N or the next word if it is a number; returns 0 or -1 */
+static int parse_numeric(int argc, char **argv, massprops_opts *o)
+{
+  const char *arg = optarg;
+  if (!arg && optind < argc && all_digits(argv[optind]))
+    arg = argv[optind++];
+  o->numeric = HX_QUAD_DEFAULT_N;
+  if (arg && (cli_parse_count(arg, &o->numeric) < 0 || o->numeric < 1 || o->numeric > HX_QUAD_MAX_N)) {
+    cli_error(CMD, "--numeric takes an integer from 1 to %d (got '%s')", HX_QUAD_MAX_N, arg);
+    return -1;
+  }
+  return 0;
 }
 
 /* parse the command line; returns 0, 1 for --help, or -1 on a usage error */
@@ -63,6 +104,7 @@ static int parse_args(int argc, char **argv, massprops_opts *o)
     {"q", required_argument, NULL, 'q'},     {"json", no_argument, NULL, 'j'},
     {"sweep", no_argument, NULL, 'w'},       {"steps", required_argument, NULL, 'n'},
     {"csv", required_argument, NULL, 'c'},   {"set", required_argument, NULL, 's'},
+    {"numeric", optional_argument, NULL, 'u'},
     {"help", no_argument, NULL, 'h'},        {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   o->n_q = -1;
@@ -87,6 +129,10 @@ static int parse_args(int argc, char **argv, massprops_opts *o)
       }
       break;
     case 'c': o->csv = optarg; break;
+    case 'u':
+      if (parse_numeric(argc, argv, o) < 0)
+        return -1;
+      break;
     case 's':
       if (cli_sets_add(&o->sets, CMD, optarg) < 0)
         return -1;
@@ -104,8 +150,8 @@ static int parse_args(int argc, char **argv, massprops_opts *o)
     cli_error(CMD, "--csv goes with --sweep");
     return -1;
   }
-  if (o->sweep && (o->json || o->n_q >= 0)) {
-    cli_error(CMD, "--sweep takes no --q or --json");
+  if (o->sweep && (o->json || o->n_q >= 0 || o->numeric)) {
+    cli_error(CMD, "--sweep takes no --q, --json or --numeric");
     return -1;
   }
   return 0;
@@ -167,8 +213,42 @@ static void table_matrix(const char *title, const double m[9])
     printf("    %14.6f %14.6f %14.6f\n", m[3 * i], m[3 * i + 1], m[3 * i + 2]);
 }
 
-/* print the mass properties of one pose, as a table or as JSON */
-static void print_pose(const hx_scenario *sc, const double *q, const hx_massprops *mp, int json)
+/* % error of element k of the analytic a against the numeric n: 100 |a - n| / |n|, where |n| is
+ * floored at 1e-9 of the largest diagonal element (an element that is zero by symmetry) */
+static double pct_error(const double a[9], const double n[9], int k)
+{
+  double floor = 1e-9 * fmax(fabs(n[0]), fmax(fabs(n[4]), fabs(n[8])));
+  return 100.0 * fabs(a[k] - n[k]) / fmax(fabs(n[k]), floor);
+}
+
+/* the JSON members of the numerical integration: its inertia about the CG and the % errors */
+static void json_numeric(const hx_massprops *mp, const hx_quad_props *qp, long n)
+{
+  printf(", \"numeric_n\": %ld, \"numeric_points\": %ld, \"inertia_cg_numeric\": ", n, qp->points);
+  json_matrix(qp->J_c);
+  printf(", \"numeric_error_pct\": {");
+  for (int i = 0; i < 6; i++)
+    printf("%s\"%s\": %.6g", i ? ", " : "", t4_name[i],
+           pct_error(mp->J_c, qp->J_c, t4_index[i]));
+  printf("}");
+}
+
+/* the numerical integration as a table: analytic, numeric and % error per element */
+static void table_numeric(const hx_massprops *mp, const hx_quad_props *qp, long n)
+{
+  printf("  analytic vs numerical integration of the same solids (%ld Gauss-Legendre points per\n"
+         "  cell and axis, %ld point masses; airframe tensor as given), about the CG:\n", n, qp->points);
+  printf("    %-4s %16s %16s %12s\n", "", "analytic kg m^2", "numeric kg m^2", "error %");
+  for (int i = 0; i < 6; i++) {
+    int k = t4_index[i];
+    printf("    %-4s %16.9f %16.9f %12.3e\n", t4_name[i], mp->J_c[k], qp->J_c[k],
+           pct_error(mp->J_c, qp->J_c, k));
+  }
+}
+
+/* print the mass properties of one pose, as a table or as JSON; qp (NULL: none) is the numeric one */
+static void print_pose(const hx_scenario *sc, const double *q, const hx_massprops *mp, int json,
+                       const hx_quad_props *qp, long n)
 {
   if (json) {
     printf("{\"mass\": %.12g, \"cg\": [%.12g, %.12g, %.12g], \"inertia_cg\": ", mp->mass, mp->c[0],
@@ -176,6 +256,8 @@ static void print_pose(const hx_scenario *sc, const double *q, const hx_massprop
     json_matrix(mp->J_c);
     printf(", \"inertia_o\": ");
     json_matrix(mp->J_o);
+    if (qp)
+      json_numeric(mp, qp, n);
     printf("}\n");
     return;
   }
@@ -188,6 +270,8 @@ static void print_pose(const hx_scenario *sc, const double *q, const hx_massprop
   printf("  CG in B (m):     x = %.6f   y = %.6f   z = %.6f\n", mp->c[0], mp->c[1], mp->c[2]);
   table_matrix("  inertia about the CG (kg m^2):", mp->J_c);
   table_matrix("  inertia about O (kg m^2):", mp->J_o);
+  if (qp)
+    table_numeric(mp, qp, n);
 }
 
 /* print one row of extremes with the poses where they occur */
@@ -325,6 +409,9 @@ int cli_massprops_main(int argc, char **argv)
     return 2;
   hx_massprops mp;
   hx_arm_massprops(&sc.arm, q, zero, zero, &mp);
-  print_pose(&sc, q, &mp, o.json);
+  hx_quad_props qp;
+  if (o.numeric)
+    hx_quad_massprops(&sc.arm, q, (int)o.numeric, &qp);
+  print_pose(&sc, q, &mp, o.json, o.numeric ? &qp : NULL, o.numeric);
   return 0;
 }

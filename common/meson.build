@@ -2,7 +2,7 @@
 # test links only what it exercises; hxcommon_dep carries them all.
 inc_common = include_directories('.')
 
-hx_kin = static_library('hx_kin', 'hx_math.c', 'hx_arm.c',
+hx_kin = static_library('hx_kin', 'hx_math.c', 'hx_arm.c', 'hx_quad.c',
   dependencies : m_dep)
 hx_kin_dep = declare_dependency(link_with : hx_kin, include_directories : inc_common,
   dependencies : m_dep)

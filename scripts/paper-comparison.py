@@ -18,6 +18,11 @@ import sys
 PAPER_T2 = {"X_B": (0.2602, -0.3173), "Y_B": (0.005475, -0.2359), "Z_B": (0.3093, -0.2683)}
 PAPER_T3 = {"Jxx": (25.21, 10.67), "Jyy": (43.06, 28.42), "Jzz": (47.31, 34.65),
             "Jxy": (5.872, -6.24), "Jxz": (7.179, -7.45), "Jyz": (7.44, -7.02)}
+# Table 4: % errors, SolidWorks against the theoretical inertia, at three poses (deg)
+PAPER_T4_POSES = ["0,-5,-31", "72,-158,46.5", "216,-107,-62"]
+PAPER_T4 = {"Jxx": (0.0000, 0.2125, 0.2131), "Jyy": (0.0026, 0.1854, 0.2225),
+            "Jzz": (0.0017, 0.2692, 0.0955), "Jyz": (0.2319, 1.6490, 0.5049),
+            "Jxy": (1.9312, 2.0046, 3.1939), "Jxz": (1.4129, 0.3839, 3.6553)}
 PAPER_T5 = {"altitude": (24.19, 0.08299, 0.01328), "pitch": (0.001, 6.1, 0.1),
             "roll": (-0.00103, 6.3, 0.04073), "yaw": (0.006, 20, 0.4)}
 PAPER_T6 = {"altitude": (22.5, -0.0911, "m"), "pitch": (8.15, 0.01955, "deg"),
@@ -173,6 +178,46 @@ w("- The paper does not say whether its products of inertia are tensor elements 
   "the integrals; its ranges are nearly symmetric, so the sign hardly matters.")
 w("")
 w("Full residual table of the fit: `out/paper/fit-geometry.txt`.")
+w("")
+
+# ---- Table 4 ---------------------------------------------------------------------------------
+t4 = [json.loads(rd("t4", f"pose_{q}.json")) for q in PAPER_T4_POSES]
+T4_IDX = {"Jxx": (0, 0), "Jyy": (1, 1), "Jzz": (2, 2), "Jyz": (1, 2), "Jxy": (0, 1), "Jxz": (0, 2)}
+w("## Table 4: errors of the inertia at three poses")
+w("")
+w("The paper's Table 4 gives the % errors between the inertia SolidWorks computed for its CAD "
+  "model and its hand (parallel-axis) calculation, at three poses (θ1, θ2, θ3). Ours: "
+  "`hexsim massprops scenarios/paper-table-4.yaml --q POSE --numeric --json` (the geometry "
+  "fitted to Tables 2 and 3), the analytic parallel-axis composition against a numerical "
+  f"integration of the same solids ({t4[0]['numeric_points']} Gauss–Legendre point masses, "
+  f"{t4[0]['numeric_n']} points per cell and axis; the airframe's tensor enters both as given). "
+  "Error = 100 |analytic − numeric| / |numeric|.")
+w("")
+w("| element | " + " | ".join(f"paper ({q}) | ours ({q})" for q in PAPER_T4_POSES) + " |")
+w("| --- |" + " ---: | ---: |" * len(PAPER_T4_POSES))
+for k, pv in PAPER_T4.items():
+    cells = [f"{pv[i]:.4f} | {t4[i]['numeric_error_pct'][k]:.1e}" for i in range(len(PAPER_T4_POSES))]
+    w(f"| {k} | " + " | ".join(cells) + " |")
+w("")
+w("Our inertia about the CG at these poses, kg m² (analytic):")
+w("")
+w("| element | " + " | ".join(PAPER_T4_POSES) + " |")
+w("| --- |" + " ---: |" * len(PAPER_T4_POSES))
+for k, (i, j) in T4_IDX.items():
+    w(f"| {k} | " + " | ".join(f"{d['inertia_cg'][i][j]:.4f}" for d in t4) + " |")
+w("")
+worst = max(max(d["numeric_error_pct"].values()) for d in t4)
+w(f"**Ours are ~0 by construction (worst {worst:.1e} %), and that is not a match of Table 4.** "
+  "The paper's errors are differences between SolidWorks' mass properties of real CAD solids "
+  "(fillets, holes, fasteners, exact part shapes) and a hand calculation that idealises them; "
+  "our model has only the idealised solids (boxes, cylinders, spheres, points), so there is no "
+  "CAD geometry for it to differ from. Our column checks something else: that the analytic "
+  "parallel-axis composition of `hx_arm` equals a direct numerical integration of the same "
+  "solids (`common/hx_quad.c`, its own kinematics and rotations), to quadrature accuracy. "
+  "The paper's larger errors on the products of inertia (up to 3.7 %) than on the moments "
+  "(≤ 0.27 %) fit that reading: products are small differences of large terms, so the same "
+  "geometric discrepancy is a larger fraction of them. At pose 1 (θ1 = 0) our Jyz and Jxy "
+  "are zero by symmetry; their error is taken relative to 1e-9 of the largest moment.")
 w("")
 
 # ---- Table 5 and the tuning ---------------------------------------------------------------------

@@ -2,6 +2,7 @@
 unit_tests = {
   'math' : hx_kin_dep,
   'arm' : hx_kin_dep,
+  'quad' : hx_kin_dep,
   'rotor' : hx_model_dep,
   'dyn' : hx_model_dep,
   'integ' : hx_model_dep,

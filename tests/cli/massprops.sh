@@ -41,6 +41,11 @@ read -r xmax pose < <(awk '/Table 2/ { t = 1 } t && $1 == "Max" { gsub(/[()]/, "
 python3 -c "import json,sys; d=json.load(open('$TMP/at.json')); sys.exit(0 if abs(d['cg'][0] - $xmax) < 1e-4 else 1)" \
   || fail "the sweep's max X_B $xmax is not the CG x at its pose ($pose)"
 
+# --numeric: the analytic inertia agrees with the point-mass integration of the same solids
+"$HEXSIM" massprops scenarios/paper-table-4.yaml --q 72,-158,46.5 --numeric --json > "$TMP/num.json" || fail "--numeric failed"
+python3 -c "import json,sys; e=json.load(open('$TMP/num.json'))['numeric_error_pct']; print('--numeric errors %:', e); sys.exit(0 if len(e) == 6 and max(e.values()) < 1e-4 else 1)" \
+  || fail "--numeric errors are not all below 1e-4 %"
+
 # bad input: exact messages, non-zero exits
 expect_error() {
   local want_rc=$1 want_msg=$2; shift 2
@@ -51,6 +56,7 @@ expect_error() {
 expect_error 1 "tests/bad/negative-mass.yaml:7: arm.bodies[2].mass: must be > 0 (got -0.78)" massprops tests/bad/negative-mass.yaml
 expect_error 2 "joint theta2: 0 deg is outside its limits [-175, -5] deg" massprops scenarios/manipulator.yaml --q 0,0,0
 expect_error 2 "--q has 2 angles; scenarios/manipulator.yaml has 3 joints" massprops scenarios/manipulator.yaml --q 0,-5
+expect_error 2 "--numeric takes an integer from 1 to 16 (got '0')" massprops scenarios/manipulator.yaml --numeric=0
 expect_error 1 "no-such-file.yaml" massprops no-such-file.yaml
 expect_error 2 "unknown command 'nonsense'" nonsense
 
