@@ -438,6 +438,33 @@ if "full" in figrows and "quasi-static" in figrows:
       "computed in every mode; they differ between modes only through the vehicle's own motion, "
       "and with none the plant does not apply the arm's changes at all.")
     w("")
+# ---- Figure 14 ---------------------------------------------------------------------------------
+w("### Figure 14: a change of u_p with the arm moving")
+w("")
+w("`scenarios/paper-fig-14.yaml`: the full-coupling run above with a 2 deg pitch reference step at "
+  "t = 10 s, so the pitch loop changes u_p mid-motion. After the step, the other variables "
+  "against the same run without it (the difference is what the u_p change couples into them):")
+w("")
+try:
+    s14 = csv_cols(os.path.join(OUT, "fig", "pitch-step", "state.csv"))
+    s0 = csv_cols(os.path.join(OUT, "fig", "full", "state.csv"))
+    deg = 180 / math.pi
+    idx = [i for i, t in enumerate(s14["t[s]"]) if t >= 10.0]
+    w("| variable after t = 10 s | with the step | without | largest difference |")
+    w("| --- | ---: | ---: | ---: |")
+    for name, col, scale, unit in (("pitch", "pitch[rad]", deg, "deg"), ("roll", "roll[rad]", deg, "deg"),
+                                   ("yaw", "yaw[rad]", deg, "deg"), ("altitude", "altitude[m]", 1.0, "m")):
+        a = [s14[col][i] * scale for i in idx]
+        b = [s0[col][i] * scale for i in idx]
+        w(f"| max \\|{name}\\| ({unit}) | {fmt(max(abs(v) for v in a))} | {fmt(max(abs(v) for v in b))} | "
+          f"{fmt(max(abs(x - y) for x, y in zip(a, b)))} |")
+    w("")
+    w("As in the paper's Figure 14, controlling pitch moves the other angles and their rates: the "
+      "coupling comes from the arm's moving CG and inertia (products of inertia, lever arms about "
+      "the composite CG) and from the shared rotors. The paper gives no numbers for this figure.")
+except (OSError, StopIteration, KeyError) as e:
+    w(f"(no run: {e})")
+w("")
 w("## Reproduce")
 w("")
 w("    scripts/reproduce-paper          # into out/paper/, then this file")
