@@ -62,14 +62,14 @@ def sweep(text):
     return out
 
 
-def metrics(name, integ, case):
+def metrics(name, integ, case, loop=None):
     d = os.path.join(OUT, "t6", f"{name}-{integ}-{case}")
     try:
         with open(os.path.join(d, "summary.json")) as f:
             s = json.load(f)
     except OSError:
         return None
-    m = s["metrics"][case]
+    m = s["metrics"][loop or case]
     scale = 180 / math.pi if m.get("unit") == "rad" else 1.0
     r = {"status": s.get("status"), "abort": s.get("abort_reason"), "dur": s.get("sim_time_s"),
          "rt": m.get("response_time_s"),
@@ -291,7 +291,7 @@ w("Each loop's unit step from the hover at 10 m (`scenarios/paper-table-6.yaml`:
   "300 s runs), on the Table 7 vehicle. Response time: 2 % settling after the step "
   "(band 2 % of the unit step: 0.02 m, 0.02 deg; '–': did not settle); steady-state error: reference minus the mean "
   "of the last 10 % of the run. RK2: the paper's fixed-step Runge–Kutta 2 at 0.05 s; CVODE: "
-  "variable-step BDF with the controller at 1 kHz (`--set integrator.kind=cvode --set run.dt=0.001`).")
+  "variable-step Adams (CVODE) with the controller at 1 kHz (`--set integrator.kind=cvode --set run.dt=0.001`).")
 w("")
 w("| loop | paper: response time (s) | paper: ss error | gains | integrator | ours: response time (s) | ours: ss error | overshoot (%) | max abs error | verdict |")
 w("| --- | ---: | ---: | --- | --- | ---: | ---: | ---: | ---: | --- |")
@@ -307,6 +307,22 @@ for l in CASES:
                 continue
             w(f"| {l} | {prt} | {psse} {unit} | {lab} | {ilab} | {fmt(r['rt'])} | "
               f"{fmt(r['sse'])} {unit} | {fmt(r['os'])} | {fmt(r['maxerr'])} {unit} | {verdict(r, unit)} |")
+w("")
+w("Altitude at several levels (the paper: \"a hovering flight at an altitude of multi-levels\"): "
+  "the same 1 m unit step from hovers at 2, 10 and 50 m, RK2 at 0.05 s.")
+w("")
+w("| hover level (m) | gains | ours: response time (s) | ours: ss error (m) | overshoot (%) | verdict |")
+w("| ---: | --- | ---: | ---: | ---: | --- |")
+for h in (2, 10, 50):
+    for name, lab in (("paper", "Table 5"), ("zn", "ZN (ours)")):
+        r = metrics(name, "rk2", "altitude" if h == 10 else f"altitude-at-{h}", "altitude")
+        if r is None:
+            w(f"| {h} | {lab} | no run | | | |")
+            continue
+        w(f"| {h} | {lab} | {fmt(r['rt'])} | {fmt(r['sse'])} | {fmt(r['os'])} | {verdict(r, 'm')} |")
+w("")
+w("The model has no altitude-dependent term (constant air density and gravity), so the level "
+  "changes nothing but the starting point: the responses agree across levels.")
 w("")
 w("Labelled interpretations of Table 5's units (RK2 0.05 s only; not the model's reading): "
   "*parallel* reads T_i and T_d as the gains K_i, K_d of `u = k_c e + K_i ∫e + K_d de/dt`; "
