@@ -34,12 +34,12 @@
 #include <string.h>
 
 #include "hx_cascade.h"
+#include "hx_cascade_keys.h"
 #include "hx_math.h"
 #include "hx_traj.h"
 
 #define RATE_BW_MAX 30.0         /* rad/s, cap of the rate-loop crossover */
 #define TILT_MAX_DEG 35.0        /* deg, cap of the thrust tilt */
-#define CASC_MAX_VALUES 9        /* most numbers one key takes (an inertia as rows) */
 
 /* the design bandwidths from the period and the actuator lag */
 static void cascade_bandwidths(hx_cascade_cfg *cfg)
@@ -129,147 +129,94 @@ int hx_cascade_defaults(const hx_scenario *sc, hx_cascade_cfg *cfg)
 
 /* ---------------------------------------------------------------- keys */
 
-typedef enum { KEY_BOOL, KEY_SCALAR, KEY_VEC3, KEY_INERTIA } key_kind;
-typedef enum { CLASS_TIMING, CLASS_VEHICLE, CLASS_BANDWIDTH, CLASS_GAIN } key_class;
-
-/* One key of the `cascade:` section. */
-typedef struct {
-  const char *name;   /* key in the file */
-  key_class cls;      /* when it is applied and what it re-derives */
-  key_kind kind;      /* how many numbers it takes */
-  size_t offset;      /* field in hx_cascade_cfg */
-  double scale;       /* file units to config units (deg to rad) */
-  double lo;          /* smallest value allowed */
-  int strict;         /* 1: the value must be > lo; 0: >= lo */
-} casc_key;
-
-#define DEG (HX_PI / 180.0)
-#define F(field) offsetof(hx_cascade_cfg, field)
-static const casc_key casc_keys[] = {
-  {"use_massprops", CLASS_VEHICLE, KEY_BOOL, F(use_massprops), 1, 0, 0},
-  {"alloc_about_cg", CLASS_VEHICLE, KEY_BOOL, F(alloc_about_cg), 1, 0, 0},
-  {"period", CLASS_TIMING, KEY_SCALAR, F(period), 1, 0, 1},
-  {"tau_act", CLASS_TIMING, KEY_SCALAR, F(tau_act), 1, 0, 0},
-  {"mass", CLASS_VEHICLE, KEY_SCALAR, F(mass), 1, 0, 1},
-  {"inertia", CLASS_VEHICLE, KEY_INERTIA, F(inertia), 1, -INFINITY, 0},
-  {"bw_rate", CLASS_BANDWIDTH, KEY_SCALAR, F(bw_rate), 1, 0, 1},
-  {"bw_att", CLASS_BANDWIDTH, KEY_SCALAR, F(bw_att), 1, 0, 1},
-  {"bw_pos", CLASS_BANDWIDTH, KEY_SCALAR, F(bw_pos), 1, 0, 1},
-  {"ff_lead", CLASS_GAIN, KEY_SCALAR, F(ff_lead), 1, 0, 0},
-  {"pos_kp", CLASS_GAIN, KEY_VEC3, F(pos_kp), 1, 0, 0},
-  {"pos_ki", CLASS_GAIN, KEY_VEC3, F(pos_ki), 1, 0, 0},
-  {"pos_kd", CLASS_GAIN, KEY_VEC3, F(pos_kd), 1, 0, 0},
-  {"pos_int_lim", CLASS_GAIN, KEY_VEC3, F(pos_int_lim), 1, 0, 0},
-  {"tilt_max", CLASS_GAIN, KEY_SCALAR, F(tilt_max), DEG, 0, 1},
-  {"thrust_min", CLASS_GAIN, KEY_SCALAR, F(thrust_min), 1, 0, 0},
-  {"att_kp", CLASS_GAIN, KEY_VEC3, F(att_kp), 1, 0, 0},
-  {"rate_max", CLASS_GAIN, KEY_VEC3, F(rate_max), DEG, 0, 1},
-  {"att_ff", CLASS_GAIN, KEY_SCALAR, F(att_ff), 1, 0, 0},
-  {"att_ff_tau", CLASS_GAIN, KEY_SCALAR, F(att_ff_tau), 1, 0, 0},
-  {"rate_kp", CLASS_GAIN, KEY_VEC3, F(rate_kp), 1, 0, 0},
-  {"rate_ki", CLASS_GAIN, KEY_VEC3, F(rate_ki), 1, 0, 0},
-  {"rate_kd", CLASS_GAIN, KEY_VEC3, F(rate_kd), 1, 0, 0},
-  {"rate_d_tau", CLASS_GAIN, KEY_SCALAR, F(rate_d_tau), 1, 0, 0},
-  {"rate_int_lim", CLASS_GAIN, KEY_VEC3, F(rate_int_lim), 1, 0, 0},
-};
-#undef F
-#define N_KEYS ((int)(sizeof(casc_keys) / sizeof(casc_keys[0])))
-
-/* the key of that name, or NULL */
-static const casc_key *find_key(const char *name)
-{
-  for (int i = 0; i < N_KEYS; i++)
-    if (strcmp(casc_keys[i].name, name) == 0)
-      return &casc_keys[i];
-  return NULL;
-}
-
-/* the valid keys, comma-separated, for a message */
-static void key_list(char *buf, size_t len)
-{
-  size_t used = 0;
-  buf[0] = 0;
-  for (int i = 0; i < N_KEYS && used < len; i++)
-    used += snprintf(buf + used, len - used, "%s%s", i ? ", " : "", casc_keys[i].name);
-}
-
-/* check the count and range of the numbers a key is given */
-static int check_values(const casc_key *k, const double *v, int nv, char *err, size_t errlen)
-{
-  int want_ok = (k->kind == KEY_BOOL || k->kind == KEY_SCALAR) ? nv == 1
-                : k->kind == KEY_VEC3 ? (nv == 1 || nv == 3)
-                                      : (nv == 3 || nv == 9);
-  if (!want_ok) {
-    const char *want = k->kind == KEY_VEC3 ? "a number or [x, y, z]"
-                       : k->kind == KEY_INERTIA ? "[Jxx, Jyy, Jzz] or three rows"
-                       : k->kind == KEY_BOOL ? "true or false" : "a number";
-    snprintf(err, errlen, "%s: expected %s (got %d numbers)", k->name, want, nv);
-    return -1;
-  }
-  for (int i = 0; i < nv; i++) {
-    if (!isfinite(v[i]) || (k->strict ? !(v[i] > k->lo) : !(v[i] >= k->lo))) {
-      snprintf(err, errlen, "%s: must be %s %g (got %g)", k->name, k->strict ? ">" : ">=", k->lo, v[i]);
-      return -1;
-    }
-  }
-  return 0;
-}
-
-/* write a key's numbers into the config */
-static int store_values(hx_cascade_cfg *cfg, const casc_key *k, const double *v, int nv, char *err,
-                        size_t errlen)
-{
-  char *base = (char *)cfg + k->offset;
-  if (k->kind == KEY_BOOL) {
-    *(int *)base = v[0] != 0;
-    return 0;
-  }
-  double *d = (double *)base;
-  if (k->kind == KEY_SCALAR) {
-    d[0] = v[0] * k->scale;
-  } else if (k->kind == KEY_VEC3) {
-    for (int i = 0; i < 3; i++)
-      d[i] = v[nv == 1 ? 0 : i] * k->scale;
-  } else {
-    double J[9] = {0};
-    for (int i = 0; i < 9; i++)
-      J[i] = nv == 3 ? (i % 4 == 0 ? v[i / 4] : 0) : v[i];
-    if (hx_m3_asymmetry(J) > 1e-9 || !hx_m3_is_spd(J)) {
-      snprintf(err, errlen, "%s: must be symmetric and positive definite", k->name);
-      return -1;
-    }
-    hx_m3_copy(d, J);
-  }
-  return 0;
-}
-
 /* set one key without re-deriving anything */
-static int set_raw(hx_cascade_cfg *cfg, const casc_key *k, const double *v, int nv, char *err,
+static int set_raw(hx_cascade_cfg *cfg, const hx_cascade_key *k, const double *v, int nv, char *err,
                    size_t errlen)
 {
-  if (check_values(k, v, nv, err, errlen) != 0)
+  char msg[256];
+  if (hx_cascade_key_check(k, v, nv, msg, sizeof(msg)) != 0) {
+    snprintf(err, errlen, "%s: %s", k->name, msg);
     return -1;
-  return store_values(cfg, k, v, nv, err, errlen);
+  }
+  hx_cascade_key_store(cfg, k, v, nv);
+  return 0;
+}
+
+/* "KEY: unknown key (valid keys: ...)" into err */
+static int unknown_key(const char *key, char *err, size_t errlen)
+{
+  char keys[512];
+  hx_cascade_key_list(keys, sizeof(keys));
+  snprintf(err, errlen, "%s: unknown key (valid keys: %s)", key ? key : "?", keys);
+  return -1;
 }
 
 /* set one key; design keys re-derive the gains */
 int hx_cascade_set(hx_cascade_cfg *cfg, const char *key, const double *v, int nv, char *err,
                    size_t errlen)
 {
-  const casc_key *k = find_key(key);
-  if (!k) {
-    char keys[512];
-    key_list(keys, sizeof(keys));
-    snprintf(err, errlen, "%s: unknown key (valid keys: %s)", key, keys);
-    return -1;
-  }
+  const hx_cascade_key *k = hx_cascade_key_find(key);
+  if (!k)
+    return unknown_key(key, err, errlen);
   if (set_raw(cfg, k, v, nv, err, errlen) != 0)
     return -1;
-  if (k->cls == CLASS_TIMING)
+  if (k->cls == HX_CKEY_TIMING)
     cascade_bandwidths(cfg);
-  if (k->cls != CLASS_GAIN && k->kind != KEY_BOOL)
+  if (k->cls != HX_CKEY_GAIN && k->kind != HX_CKEY_BOOL)
     hx_cascade_derive(cfg);
   return 0;
+}
+
+/* "name:line: cascade.<message>" into err */
+static int section_error(char *err, size_t errlen, const char *name, int line, const char *msg)
+{
+  snprintf(err, errlen, "%s:%d: cascade.%s", name, line, msg);
+  return -1;
+}
+
+/* apply the settings of one class, in order; returns 0, or -1 with a message */
+static int apply_class(const hx_cascade_setting *set, int n, hx_cascade_key_class cls,
+                       hx_cascade_cfg *cfg, const char *name, char *err, size_t errlen)
+{
+  for (int i = 0; i < n; i++) {
+    const hx_cascade_key *k = hx_cascade_key_find(set[i].key);
+    char msg[640];
+    if (!k) {
+      unknown_key(set[i].key, msg, sizeof(msg));
+      return section_error(err, errlen, name, set[i].line, msg);
+    }
+    if (k->cls == cls && set_raw(cfg, k, set[i].v, set[i].nv, msg, sizeof(msg)) != 0)
+      return section_error(err, errlen, name, set[i].line, msg);
+  }
+  return 0;
+}
+
+/* lay settings over cfg: timing (then bandwidths follow), vehicle and bandwidths (then the
+ * gains follow), then explicit gains; nothing is changed on an error */
+static int apply_settings(const hx_cascade_setting *set, int n, hx_cascade_cfg *cfg,
+                          const char *name, char *err, size_t errlen)
+{
+  hx_cascade_cfg tmp = *cfg;
+  if (n == 0)
+    return 0;
+  if (apply_class(set, n, HX_CKEY_TIMING, &tmp, name, err, errlen) != 0)
+    return -1;
+  if (tmp.period != cfg->period || tmp.tau_act != cfg->tau_act)
+    cascade_bandwidths(&tmp);
+  if (apply_class(set, n, HX_CKEY_VEHICLE, &tmp, name, err, errlen) != 0 ||
+      apply_class(set, n, HX_CKEY_BANDWIDTH, &tmp, name, err, errlen) != 0)
+    return -1;
+  hx_cascade_derive(&tmp);
+  if (apply_class(set, n, HX_CKEY_GAIN, &tmp, name, err, errlen) != 0)
+    return -1;
+  *cfg = tmp;
+  return 0;
+}
+
+/* lay a scenario's `cascade:` section over cfg */
+int hx_cascade_apply_scenario(const hx_scenario *sc, hx_cascade_cfg *cfg, char *err, size_t errlen)
+{
+  return apply_settings(sc->cascade, sc->n_cascade, cfg, sc->path, err, errlen);
 }
 
 /* ---------------------------------------------------------------- YAML section */
@@ -331,59 +278,37 @@ static int node_numbers(struct fy_node *n, double *v, int max)
   return count;
 }
 
-/* "name:line: cascade.<message>" into err */
-static int section_error(char *err, size_t errlen, const char *name, int line, const char *msg)
-{
-  snprintf(err, errlen, "%s:%d: cascade.%s", name, line, msg);
-  return -1;
-}
-
-/* apply the keys of one class from the mapping; returns 0, or -1 with a message */
-static int apply_class(struct fy_node *map, key_class cls, hx_cascade_cfg *cfg, const char *name,
-                       char *err, size_t errlen)
+/* the mapping's keys as settings (numbers in file units, with their lines); returns the count,
+ * or -1 with a message */
+static int collect_section(struct fy_node *map, hx_cascade_setting *set, const char *name,
+                           char *err, size_t errlen)
 {
   void *it = NULL;
   struct fy_node_pair *p;
+  int n = 0;
   while ((p = fy_node_mapping_iterate(map, &it)) != NULL) {
     struct fy_node *kn = fy_node_pair_key(p), *vn = fy_node_pair_value(p);
     const char *key = kn ? fy_node_get_scalar0(kn) : NULL;
-    const casc_key *k = key ? find_key(key) : NULL;
     char msg[640];
-    if (!k) {
-      char keys[512];
-      key_list(keys, sizeof(keys));
-      snprintf(msg, sizeof(msg), "%s: unknown key (valid keys: %s)", key ? key : "?", keys);
+    if (!hx_cascade_key_find(key)) {
+      unknown_key(key, msg, sizeof(msg));
       return section_error(err, errlen, name, node_line(kn), msg);
     }
-    if (k->cls != cls)
-      continue;
-    double v[CASC_MAX_VALUES];
-    int nv = vn ? node_numbers(vn, v, CASC_MAX_VALUES) : -1;
+    if (n >= HX_CASC_MAX_SETTINGS) {
+      snprintf(msg, sizeof(msg), "%s: more than %d keys", key, HX_CASC_MAX_SETTINGS);
+      return section_error(err, errlen, name, node_line(kn), msg);
+    }
+    int nv = vn ? node_numbers(vn, set[n].v, HX_CASC_MAX_VALUES) : -1;
     if (nv < 0) {
       snprintf(msg, sizeof(msg), "%s: expected plain numbers", key);
       return section_error(err, errlen, name, node_line(vn ? vn : kn), msg);
     }
-    if (set_raw(cfg, k, v, nv, msg, sizeof(msg)) != 0)
-      return section_error(err, errlen, name, node_line(vn), msg);
+    snprintf(set[n].key, sizeof(set[n].key), "%s", key);
+    set[n].nv = nv;
+    set[n].line = node_line(vn ? vn : kn);
+    n++;
   }
-  return 0;
-}
-
-/* lay the section over cfg: timing (then bandwidths follow), vehicle and bandwidths (then the
- * gains follow), then explicit gains */
-static int apply_section(struct fy_node *map, hx_cascade_cfg *cfg, const char *name, char *err,
-                         size_t errlen)
-{
-  double period = cfg->period, tau = cfg->tau_act;
-  if (apply_class(map, CLASS_TIMING, cfg, name, err, errlen) != 0)
-    return -1;
-  if (cfg->period != period || cfg->tau_act != tau)
-    cascade_bandwidths(cfg);
-  if (apply_class(map, CLASS_VEHICLE, cfg, name, err, errlen) != 0 ||
-      apply_class(map, CLASS_BANDWIDTH, cfg, name, err, errlen) != 0)
-    return -1;
-  hx_cascade_derive(cfg);
-  return apply_class(map, CLASS_GAIN, cfg, name, err, errlen);
+  return n;
 }
 
 /* lay the `cascade:` mapping of a YAML text over cfg */
@@ -405,10 +330,9 @@ int hx_cascade_load_section(const char *text, size_t len, const char *name, hx_c
     snprintf(err, errlen, "%s:%d: cascade: expected a mapping", name, node_line(map));
     rc = -1;
   } else if (map) {
-    hx_cascade_cfg tmp = *cfg;
-    rc = apply_section(map, &tmp, name, err, errlen);
-    if (rc == 0)
-      *cfg = tmp;
+    hx_cascade_setting set[HX_CASC_MAX_SETTINGS];
+    int n = collect_section(map, set, name, err, errlen);
+    rc = n < 0 ? -1 : apply_settings(set, n, cfg, name, err, errlen);
   }
   fy_document_destroy(doc);
   return rc;

@@ -28,6 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hx_cascade_keys.h"
 #include "hx_math.h"
 
 #define HX_BASE_DEPTH 16     /* longest chain of base files */
@@ -1845,6 +1846,79 @@ static int read_motion(hx_ld *ld, hx_node *n, const hx_node *parent, void *base)
   return 0;
 }
 
+/* ------------------------------------------------------------ cascade */
+
+/* a cascade key's value as numbers: a bool (for a bool key), a number, a list of numbers or a
+ * list of rows of numbers; returns the count, or -1 with a message */
+static int cascade_numbers(hx_ld *ld, const hx_node *n, const hx_cascade_key *k, double *v)
+{
+  int b = 0, count = 0;
+  if (n->kind == HN_SCALAR && k->kind == HX_CKEY_BOOL) {
+    return val_bool(ld, n, &b) < 0 ? -1 : (v[0] = b, 1);
+  }
+  if (n->kind == HN_SCALAR) {
+    return val_number(ld, n, 0, v) < 0 ? -1 : 1;
+  }
+  if (n->kind != HN_SEQ || n->n == 0) {
+    return ld_fail(ld, n, "expected a number or a list of numbers, got %s", node_what(n));
+  }
+  for (int i = 0; i < n->n; i++) {
+    const hx_node *row = n->item[i];
+    int cells = row->kind == HN_SEQ ? row->n : 1;
+    size_t mark = key_push_index(ld, i);
+    int rc = count + cells > HX_CASC_MAX_VALUES ? ld_fail(ld, row, "more than %d numbers", HX_CASC_MAX_VALUES) : 0;
+    for (int j = 0; rc == 0 && j < cells; j++) {
+      rc = val_number(ld, row->kind == HN_SEQ ? row->item[j] : row, 0, &v[count++]);
+    }
+    key_pop(ld, mark);
+    if (rc < 0) {
+      return -1;
+    }
+  }
+  return count;
+}
+
+/* cascade: the cascade controller's settings (docs/controllers.md), each key checked here and
+ * kept as given; hx_cascade_apply_scenario lays them over the gains derived from the vehicle */
+static int read_cascade(hx_ld *ld, hx_node *n, const hx_node *parent, void *base)
+{
+  hx_scenario *sc = base;
+  (void)parent;
+  sc->n_cascade = 0;
+  if (!n) {
+    return 0;
+  }
+  if (n->kind != HN_MAP) {
+    return ld_fail(ld, n, "expected a mapping, got %s", node_what(n));
+  }
+  if (n->n > HX_CASC_MAX_SETTINGS) {
+    return ld_fail(ld, n, "more than %d keys", HX_CASC_MAX_SETTINGS);
+  }
+  for (int i = 0; i < n->n; i++) {
+    const hx_cascade_key *k = hx_cascade_key_find(n->key[i]);
+    hx_cascade_setting *set = &sc->cascade[i];
+    size_t mark = key_push(ld, n->key[i]);
+    int rc = 0;
+    char msg[HX_MSG_MAX / 2];
+    if (!k) {
+      hx_cascade_key_list(msg, sizeof(msg));
+      rc = ld_err_key(ld, n->item[i]->src, n->key_line[i], ld->key, "unknown key (valid keys: %s)", msg);
+    } else if ((set->nv = cascade_numbers(ld, n->item[i], k, set->v)) < 0) {
+      rc = -1;
+    } else if (hx_cascade_key_check(k, set->v, set->nv, msg, sizeof(msg)) != 0) {
+      rc = ld_fail(ld, n->item[i], "%s", msg);
+    }
+    key_pop(ld, mark);
+    if (rc < 0) {
+      return -1;
+    }
+    snprintf(set->key, sizeof(set->key), "%s", k->name);
+    set->line = n->key_line[i];
+    sc->n_cascade = i + 1;
+  }
+  return 0;
+}
+
 /* output limits in order */
 static int check_pid(hx_ld *ld, const hx_node *map, const hx_node *parent, void *base)
 {
@@ -1875,11 +1949,27 @@ static const hx_field ctl_f[] = {
 };
 static const hx_table ctl_tab = TABLE(ctl_f, NULL, NULL);
 
+/* an optional trajectory in metres; absent: kind const with a NaN value, which check_root
+ * replaces by the initial position (read after the references) */
+static int read_opt_traj(hx_ld *ld, hx_node *n, const hx_node *parent, void *base)
+{
+  hx_traj *tr = base;
+  if (n) {
+    return read_traj(ld, n, parent, tr, 1);
+  }
+  memset(tr, 0, sizeof(*tr));
+  tr->kind = HX_TRAJ_CONST;
+  tr->offset = NAN;
+  return 0;
+}
+
 static const hx_field ref_f[] = {
   REQ("altitude", FT_TRAJ, hx_scenario, ref[HX_LOOP_ALT], CK_NONE),
   REQ("roll", FT_TRAJ_ANG, hx_scenario, ref[HX_LOOP_ROLL], CK_NONE),
   REQ("pitch", FT_TRAJ_ANG, hx_scenario, ref[HX_LOOP_PITCH], CK_NONE),
   REQ("yaw", FT_TRAJ_ANG, hx_scenario, ref[HX_LOOP_YAW], CK_NONE),
+  {.key = "north", .type = FT_CUSTOM, .off = offsetof(hx_scenario, ref_ne[0]), .custom = read_opt_traj},
+  {.key = "east", .type = FT_CUSTOM, .off = offsetof(hx_scenario, ref_ne[1]), .custom = read_opt_traj},
 };
 static const hx_table ref_tab = TABLE(ref_f, NULL, NULL);
 
@@ -1913,8 +2003,23 @@ static const hx_field root_f[] = {
   GROUP("references", &ref_tab),
   {.key = "settling_band", .type = FT_SUB, .off = 0, .sub = &band_tab},
   GROUP("initial", &init_tab),
+  {.key = "cascade", .type = FT_CUSTOM, .off = 0, .custom = read_cascade},
 };
-static const hx_table root_tab = TABLE(root_f, NULL, NULL);
+
+/* absent north / east references hold the initial position */
+static int check_root(hx_ld *ld, const hx_node *map, const hx_node *parent, void *base)
+{
+  hx_scenario *sc = base;
+  (void)ld, (void)map, (void)parent;
+  for (int i = 0; i < 2; i++) {
+    if (sc->ref_ne[i].kind == HX_TRAJ_CONST && isnan(sc->ref_ne[i].offset)) {
+      sc->ref_ne[i].offset = sc->init_pos[i];
+      hx_traj_prepare(&sc->ref_ne[i]);
+    }
+  }
+  return 0;
+}
+static const hx_table root_tab = TABLE(root_f, NULL, check_root);
 
 /* ----------------------------------------------------------- entry points */
 

@@ -22,6 +22,16 @@
 
 #define HX_PATH_MAX 512
 #define HX_TEXT_MAX 256
+#define HX_CASC_MAX_SETTINGS 32   /* keys of a scenario's `cascade:` section */
+#define HX_CASC_KEY_MAX 32        /* bytes of one such key's name */
+
+/* One key of a scenario's `cascade:` section as given, already checked (hx_cascade_keys). */
+typedef struct {
+  char key[HX_CASC_KEY_MAX];      /* key name */
+  double v[9];                    /* its numbers in file units (degrees where the key says; bools 0/1) */
+  int nv;                         /* how many of them */
+  int line;                       /* line of the key in its file, for messages */
+} hx_cascade_setting;
 
 typedef struct {
   char path[HX_PATH_MAX];           /* file it was loaded from ("<string>" for text) */
@@ -43,12 +53,17 @@ typedef struct {
   int ctrl_period;                  /* base steps per controller update, >= 1 */
   hx_paperctl_cfg pid;              /* the paper's four PIDs */
   hx_traj ref[HX_NLOOPS];           /* references: altitude m, roll / pitch / yaw rad */
+  hx_traj ref_ne[2];                /* m, references of O's north and east position (W, NED);
+                                     * absent: constant at initial.position (position loops only) */
   double metric_band[HX_NLOOPS];    /* absolute settling half-band: m, rad */
 
   double init_pos[3];               /* m, airframe origin O in W (NED; altitude = -z) */
   double init_euler[3];             /* rad, initial roll, pitch, yaw */
   int init_trim;                    /* 1: start at the hover trim (rotors and controller) */
   unsigned seed;                    /* seed of every random draw in the run */
+
+  int n_cascade;                    /* keys in the `cascade:` section (0: none) */
+  hx_cascade_setting cascade[HX_CASC_MAX_SETTINGS]; /* the cascade controller's settings, in file order */
 } hx_scenario;
 
 /* load, merge and validate a scenario file with KEY=VALUE settings laid over it; returns 0,

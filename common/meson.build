@@ -17,7 +17,7 @@ hx_ctl = static_library('hx_ctl', 'hx_pid.c', 'hx_traj.c', 'hx_metrics.c',
 hx_ctl_dep = declare_dependency(link_with : hx_ctl, include_directories : inc_common,
   dependencies : m_dep)
 
-hx_scen = static_library('hx_scen', 'hx_scenario.c',
+hx_scen = static_library('hx_scen', 'hx_scenario.c', 'hx_cascade_keys.c',
   dependencies : [hx_model_dep, hx_ctl_dep, fyaml_dep])
 hx_scen_dep = declare_dependency(link_with : hx_scen, include_directories : inc_common,
   dependencies : [hx_model_dep, hx_ctl_dep, fyaml_dep])

@@ -2,11 +2,13 @@
  *
  * Same contract as hexsim-controller-pid (docs/controllers.md): it answers each VehicleState k
  * (k = 0, P, 2P, ...; P = controller.period) with ActuatorCommand k held for P steps, and reads
- * no StepGrant. Gains: hx_cascade_defaults from the scenario. Reference: O holds the horizontal
- * position it had at step 0 and the scenario's altitude reference (with its rate and
- * acceleration as feed-forward); heading from the yaw reference.
+ * no StepGrant. Gains: hx_cascade_defaults from the scenario, then the scenario's `cascade:`
+ * section laid over them (hx_cascade_apply_scenario). Reference: O follows the scenario's
+ * north, east (default: the initial position) and altitude references, each with its rate and
+ * acceleration as feed-forward; heading from the yaw reference.
  *
- * --massprops turns use_massprops on, with the arm's mass properties of step k computed here by
+ * use_massprops (`cascade: {use_massprops: true}`, or --massprops, which overrides the
+ * scenario) feeds the arm's mass properties forward, with the arm's mass properties of step k computed here by
  * hx_armsim_massprops, the very function the arm calls for its ArmMassProps samples (the arm's
  * motion is prescribed by the scenario), rather than read from that topic: the start-up
  * barrier makes only the arm's writer match the plant (docs/controllers.md, "Mass properties"). */
@@ -17,6 +19,7 @@
 
 #include "hx_armsim.h"
 #include "hx_cascade.h"
+#include "hx_cascade_keys.h"
 #include "hx_ctlsim.h"
 
 typedef struct {
@@ -24,19 +27,19 @@ typedef struct {
   hx_cascade_cfg cfg;            /* gains, from the scenario */
   hx_cascade_state st;           /* integrators, filters, the held command */
   int hold;                      /* P, base steps each command holds for */
-  double xy0[2];                 /* m, horizontal position of O at step 0: the reference */
 } ctl;
 
-/* the reference at t: hold O's start position horizontally, follow the altitude reference */
+/* the reference at t: the north, east and altitude references (NED: down = -altitude), with
+ * their rates and accelerations as feed-forward */
 static void ctl_ref(const ctl *c, double t, hx_cascade_ref *ref)
 {
   const hx_scenario *sc = &c->shell.peer.sc;
   double alt, alt_d, alt_dd;
   memset(ref, 0, sizeof(*ref));
+  for (int i = 0; i < 2; i++)
+    hx_traj_eval(&sc->ref_ne[i], t, &ref->pos[i], &ref->vel[i], &ref->acc[i]);
   hx_traj_eval(&sc->ref[HX_LOOP_ALT], t, &alt, &alt_d, &alt_dd);
   hx_traj_eval(&sc->ref[HX_LOOP_YAW], t, &ref->yaw, NULL, NULL);
-  ref->pos[0] = c->xy0[0];
-  ref->pos[1] = c->xy0[1];
   ref->pos[2] = -alt;
   ref->vel[2] = -alt_d;
   ref->acc[2] = -alt_dd;
@@ -53,8 +56,6 @@ static int cascade_law(svc_ctl *shell, const hx_vehicle_msg *st, hx_cmd_msg *cmd
   hx_massprops mp;
   (void)err;
   (void)errlen;
-  if (st->step == 0)
-    memcpy(c->xy0, st->pos_o, sizeof(c->xy0));
   memcpy(meas.pos, st->pos_o, sizeof(meas.pos));
   memcpy(meas.vel, st->vel_o, sizeof(meas.vel));
   memcpy(meas.q, st->quat, sizeof(meas.q));
@@ -93,11 +94,12 @@ int main(int argc, char **argv)
 {
   svc_args a;
   ctl *c;
+  char err[1024];
   int massprops = take_massprops(&argc, argv);
   int r = svc_args_parse(&a, argc, argv, 0,
                          "The cascade controller (position, attitude, rate, allocation), gains\n"
-                         "from the scenario's vehicle. --massprops: feed the arm's mass properties\n"
-                         "forward (use_massprops).");
+                         "from the scenario's vehicle and its `cascade:` section. --massprops: feed the\n"
+                         "arm's mass properties forward (use_massprops), whatever the scenario says.");
   if (r)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
   svc_signals_install();
@@ -111,8 +113,14 @@ int main(int argc, char **argv)
     svc_peer_fail(peer, "the cascade cannot hover this vehicle (hx_cascade_defaults)");
     svc_peer_unlock(peer);
     r = svc_peer_exit_setup(peer);
+  } else if (hx_cascade_apply_scenario(&peer->sc, &c->cfg, err, sizeof(err)) < 0) {
+    svc_peer_lock(peer);
+    svc_peer_fail(peer, "%s", err);
+    svc_peer_unlock(peer);
+    r = svc_peer_exit_setup(peer);
   } else {
-    c->cfg.use_massprops = massprops;
+    if (massprops)
+      c->cfg.use_massprops = 1;
     c->hold = hx_ctlsim_hold(&peer->sc);
     hx_cascade_reset(&c->cfg, &c->st);
     r = svc_ctl_run(&c->shell);

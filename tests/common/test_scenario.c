@@ -322,6 +322,24 @@ static const bad_case bad_cases[] = {
    "--set:1: run.duration: YAML syntax error: flow sequence without a closing bracket"},
   {"scenarios/manipulator.yaml", "arm.bodies[3].mass=-7", "--set:1: arm.bodies[3].mass: must be > 0 (got -7)"},
   {"scenarios/manipulator.yaml", "run[0]=1", "--set:1: run[0]: cannot index: not a sequence"},
+  // the cascade's section and the horizontal references
+  {"tests/bad/cascade-unknown-key.yaml", NULL,
+   "tests/bad/cascade-unknown-key.yaml:5: cascade.rate_kpp: unknown key (valid keys: use_massprops, "
+   "alloc_about_cg, period, tau_act, mass, inertia, bw_rate, bw_att, bw_pos, ff_lead, pos_kp, pos_ki, "
+   "pos_kd, pos_int_lim, tilt_max, thrust_min, att_kp, rate_max, att_ff, att_ff_tau, rate_kp, rate_ki, "
+   "rate_kd, rate_d_tau, rate_int_lim)"},
+  {"tests/bad/cascade-range.yaml", NULL, "tests/bad/cascade-range.yaml:4: cascade.tilt_max: must be > 0 (got -10)"},
+  {"tests/bad/cascade-not-bool.yaml", NULL,
+   "tests/bad/cascade-not-bool.yaml:4: cascade.use_massprops: expected true or false, got 'yes'"},
+  {"tests/bad/ref-north.yaml", NULL,
+   "tests/bad/ref-north.yaml:6: references.north.points[2]: times must increase (5 s after 10 s)"},
+  {"scenarios/hover-arm.yaml", "cascade.rate_kp=[1, 2]",
+   "--set:1: cascade.rate_kp: expected a number or [x, y, z] (got 2 numbers)"},
+  {"scenarios/hover-arm.yaml", "cascade.inertia=[1, 2, -3]",
+   "--set:1: cascade.inertia: must be symmetric and positive definite"},
+  {"scenarios/hover-arm.yaml", "cascade=3", "--set:1: cascade: expected a mapping, got a scalar"},
+  {"scenarios/hover-arm.yaml", "references.east=[1, 2]",
+   "--set:1: references.east: expected a trajectory (a number, or a mapping with kind), got a sequence"},
 };
 
 /* every bad file and setting fails with its exact message, and flatten refuses it too */
@@ -517,6 +535,43 @@ static void test_hover_arm(void)
 }
 
 /* text in memory: a name in messages, no base; infinities only where allowed */
+/* the cascade's section is kept key by key in file order, and reaches the services through the
+ * flattened text; north / east references default to the initial position */
+static void test_cascade_section(void)
+{
+  static hx_scenario sc, sc2;
+  char err[ERRLEN];
+  CHECK(load_ok("scenarios/hover-arm.yaml", NULL, 0, &sc) == 0);
+  CHECK(sc.n_cascade == 0);
+  for (int i = 0; i < 2; i++) {
+    double v, vd, vdd;
+    hx_traj_eval(&sc.ref_ne[i], 7.0, &v, &vd, &vdd);
+    CHECK_NEAR(v, sc.init_pos[i], 0);
+    CHECK(vd == 0 && vdd == 0);
+  }
+  const char *sets[] = {"cascade.use_massprops=true", "cascade.inertia=[[20, 0, 0], [0, 30, 0], [0, 0, 40]]",
+                        "cascade.rate_kp=4", "initial.position=[3, -2, -10]",
+                        "references.north={kind: waypoints, points: [[0, 3], [10, 8]]}"};
+  CHECK(load_ok("scenarios/hover-arm.yaml", sets, 5, &sc) == 0);
+  CHECK(sc.n_cascade == 3);
+  CHECK_STR(sc.cascade[0].key, "use_massprops");
+  CHECK(sc.cascade[0].nv == 1 && sc.cascade[0].v[0] == 1);
+  CHECK_STR(sc.cascade[1].key, "inertia");
+  CHECK(sc.cascade[1].nv == 9 && sc.cascade[1].v[4] == 30);
+  CHECK_STR(sc.cascade[2].key, "rate_kp");
+  CHECK(sc.cascade[2].nv == 1 && sc.cascade[2].v[0] == 4);
+  double n10, e10;
+  hx_traj_eval(&sc.ref_ne[0], 10.0, &n10, NULL, NULL);
+  hx_traj_eval(&sc.ref_ne[1], 10.0, &e10, NULL, NULL);
+  CHECK_NEAR(n10, 8, 1e-12);
+  CHECK_NEAR(e10, -2, 0);  // east absent: the initial position
+  char *text = hx_scenario_flatten("scenarios/hover-arm.yaml", sets, 5, err, sizeof(err));
+  CHECK(text != NULL);
+  CHECK(text && hx_scenario_load_string(text, strlen(text), "RunParams", &sc2, err, sizeof(err)) == 0);
+  CHECK(sc2.n_cascade == 3 && sc2.cascade[1].v[8] == 40 && sc2.cascade[0].v[0] == 1);
+  free(text);
+}
+
 static void test_string(void)
 {
   static hx_scenario sc;
@@ -550,5 +605,6 @@ int main(void)
   test_set();
   test_hover_arm();
   test_string();
+  test_cascade_section();
   return hx_check_done();
 }
