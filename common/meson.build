@@ -30,6 +30,11 @@ hx_sim = static_library('hx_sim', 'hx_msg.c', 'hx_plantsim.c', 'hx_armsim.c', 'h
 hx_sim_dep = declare_dependency(link_with : hx_sim, include_directories : inc_common,
   dependencies : hx_scen_dep)
 
+# Controller comparison: figures of a run's files against the scenario's references.
+hx_cmp = static_library('hx_cmp', 'hx_compare.c', dependencies : hx_scen_dep)
+hx_cmp_dep = declare_dependency(link_with : hx_cmp, include_directories : inc_common,
+  dependencies : hx_scen_dep)
+
 # Identification: compound-pendulum inertia, and geometry fitted to mass-property tables.
 hx_ident = static_library('hx_ident', 'hx_pendulum.c', 'hx_fit.c',
   dependencies : hx_kin_dep)
@@ -48,4 +53,4 @@ hx_tune_dep = declare_dependency(link_with : hx_tune, include_directories : inc_
   dependencies : hx_sim_dep)
 
 hxcommon_dep = declare_dependency(dependencies : [hx_kin_dep, hx_model_dep, hx_ctl_dep, hx_scen_dep,
-  hx_sim_dep, hx_ident_dep, hx_ctl2_dep, hx_tune_dep])
+  hx_sim_dep, hx_ident_dep, hx_ctl2_dep, hx_tune_dep, hx_cmp_dep])

@@ -22,6 +22,7 @@ unit_tests = {
   'pendulum' : hx_ident_dep,
   'fit' : hx_ident_dep,
   'tune' : hx_tune_dep,
+  'compare' : hx_cmp_dep,
 }
 foreach name, dep : unit_tests
   exe = executable('test_' + name, 'common' / 'test_' + name + '.c', dependencies : dep)
