@@ -54,6 +54,9 @@ int cli_fit_main(int argc, char **argv);
 /* the tune subcommand */
 int cli_tune_main(int argc, char **argv);
 
+/* the compare subcommand */
+int cli_compare_main(int argc, char **argv);
+
 /* the security subcommand */
 int cli_security_main(int argc, char **argv);
 

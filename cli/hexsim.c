@@ -14,6 +14,7 @@ static const cli_command commands[] = {
   {"pendulum", "a moment of inertia from a compound-pendulum swing period", cli_pendulum_main},
   {"fit-geometry", "fit a scenario's unknown dimensions to the paper's Tables 2 and 3", cli_fit_main},
   {"tune", "Ziegler-Nichols tuning of one of a scenario's PID loops", cli_tune_main},
+  {"compare", "run a scenario once per controller over DDS and tabulate their figures", cli_compare_main},
   {"security", "generate a DDS Security set: CA, identities, governance, permissions", cli_security_main},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);

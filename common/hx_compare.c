@@ -195,9 +195,21 @@ static void csv_close(csv_file *c)
   free(c->line);
 }
 
-/* feed every state row of dir/state.csv */
+/* one row of the error series: t, |p - p_ref|, attitude error in degrees */
+static void series_row(FILE *series, double t, const double pos[3], const double ref[3],
+                       const double q[4], const double q_ref[4])
+{
+  double e2 = 0, dot = 0;
+  for (int i = 0; i < 3; i++)
+    e2 += (pos[i] - ref[i]) * (pos[i] - ref[i]);
+  for (int i = 0; i < 4; i++)
+    dot += q[i] * q_ref[i];
+  fprintf(series, "%.9g,%.9g,%.9g\n", t, sqrt(e2), hx_rad2deg(2.0 * acos(fmin(fabs(dot), 1.0))));
+}
+
+/* feed every state row of dir/state.csv (and write its errors to series) */
 static int read_states(const hx_scenario *sc, const hx_compare_cfg *cfg, hx_compare_acc *acc,
-                       const char *dir, char *err, size_t errlen)
+                       const char *dir, FILE *series, char *err, size_t errlen)
 {
   static const char *const names[] = {"t", "pos_o_x", "pos_o_y", "pos_o_z", "q_w", "q_x", "q_y", "q_z"};
   int col[8], rc;
@@ -207,6 +219,8 @@ static int read_states(const hx_scenario *sc, const hx_compare_cfg *cfg, hx_comp
   while (rc == 0 && (rc = csv_next(&c, col, 8, v, err, errlen)) > 0) {
     hx_compare_reference(sc, v[0], ref, q_ref);
     hx_compare_state(cfg, acc, v[0], &v[1], ref, &v[4], q_ref);
+    if (series)
+      series_row(series, v[0], &v[1], ref, &v[4], q_ref);
     rc = 0;
   }
   csv_close(&c);
@@ -236,7 +250,7 @@ static int read_commands(const hx_compare_cfg *cfg, hx_compare_acc *acc, const c
   return rc;
 }
 
-int hx_compare_run(const hx_scenario *sc, const hx_compare_cfg *cfg, const char *dir,
+int hx_compare_run(const hx_scenario *sc, const hx_compare_cfg *cfg, const char *dir, FILE *series,
                    hx_compare_metrics *m, char *err, size_t errlen)
 {
   hx_compare_acc acc;
@@ -245,7 +259,9 @@ int hx_compare_run(const hx_scenario *sc, const hx_compare_cfg *cfg, const char 
     return -1;
   }
   hx_compare_begin(cfg, &acc);
-  if (read_states(sc, cfg, &acc, dir, err, errlen) < 0 || read_commands(cfg, &acc, dir, err, errlen) < 0)
+  if (series)
+    fprintf(series, "t[s],pos_err[m],att_err[deg]\n");
+  if (read_states(sc, cfg, &acc, dir, series, err, errlen) < 0 || read_commands(cfg, &acc, dir, err, errlen) < 0)
     return -1;
   hx_compare_finish(cfg, &acc, m);
   return 0;

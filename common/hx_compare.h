@@ -18,6 +18,7 @@
 #define HX_COMPARE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "hx_scenario.h"
 
@@ -75,9 +76,10 @@ int hx_compare_motion_window(const hx_scenario *sc, double *t0, double *t1);
 void hx_compare_reference(const hx_scenario *sc, double t, double pos_ref[3], double q_ref[4]);
 
 /* the figures of the run whose output folder is dir (state.csv, command.csv), with the
- * references of sc; returns 0, or -1 with "FILE: message" (a missing column or file, a short
- * row) in err */
-int hx_compare_run(const hx_scenario *sc, const hx_compare_cfg *cfg, const char *dir,
+ * references of sc; series (NULL: none) gets a CSV of the errors of every state row,
+ * "t[s],pos_err[m],att_err[deg]". Returns 0, or -1 with "FILE:LINE: message" (a missing file
+ * or column, a row without a number) in err */
+int hx_compare_run(const hx_scenario *sc, const hx_compare_cfg *cfg, const char *dir, FILE *series,
                    hx_compare_metrics *m, char *err, size_t errlen);
 
 #endif

@@ -2,7 +2,7 @@
  *
  * Window [1, 3] s, two rotors limited to [0, 100] rad/s. States: at t = 1 an error (3, 4, 0) m
  * (|e|^2 = 25), at t = 2 an error (0, 0, 2) m (4) and the attitude rolled 30 deg, at t = 3 none;
- * at t = 0 and 4 (outside) large errors and a 90 deg attitude that must not count. So the
+ * at t = 0 and 4 (outside) large errors and a 180 deg attitude that must not count. So the
  * position RMSE is sqrt(29 / 3), the altitude RMSE sqrt(4 / 3), the attitude error 30 deg.
  * Commands: (50, 50) from t = 0 (effort 0.5 per s), (100, 0) at t = 2 (both rotors at a limit,
  * effort 1 per s), (50, 50) at t = 2.5: effort 0.5 x 1 + 1 x 0.5 + 0.5 x 0.5 = 1.25 s over the
@@ -99,20 +99,28 @@ static void test_files(void)
     fprintf(f, "%d,%.17g,%.17g,%.17g,0\n", i, cmds[i][0], cmds[i][1], cmds[i][2]);
   fclose(f);
   hx_compare_metrics m;
-  CHECK(hx_compare_run(&sc, &cfg, dir, &m, err, sizeof(err)) == 0);
+  char *text = NULL;
+  size_t len = 0;
+  FILE *series = open_memstream(&text, &len);
+  CHECK(hx_compare_run(&sc, &cfg, dir, series, &m, err, sizeof(err)) == 0);
   check_hand(&m);
+  fclose(series);
+  // the error series: one row per state, |e| and the attitude error in degrees
+  const char *want_series = "t[s],pos_err[m],att_err[deg]\n0,100.498756,180\n1,5,0\n2,2,30\n3,0,0\n";
+  CHECK(text && strncmp(text, want_series, strlen(want_series)) == 0);
+  free(text);
 
   // a run with fewer rotors in its command file than the scenario: the column is named
   hx_compare_cfg three = cfg;
   three.n_rotors = 3;
-  CHECK(hx_compare_run(&sc, &three, dir, &m, err, sizeof(err)) == -1);
+  CHECK(hx_compare_run(&sc, &three, dir, NULL, &m, err, sizeof(err)) == -1);
   char want[600];
   snprintf(want, sizeof(want), "%s/command.csv:1: no column omega3 in the header", dir);
   CHECK(strcmp(err, want) == 0);
   unlink(path);
   snprintf(path, sizeof(path), "%s/state.csv", dir);
   unlink(path);
-  CHECK(hx_compare_run(&sc, &cfg, dir, &m, err, sizeof(err)) == -1);
+  CHECK(hx_compare_run(&sc, &cfg, dir, NULL, &m, err, sizeof(err)) == -1);
   snprintf(want, sizeof(want), "%s/state.csv: cannot read: No such file or directory", dir);
   CHECK(strcmp(err, want) == 0);
   rmdir(dir);
