@@ -444,7 +444,8 @@ static int write_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_c
              "rotor commands (ω_max = %g rad/s; %d rotors at hover speed ω_h for T s give "
              "%d (ω_h/ω_max)² T); saturation time = the time any rotor command is at ω_min = %g "
              "or ω_max (within %g rad/s).\n\n"
-             "![position and attitude errors](comparison.png)\n",
+             "Plots of both errors against time: `comparison.png` and `.svg` in the output folder; "
+             "each run's folder, `errors.csv` the errors row by row, and `NAME.log` its log.\n",
           cfg->omega_max, cfg->n_rotors, cfg->n_rotors, cfg->omega_min, cfg->sat_tol);
   if (fclose(f) != 0) {
     cli_error(CMD, "error writing %s", path);

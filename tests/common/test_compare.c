@@ -137,6 +137,11 @@ static void test_scenario(void)
   CHECK(hx_compare_motion_window(&sc, &t0, &t1) == 0);
   CHECK_NEAR(t0, 0.001, 1e-12);
   CHECK_NEAR(t1, 19.999, 1e-12);
+  // the comparison scenario: the arm moves from 5 s to 45 s, as its comments say
+  CHECK(hx_scenario_load("scenarios/controllers-arm-disturbance.yaml", NULL, 0, &sc, err, sizeof(err)) == 0);
+  CHECK(hx_compare_motion_window(&sc, &t0, &t1) == 0);
+  CHECK_NEAR(t0, 5.001, 1e-12);
+  CHECK_NEAR(t1, 44.999, 1e-12);
   // the arm held: no window
   CHECK(hx_scenario_load("scenarios/manipulator.yaml", NULL, 0, &sc, err, sizeof(err)) == 0);
   CHECK(hx_compare_motion_window(&sc, &t0, &t1) == -1);

@@ -23,10 +23,11 @@
 #include "hx_scenario.h"
 
 #define ERRLEN 1024
-#define NSHIPPED 3
+#define NSHIPPED 4
 
 static const char *const shipped[NSHIPPED] = {
   "scenarios/paper-table7.yaml", "scenarios/manipulator.yaml", "scenarios/hover-arm.yaml",
+  "scenarios/controllers-arm-disturbance.yaml",
 };
 
 /* a mkstemp/mkdtemp template in $TMPDIR (or /tmp) */
