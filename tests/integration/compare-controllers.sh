@@ -35,4 +35,12 @@ rc=$?
 [ "$rc" -eq 1 ] || fail "a bad --set: exit $rc, not 1"
 grep -q '^--set:1: cascade.rate_kpp: unknown key' "$TMP/bad.stderr" || fail "a bad --set: $(cat "$TMP/bad.stderr")"
 [ ! -e "$TMP/bad" ] || fail "a bad --set still made the output folder"
+
+# usage and an unknown controller, refused before anything runs
+"$HEXSIM" compare --help | grep -q '^usage: hexsim compare SCENARIO' || fail "compare --help printed no usage"
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --controllers pid,nosuch \
+  --out "$TMP/bad2" > /dev/null 2> "$TMP/bad2.stderr"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "no controller 'nosuch'" "$TMP/bad2.stderr" ||
+  fail "an unknown controller: exit $rc, $(cat "$TMP/bad2.stderr")"
 finish
