@@ -468,7 +468,7 @@ static int write_script(const cmp_opts *o, const hx_compare_cfg *cfg)
   }
   fprintf(gp, "# Written by hexsim compare. Redraw with: gnuplot comparison.gp (in this folder)\n"
               "set datafile separator comma\nset encoding utf8\nset key top left\n"
-              "set grid lc rgb '#d8d8d8'\nset xlabel 't (s)'\n"
+              "set grid lc rgb '#d8d8d8'\nset xlabel 't (s)'\nset lmargin 12\n"
               "set object 1 rect from %g, graph 0 to %g, graph 1 back fc rgb '#f2f2f2' fs solid noborder\n",
           cfg->t0, cfg->t1);
   for (int e = 0; e < 2; e++) {
