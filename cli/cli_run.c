@@ -40,6 +40,7 @@ typedef struct {
   char out[1024];               /* output directory */
   const char *only;             /* --only list, or NULL for every service */
   const char *dds_config;       /* --dds-config, or NULL */
+  const char *secure;           /* --secure DIR (a `hexsim security init` set), or NULL */
   char run_id[64];              /* --run-id or a generated one */
   const char *domain;           /* --domain, as given */
   const char *window;           /* --window, as given */
@@ -76,8 +77,8 @@ static void usage(FILE *out)
 {
   fprintf(out,
           "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
-          "                  [--run-id ID] [--domain N] [--dds-config FILE] [--window W]\n"
-          "                  [--startup-timeout S] [--deadline S] [--controller NAME]\n"
+          "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
+          "                  [--window W] [--startup-timeout S] [--deadline S] [--controller NAME]\n"
           "                  [--controller-cmd COMMAND] [--quiet]\n"
           "                  [--no-report] [--inprocess]\n"
           "\n"
@@ -94,6 +95,9 @@ static void usage(FILE *out)
           "  --domain N           DDS domain id (default 0)\n"
           "  --dds-config FILE    Cyclone DDS configuration (default: $CYCLONEDDS_URI, else the\n"
           "                       shipped loopback-only config/cyclonedds-loopback.xml)\n"
+          "  --secure DIR         DDS Security on: every service (and this launcher, for RunStatus)\n"
+          "                       uses its identity's configuration DIR/SERVICE.xml of a\n"
+          "                       `hexsim security init DIR` set; excludes --dds-config\n"
           "  --window W           steps the clock grants ahead (default 64; 1 = strict lock-step);\n"
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
@@ -171,15 +175,41 @@ static int runs_here(const run_opts *o, const char *name)
   return 0;
 }
 
+/* check --secure: not with --dds-config, and DIR/SERVICE.xml readable for the launcher and every
+ * service started here (the services check again, naming the file); 0, or -1 with a message */
+static int check_secure(const run_opts *o)
+{
+  char file[1200];
+  if (!o->secure)
+    return 0;
+  if (o->dds_config) {
+    cli_error(CMD, "--secure and --dds-config exclude each other (--secure DIR uses DIR/SERVICE.xml)");
+    return -1;
+  }
+  for (int i = -1; i < N_SERVICES; i++) {
+    const char *name = i < 0 ? "launcher" : service_names[i];
+    if (i >= 0 && !runs_here(o, name))
+      continue;
+    snprintf(file, sizeof file, "%s/%s.xml", o->secure, name);
+    if (access(file, R_OK) != 0) {
+      cli_error(CMD, "--secure %s: %s: %s (make the set with `hexsim security init %s`)", o->secure,
+                file, strerror(errno), o->secure);
+      return -1;
+    }
+  }
+  return 0;
+}
+
 /* parse the command line; 0, 1 for --help, -1 on a usage error */
 static int parse_args(int argc, char **argv, run_opts *o)
 {
-  enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_WINDOW, O_STARTUP, O_DEADLINE,
+  enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_SECURE, O_WINDOW, O_STARTUP, O_DEADLINE,
          O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS };
   static const struct option longopts[] = {
     {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
     {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
     {"domain", required_argument, NULL, O_DOMAIN},   {"dds-config", required_argument, NULL, O_DDS},
+    {"secure", required_argument, NULL, O_SECURE},
     {"window", required_argument, NULL, O_WINDOW},   {"startup-timeout", required_argument, NULL, O_STARTUP},
     {"deadline", required_argument, NULL, O_DEADLINE}, {"controller", required_argument, NULL, O_CONTROLLER},
     {"controller-cmd", required_argument, NULL, O_CONTROLLER_CMD},
@@ -204,6 +234,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     case O_RUNID: snprintf(o->run_id, sizeof o->run_id, "%s", optarg); break;
     case O_DOMAIN: o->domain = optarg; break;
     case O_DDS: o->dds_config = optarg; break;
+    case O_SECURE: o->secure = optarg; break;
     case O_WINDOW: o->window = optarg; break;
     case O_STARTUP: o->startup_timeout = optarg; break;
     case O_DEADLINE: o->deadline = optarg; break;
@@ -229,7 +260,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     cli_error(CMD, "--dds-config %s: %s", o->dds_config, strerror(errno));
     return -1;
   }
-  return 0;
+  return check_secure(o);
 }
 
 /* mkdir -p; 0 or -1 */
@@ -248,7 +279,7 @@ static int make_dirs(const char *path)
   return (mkdir(tmp, 0755) != 0 && errno != EEXIST) ? -1 : 0;
 }
 
-/* the arguments every service takes: run id, domain, configuration, quiet */
+/* the arguments every service takes: run id, domain, configuration or security set, quiet */
 static void common_args(cli_proc *p, run_opts *o)
 {
   cli_proc_arg(p, "--run-id");
@@ -260,6 +291,10 @@ static void common_args(cli_proc *p, run_opts *o)
   if (o->dds_config) {
     cli_proc_arg(p, "--dds-config");
     cli_proc_arg(p, (char *)o->dds_config);
+  }
+  if (o->secure) {
+    cli_proc_arg(p, "--secure");
+    cli_proc_arg(p, (char *)o->secure);
   }
   if (o->startup_timeout) {
     cli_proc_arg(p, "--startup-timeout");
@@ -384,7 +419,7 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
 /* the DDS side of the launcher: a reader of RunStatus in the run's partition */
 static dds_entity_t status_reader(const svc_args *a, dds_entity_t *pp)
 {
-  *pp = svc_participant(a);
+  *pp = svc_participant(a, "launcher");
   dds_entity_t topic = svc_topic(a, *pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
   return svc_reader(a, *pp, topic, SVC_QOS_STATE, NULL);
 }
@@ -598,6 +633,7 @@ static int launch(run_opts *o, const hx_scenario *sc)
   snprintf(a.run_id, sizeof a.run_id, "%s", o->run_id);
   a.domain = o->domain ? atoi(o->domain) : 0;
   a.dds_config = o->dds_config;
+  a.secure = o->secure;
   dds_entity_t pp, rd = status_reader(&a, &pp);
   run_watch w;
   memset(&w, 0, sizeof w);
@@ -628,15 +664,15 @@ static int launch(run_opts *o, const hx_scenario *sc)
   poll_status(rd, &w, o->run_id);
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
-  dds_delete(pp);
+  svc_participant_delete(pp);
   return conclude(o, procs, n, &w);
 }
 
 /* the run in this process (hx_cosim): the outcome line, the table and the report as for a distributed run */
 static int run_inprocess(const run_opts *o, const hx_scenario *sc)
 {
-  if (o->only || o->dds_config || o->domain || o->window || o->controller_cmd) {
-    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --domain, --window, "
+  if (o->only || o->dds_config || o->secure || o->domain || o->window || o->controller_cmd) {
+    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
               "--controller-cmd");
     return 2;
   }

@@ -241,7 +241,7 @@ static void clk_endpoints(clk *c)
 {
   const svc_args *a = c->args;
   dds_listener_t *l;
-  c->pp = svc_participant(a);
+  c->pp = svc_participant(a, "clock");
   c->wr_params = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
                                                 SVC_QOS_STATE), SVC_QOS_STATE, 0);
   c->wr_status = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus",
@@ -464,7 +464,7 @@ int main(int argc, char **argv)
   pthread_mutex_unlock(&c.lock);
   r = clk_loop(&c);
   clk_finish(&c);
-  dds_delete(c.pp);
+  svc_participant_delete(c.pp);
   free(rp.scenario);
   free(rp.participants._buffer);
   pthread_mutex_destroy(&c.lock);

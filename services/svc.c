@@ -60,7 +60,7 @@ void svc_log(const char *prog, const char *fmt, ...)
 /* ---- command line ---- */
 
 enum {
-  OPT_RUN_ID = 256, OPT_DOMAIN, OPT_DDS_CONFIG, OPT_SCENARIO, OPT_SET, OPT_OUT, OPT_WINDOW,
+  OPT_RUN_ID = 256, OPT_DOMAIN, OPT_DDS_CONFIG, OPT_SECURE, OPT_SCENARIO, OPT_SET, OPT_OUT, OPT_WINDOW,
   OPT_ACK_EVERY, OPT_DEADLINE, OPT_STARTUP, OPT_TIMEOUT, OPT_PARTICIPANTS, OPT_QUIET
 };
 
@@ -73,6 +73,8 @@ static void svc_usage(const char *prog, unsigned which, const char *what)
          "  --domain N             DDS domain id (default 0)\n"
          "  --dds-config FILE      Cyclone DDS configuration (default: $CYCLONEDDS_URI, else the\n"
          "                         shipped loopback-only config/cyclonedds-loopback.xml)\n"
+         "  --secure DIR           DDS Security on: the configuration DIR/SERVICE.xml of a\n"
+         "                         `hexsim security init DIR` set (excludes --dds-config)\n"
          "  --startup-timeout S    bound of every start-up wait, s (default 30)\n"
          "  --quiet                no progress lines\n"
          "  -h, --help             this text\n");
@@ -167,6 +169,7 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
     {"run-id", required_argument, NULL, OPT_RUN_ID},
     {"domain", required_argument, NULL, OPT_DOMAIN},
     {"dds-config", required_argument, NULL, OPT_DDS_CONFIG},
+    {"secure", required_argument, NULL, OPT_SECURE},
     {"scenario", required_argument, NULL, OPT_SCENARIO},
     {"set", required_argument, NULL, OPT_SET},
     {"out", required_argument, NULL, OPT_OUT},
@@ -212,6 +215,7 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
       strcpy(a->run_id, optarg);
       break;
     case OPT_DDS_CONFIG: a->dds_config = optarg; break;
+    case OPT_SECURE: a->secure = optarg; break;
     case OPT_SCENARIO: a->scenario = optarg; break;
     case OPT_SET:
       if (a->nsets == SVC_MAX_SETS) {
@@ -232,6 +236,11 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
     svc_log(prog, "unexpected argument \"%s\" (see --help)", argv[optind]);
     return -1;
   }
+  if (a->secure && a->dds_config) {
+    /* which configuration a secured service runs with must not depend on option order */
+    svc_log(prog, "--secure and --dds-config exclude each other (--secure DIR uses DIR/SERVICE.xml)");
+    return -1;
+  }
   if ((which & SVC_OPT_SCENARIO) && !a->scenario) {
     svc_log(prog, "--scenario FILE is required (see --help)");
     return -1;
@@ -241,22 +250,61 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
 
 /* ---- DDS ---- */
 
+void svc_exit_setup(void)
+{
+  /* no exit handlers: with DDS Security on, OpenSSL's would free its state while Cyclone's
+   * threads (still running, the domain not deleted) encrypt with it, and crash the process */
+  fflush(NULL);
+  _exit(SVC_EXIT_SETUP);
+}
+
+void svc_participant_delete(dds_entity_t pp)
+{
+  dds_entity_t dom = dds_get_parent(pp);
+  /* the domain, and with it the participant: deleting only the participant leaves the domain's
+   * threads running into exit() (see svc_exit_setup) */
+  dds_delete(dom > 0 ? dom : pp);
+}
+
 dds_entity_t svc_check_rc(const char *prog, dds_entity_t rc, const char *what, const char *file,
                           int line)
 {
   if (rc < 0) {
     fprintf(stderr, "%s: fatal: %s: %s (%s:%d)\n", prog, what, dds_strretcode(-rc), file, line);
-    exit(SVC_EXIT_SETUP);
+    svc_exit_setup();
   }
   return rc;
 }
 
-/* the configuration to use: --dds-config, else $CYCLONEDDS_URI, else the shipped file (malloc'd) */
-static char *svc_dds_config(const svc_args *a)
+/* the configuration file of identity `role` in the --secure set (malloc'd "file://" URI); exits
+ * naming the file if it is not there or not readable */
+static char *svc_secure_config(const svc_args *a, const char *role)
+{
+  char *file = malloc(strlen(a->secure) + strlen(role) + 8), *abs, *res;
+  FILE *f;
+  sprintf(file, "%s/%s.xml", a->secure, role);
+  if (!(f = fopen(file, "r")) || !(abs = realpath(file, NULL))) {
+    svc_log(a->prog, "fatal: --secure %s: %s: %s (make the set with `hexsim security init %s`)",
+            a->secure, file, strerror(errno), a->secure);
+    svc_exit_setup();
+  }
+  fclose(f);
+  free(file);
+  res = malloc(strlen(abs) + 8);
+  sprintf(res, "file://%s", abs);
+  free(abs);
+  return res;
+}
+
+/* the configuration to use: --secure DIR/role.xml, else --dds-config, else $CYCLONEDDS_URI, else
+ * the shipped file (malloc'd) */
+static char *svc_dds_config(const svc_args *a, const char *role)
 {
   const char *file = a->dds_config;
   const char *env = getenv("CYCLONEDDS_URI");
   char *res, *abs;
+  if (a->secure)
+    return svc_secure_config(a, role);
   if (!file && env && *env)
     return strdup(env);
   if (!file)
@@ -264,7 +312,7 @@ static char *svc_dds_config(const svc_args *a)
   if (!(abs = realpath(file, NULL))) {
     svc_log(a->prog, "fatal: DDS configuration %s: %s%s", file, strerror(errno),
             a->dds_config ? "" : " (the shipped default; pass --dds-config FILE or set CYCLONEDDS_URI)");
-    exit(SVC_EXIT_SETUP);
+    svc_exit_setup();
   }
   res = malloc(strlen(abs) + 8);
   sprintf(res, "file://%s", abs);
@@ -272,19 +320,30 @@ static char *svc_dds_config(const svc_args *a)
   return res;
 }
 
-dds_entity_t svc_participant(const svc_args *a)
+dds_entity_t svc_participant(const svc_args *a, const char *role)
 {
-  char *cfg = svc_dds_config(a);
-  dds_entity_t dom = dds_create_domain((dds_domainid_t)a->domain, cfg);
+  char *cfg = svc_dds_config(a, role);
+  dds_entity_t dom = dds_create_domain((dds_domainid_t)a->domain, cfg), pp;
   if (dom < 0) {
     svc_log(a->prog, "fatal: DDS domain %d with configuration %s: %s", a->domain, cfg,
             dds_strretcode(-dom));
     free(cfg);
-    exit(SVC_EXIT_SETUP);
+    svc_exit_setup();
+  }
+  /* the security plugins load (and check the identity, the CA and the signed documents) only
+   * when the participant is made: Cyclone has logged its reason on stderr by then */
+  if ((pp = dds_create_participant((dds_domainid_t)a->domain, NULL, NULL)) < 0) {
+    if (a->secure)
+      svc_log(a->prog, "fatal: DDS Security did not initialise with %s as %s: %s (Cyclone's reason, "
+              "if any, is above)", cfg + 7, role, dds_strretcode(-pp));
+    else
+      svc_log(a->prog, "fatal: dds_create_participant with configuration %s: %s", cfg,
+              dds_strretcode(-pp));
+    free(cfg);
+    svc_exit_setup();
   }
   free(cfg);
-  return SVC_CHECK(a->prog, dds_create_participant((dds_domainid_t)a->domain, NULL, NULL),
-                   "dds_create_participant");
+  return pp;
 }
 
 /* QoS of a topic class; depth > 0 makes a keep-last writer history of that depth (caller deletes) */

@@ -1,6 +1,6 @@
 /* svc: the layer every co-simulation service shares, over Cyclone DDS.
  *
- * - svc_args: the common command line (--run-id, --domain, --dds-config, ...).
+ * - svc_args: the common command line (--run-id, --domain, --dds-config, --secure, ...).
  * - svc_dds: one check pattern for DDS calls, the domain configuration, the
  *   QoS of each topic class (docs/topics.md), topics, readers and writers.
  * - svc_peer: a gating participant's side of the step protocol
@@ -50,6 +50,7 @@ typedef struct {
   char run_id[64];                  /* run id: [A-Za-z0-9_.-], 1..63 characters */
   int domain;                       /* DDS domain id */
   const char *dds_config;           /* --dds-config file, or NULL */
+  const char *secure;               /* --secure DIR (a `hexsim security init` set), or NULL */
   const char *scenario;             /* --scenario file (clock), or NULL */
   const char *sets[SVC_MAX_SETS];   /* --set KEY=VALUE (clock) */
   int nsets;                        /* number of sets */
@@ -89,8 +90,13 @@ typedef enum {
   SVC_QOS_STREAM    /* per-step data: reliable, volatile, keep-all */
 } svc_qos_class;
 
-/* the participant of a service on its domain with the chosen configuration */
-dds_entity_t svc_participant(const svc_args *a);
+/* exit with SVC_EXIT_SETUP after a fatal setup error (stdio flushed, no exit handlers) */
+void svc_exit_setup(void) __attribute__((noreturn));
+/* delete a participant of svc_participant and its domain, so that no DDS thread outlives it */
+void svc_participant_delete(dds_entity_t pp);
+/* the participant of a service on its domain with the chosen configuration; with --secure, that
+ * of identity `role` (DIR/<role>.xml: clock, plant, arm, controller, logger, launcher) */
+dds_entity_t svc_participant(const svc_args *a, const char *role);
 /* topic of the given type and class */
 dds_entity_t svc_topic(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
                        const char *name, svc_qos_class cls);

@@ -207,14 +207,17 @@ static void svc_peer_endpoints(svc_peer *p)
   const svc_args *a = p->args;
   dds_entity_t t_params = svc_topic(a, p->pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE);
   dds_entity_t t_status = svc_topic(a, p->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
-  dds_entity_t t_grant = svc_topic(a, p->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant", SVC_QOS_STATE);
   dds_entity_t t_ack = svc_topic(a, p->pp, &hexsim_StepAck_desc, "hexsim_StepAck", SVC_QOS_STATE);
   dds_listener_t *l;
   p->rd_params = svc_reader(a, p->pp, t_params, SVC_QOS_STATE, NULL);
   l = svc_data_listener(svc_peer_on_status, p);
   p->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);
   dds_delete_listener(l);
+  /* a topic only where it is read or written: under DDS Security a participant may create only
+   * the topics its permissions grant (docs/security.md), and the controller and the logger have
+   * no grant for StepGrant */
   if (p->reads_grants) {
+    dds_entity_t t_grant = svc_topic(a, p->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant", SVC_QOS_STATE);
     l = svc_data_listener(svc_peer_on_grant, p);
     p->rd_grant = svc_reader(a, p->pp, t_grant, SVC_QOS_STATE, l);
     dds_delete_listener(l);
@@ -239,7 +242,7 @@ void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned fl
   p->state = hexsim_RUN_WAITING;
   p->timeout = a->timeout;
   pthread_mutex_init(&p->lock, NULL);
-  p->pp = svc_participant(a);
+  p->pp = svc_participant(a, name);
   p->ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
   p->guard = SVC_CHECK(a->prog, dds_create_guardcondition(p->pp), "dds_create_guardcondition");
   SVC_CHECK(a->prog, dds_waitset_attach(p->ws, p->guard, 0), "dds_waitset_attach");
@@ -520,6 +523,6 @@ void svc_peer_fini(svc_peer *p)
 {
   svc_peer_linger(p);
   svc_peer_leave(p);
-  dds_delete(p->pp);
+  svc_participant_delete(p->pp);
   pthread_mutex_destroy(&p->lock);
 }
