@@ -71,7 +71,8 @@ static void usage(FILE *out)
           "  permissions.xml, permissions.p7s each service may write and read only its own topics\n"
           "  SERVICE.xml                      a Cyclone DDS configuration for that service, with\n"
           "                                   its <Security> section (absolute file: URIs into DIR)\n"
-          "Keys are written 0600. See docs/security.md.\n"
+          "Keys are written 0600. `hexsim run SCENARIO --secure DIR` (or --secure DIR on a\n"
+          "service) runs with it. See docs/security.md.\n"
           "\n"
           "  --force        replace an existing set in DIR\n"
           "  --hosts LIST   comma-separated addresses of the deployment's hosts: the\n"
@@ -529,7 +530,7 @@ static int init_main(int argc, char **argv)
     return 1;
   }
   printf("hexsim security: a DDS Security set for clock, plant, arm, controller, logger and "
-         "launcher in %s (use DIR/SERVICE.xml as the service's Cyclone configuration)\n", o.abs);
+         "launcher in %s (run with `hexsim run SCENARIO --secure %s`)\n", o.abs, o.abs);
   return 0;
 }
 
