@@ -20,3 +20,4 @@ foreach name, src : services
   service_exes += {name : executable('hexsim-' + name, src, dependencies : svc_dep,
     install : true)}
 endforeach
+subdir('fastdds')
