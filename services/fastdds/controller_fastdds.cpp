@@ -605,8 +605,8 @@ int Controller::exit_setup() const
   return state_ == hexsim::RUN_ABORTED || clock_gone_ ? kExitAbort : kExitSetup;
 }
 
-// after a failure, wait (bounded) until the clock has the reason; then unregister this
-// participant's StepAck instance, so that the clock sees it leave at once (not at the lease)
+// after a failure, wait (bounded) until the clock has the reason; then leave, so that the clock
+// sees this controller go at once (not when its lease runs out)
 void Controller::finish()
 {
   bool needed, gone;
@@ -624,12 +624,13 @@ void Controller::finish()
   }
   if (gone || acked_ < -1)
     return;
-  hexsim::StepAck key;
-  key.run_id(o_.run_id);
-  key.participant("controller");
-  if (wr_ack_->unregister_instance(&key, fdds::HANDLE_NIL) ==
-      ReturnCode_t::RETCODE_OK)
-    wr_ack_->wait_for_acknowledgments(Duration_t(0, 500000000));
+  // Not unregister_instance: Fast DDS 2.9 sends an unregistration with only the key's MD5 hash
+  // (the key, run_id + participant, is longer than 16 bytes) and no serialized key, which
+  // Cyclone cannot map back to the instance ("keyhash is MD5 and can't be converted to key
+  // value") and drops. Deleting the writer is announced by its GUID (discovery), which Cyclone
+  // does understand: the instance then has no writer, and the clock sees this controller leave.
+  pub_->delete_datawriter(wr_ack_);
+  wr_ack_ = nullptr;
 }
 
 }  // namespace

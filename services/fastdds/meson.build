@@ -12,7 +12,8 @@ if have_cpp
   fastcdr_dep = cpp.find_library('fastcdr', required : false, has_headers : ['fastcdr/Cdr.h'])
   fastdds_found = fastdds_dep.found() and fastcdr_dep.found() and fastddsgen.found()
 endif
-fastdds_controller = disabler()
+fastdds_targets = []          # the controller, for the tests' depends
+fastdds_controller_path = ''  # its path, '' when it is not built (its test then skips)
 
 if fastdds_found
   fastdds_types = custom_target('hexsim_fastdds_types',
@@ -26,6 +27,8 @@ if fastdds_found
     cpp_args : ['-DHEXSIM_FASTDDS_PROFILE="' + fastdds_profile + '"'],
     override_options : ['cpp_std=c++14'],
     install : true)
+  fastdds_targets = [fastdds_controller]
+  fastdds_controller_path = fastdds_controller.full_path()
 else
   message('hexsim-controller-fastdds not built: needs a C++ compiler, Fast DDS (libfastrtps-dev) and fastddsgen')
 endif

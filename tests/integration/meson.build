@@ -14,3 +14,9 @@ endforeach
 test('inprocess-identical', find_program('inprocess-identical.sh'), suite : 'integration',
   is_parallel : false, timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
   depends : [hexsim] + service_targets)
+
+# A controller on another DDS implementation (services/fastdds): skips when it is not built.
+test('controller-fastdds', find_program('controller-fastdds.sh'), suite : 'integration',
+  is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path(), 'FASTDDS_CONTROLLER=' + fastdds_controller_path],
+  depends : [hexsim] + service_targets + fastdds_targets)
