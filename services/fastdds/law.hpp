@@ -13,7 +13,7 @@
 namespace hxfdds {
 
 constexpr int kMaxRotors = 8;   // = hexsim::MAX_ROTORS
-constexpr int kLoops = 4;       // altitude, roll, pitch, yaw (the order of the virtual inputs u_T, u_r, u_p, u_y is not this one: see Law)
+constexpr int kLoops = 4;       // loops, in the order altitude, roll, pitch, yaw (they drive u_T, u_r, u_p, u_y)
 
 // one loop's gains, the scenario's controller.<loop> (ideal PID form)
 struct Gains {
@@ -70,6 +70,7 @@ public:
   Command update(const State &s);
 
 private:
+  // the trim from the first state's rotor speeds
   void take_trim(const State &s);
   const Params p_;
   bool started_ = false;

@@ -4,8 +4,9 @@
 # talks to the Cyclone DDS services over the loopback. The run completes; the commands in the
 # log are that controller's law, recomputed here from the logged states (derivative on the
 # measured climb rate, not the built-in pid's filtered derivative of the error); the vehicle
-# stays finite and holds the hover; the controller binds no socket outside 127.0.0.1. Then a
-# SIGKILL of it mid-run aborts the run naming the controller (its liveliness reaches Cyclone).
+# stays finite and holds the hover. Then, in a long run, the controller binds no socket outside
+# 127.0.0.1, and a SIGKILL of it aborts the run naming the controller (its liveliness reaches
+# Cyclone).
 # Skips (77) when the controller is not built (no Fast DDS or fastddsgen: scripts/install-deps).
 source "$(dirname "$0")/lib.sh"
 
