@@ -54,7 +54,8 @@ hx_val_reason hx_validate_vehicle(const hx_scenario *sc, const hx_vehicle_msg *s
 /* composite mass properties: finite, mass > 0, J_o and J_c symmetric (to 1e-9 relative) */
 hx_val_reason hx_validate_massprops(const hx_massprops *mp);
 
-/* an arm state record (for the logger): finite, n_joints = the arm's */
+/* an arm state record (for the logger): finite, its mass properties as hx_validate_massprops,
+ * n_joints = the arm's */
 hx_val_reason hx_validate_arm(const hx_scenario *sc, const hx_arm_msg *arm);
 
 /* count one verdict */
@@ -62,5 +63,9 @@ void hx_val_count(hx_val_counts *c, hx_val_reason r);
 
 /* total rejected samples */
 uint64_t hx_val_rejected_total(const hx_val_counts *c);
+
+/* "3 rejected: 2 nonfinite, 1 range" (only the reasons counted; "0 rejected" if none) into buf of
+ * len bytes, truncated to fit; returns the length written */
+size_t hx_val_format(const hx_val_counts *c, char *buf, size_t len);
 
 #endif

@@ -22,10 +22,11 @@ hx_scen = static_library('hx_scen', 'hx_scenario.c',
 hx_scen_dep = declare_dependency(link_with : hx_scen, include_directories : inc_common,
   dependencies : [hx_model_dep, hx_ctl_dep, fyaml_dep])
 
-# The participants' step logic (plant, arm, controller, logger's files) and the
-# in-process runner over it: what the services in services/ adapt to DDS.
+# The participants' step logic (plant, arm, controller, logger's files), the checks of the
+# samples they take (hx_validate) and the in-process runner over them: what the services in
+# services/ adapt to DDS.
 hx_sim = static_library('hx_sim', 'hx_msg.c', 'hx_plantsim.c', 'hx_armsim.c', 'hx_ctlsim.c',
-  'hx_records.c', 'hx_cosim.c',
+  'hx_records.c', 'hx_cosim.c', 'hx_validate.c',
   dependencies : hx_scen_dep)
 hx_sim_dep = declare_dependency(link_with : hx_sim, include_directories : inc_common,
   dependencies : hx_scen_dep)

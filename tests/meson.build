@@ -16,6 +16,7 @@ unit_tests = {
   'ctlsim' : hx_sim_dep,
   'records' : hx_sim_dep,
   'cosim' : hx_sim_dep,
+  'validate' : hx_sim_dep,
   'alloc' : hx_ctl2_dep,
   'cascade' : hx_ctl2_dep,
   'openloop' : hx_ctl2_dep,
