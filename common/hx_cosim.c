@@ -79,8 +79,9 @@ static int cosim_start(const hx_scenario *sc, cosim *c, char *err, size_t errlen
 static int cosim_finish(const hx_scenario *sc, cosim *c, const char *run_id, hx_cosim_result *res)
 {
   hx_run_summary sum = {run_id ? run_id : "inprocess", res->completed, res->reason, res->steps,
-                        res->wall_time, 0};
+                        res->wall_time, 0, 0, {{0}}};
   int bad = hx_records_close(&c->rec);
+  hx_records_services(&sum);
   if (hx_records_summary(sc, &c->rec, &sum) < 0)
     bad = -1;
   if (bad && res->completed) {

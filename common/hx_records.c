@@ -414,6 +414,32 @@ static void json_metrics(FILE *f, const hx_records *rec)
   fputs("  }\n", f);
 }
 
+void hx_records_services(hx_run_summary *sum)
+{
+  static const char *const names[] = {"plant", "arm", "controller", "logger", "clock"};
+  sum->n_services = 0;
+  for (size_t i = 0; i < sizeof(names) / sizeof(names[0]); i++) {
+    memset(&sum->rejected[i], 0, sizeof(sum->rejected[i]));
+    sum->rejected[sum->n_services++].name = names[i];
+  }
+}
+
+/* "rejected": the samples each service rejected, by reason, and their total */
+static void json_rejected(FILE *f, const hx_run_summary *sum)
+{
+  fputs("  \"rejected\": {", f);
+  for (int i = 0; i < sum->n_services && i < HX_SUM_SERVICES; i++) {
+    const hx_val_counts *c = &sum->rejected[i].counts;
+    fprintf(f, "%s\n    ", i ? "," : "");
+    json_str(f, sum->rejected[i].name ? sum->rejected[i].name : "");
+    fputs(": {", f);
+    for (int r = HX_VAL_OK + 1; r < HX_VAL_N; r++)
+      fprintf(f, "\"%s\": %llu, ", hx_val_reason_name((hx_val_reason)r), (unsigned long long)c->rejected[r]);
+    fprintf(f, "\"total\": %llu}", (unsigned long long)hx_val_rejected_total(c));
+  }
+  fputs(sum->n_services > 0 ? "\n  },\n" : "},\n", f);
+}
+
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum)
 {
   char path[HX_PATH_MAX + 32], tmp[HX_PATH_MAX + 40];
@@ -442,6 +468,7 @@ int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_ru
   fputs(",\n  \"steps_per_s\": ", f);
   json_num(f, wall > 0 ? (double)sum->steps / wall : NAN);
   fprintf(f, ",\n  \"log_every\": %d,\n  \"window\": %d,\n", sc->log_every, sum->window);
+  json_rejected(f, sum);
   json_metrics(f, rec);
   fputs("}\n", f);
   if (fclose(f) != 0)

@@ -25,6 +25,7 @@
 #include "hx_msg.h"
 #include "hx_pid.h"
 #include "hx_scenario.h"
+#include "hx_validate.h"
 
 #define HX_ROW_MAX 8192            /* bytes of the longest row */
 #define HX_CSV_BUF (1 << 16)       /* bytes of whole rows buffered per file */
@@ -54,6 +55,14 @@ typedef struct {
   int64_t n_states;                /* state samples the trackers have seen */
 } hx_records;
 
+#define HX_SUM_SERVICES 9          /* services summary.json counts rejections of: participants + the clock */
+
+/* what one service rejected, for summary.json's "rejected" */
+typedef struct {
+  const char *name;                /* the service ("plant", "arm", "controller", "logger", "clock") */
+  hx_val_counts counts;            /* its verdicts on the samples it took */
+} hx_sum_service;
+
 /* how a run ended, for summary.json */
 typedef struct {
   const char *run_id;              /* the run's id */
@@ -62,6 +71,8 @@ typedef struct {
   int64_t steps;                   /* steps done (N when completed) */
   double wall_time;                /* s, wall-clock time of the run (0: unknown) */
   int window;                      /* W the run used (0 in process) */
+  int n_services;                  /* entries of rejected[], <= HX_SUM_SERVICES */
+  hx_sum_service rejected[HX_SUM_SERVICES]; /* each service's rejected samples */
 } hx_run_summary;
 
 /* header of state.csv */
@@ -101,6 +112,10 @@ void hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_rec
 void hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a);
 /* write every buffered row out; 0, or -1 if any write failed */
 int hx_records_flush(hx_records *rec);
+/* the five services of a run in rejected[], nothing counted (the in-process runner: nothing
+ * crosses a network there) */
+void hx_records_services(hx_run_summary *sum);
+
 /* write summary.json (to a temporary name, renamed into place); 0 or -1 */
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
 /* flush and close the files; 0, or -1 if any write failed */

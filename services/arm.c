@@ -23,6 +23,9 @@ typedef struct {
   dds_entity_t wr_arm;           /* ArmStates writer */
   int64_t mp_next;               /* next step whose mass properties are to be sent */
   int64_t rec_next;              /* next PlantRecord step expected */
+  int64_t rec_last;              /* step of the last PlantRecord taken, -1 before */
+  svc_pin pin_rec;               /* the plant's PlantRecords writer */
+  hx_plant_record recs[hexsim_MAX_BATCH];   /* one PlantRecords batch as taken */
   hexsim_MassProps batch[hexsim_MAX_BATCH]; /* the sequence buffer of one ArmMassProps sample */
   hexsim_ArmState states[hexsim_MAX_BATCH];  /* the sequence buffer of one ArmStates sample */
 } armsvc;
@@ -52,24 +55,23 @@ static int arm_write_batch(armsvc *s, int64_t last)
   return 0;
 }
 
-/* the arm's states of the logged steps in one PlantRecords batch, as one ArmStates sample
- * (lock held); 0 or -1 */
-static int arm_answer_batch(armsvc *s, const hexsim_PlantRecords *b)
+/* the arm's states of the logged steps in one PlantRecords batch (a valid one: a rejected
+ * batch is counted and dropped), as one ArmStates sample (lock held); 0 or -1 */
+static int arm_answer_batch(armsvc *s, const hexsim_PlantRecords *b, const dds_sample_info_t *info)
 {
   hexsim_ArmStates out;
   dds_return_t rc;
-  uint32_t n = 0;
-  for (uint32_t j = 0; j < b->records._length; j++) {
-    const hexsim_PlantRecord *pr = &b->records._buffer[j];
-    hx_vehicle_msg v;
+  uint32_t n = 0, nrec;
+  if (!svc_take_records(&s->peer, &s->pin_rec, b, info, s->rec_next, s->rec_last, s->recs, &nrec))
+    return 0;
+  for (uint32_t j = 0; j < nrec; j++) {
+    const hx_plant_record *pr = &s->recs[j];
     hx_arm_msg am;
-    if (svc_peer_check(&s->peer, b->run_id, pr->step, s->rec_next, "PlantRecords") < 0)
-      return -1;
+    s->rec_last = pr->step;
     s->rec_next = hx_msg_record_next(&s->peer.sc, pr->step + 1);
     if (pr->step >= s->peer.steps)
       continue;
-    svc_vehicle_from(&pr->state, &v);
-    hx_armsim_record(&s->peer.sc, pr->step, &v, &am);
+    hx_armsim_record(&s->peer.sc, pr->step, &pr->state, &am);
     svc_arm_to(&am, &s->states[n++]);
   }
   if (n == 0)
@@ -98,7 +100,10 @@ static void arm_progress(armsvc *s)
   if (d > s->peer.done)
     svc_peer_done(&s->peer, d);
   /* held back by the plant's records (the mass properties only wait for the clock's grant) */
-  svc_peer_wait(&s->peer, by_records && d < s->peer.steps - 1 ? "plant" : NULL);
+  if (by_records && d < s->peer.steps - 1)
+    svc_peer_wait_for(&s->peer, "plant", "PlantRecords", s->rec_next);
+  else
+    svc_peer_wait(&s->peer, NULL);
 }
 
 /* pump: the mass properties as far as granted, in batches (lock held) */
@@ -125,7 +130,7 @@ static void arm_on_rec(dds_entity_t rd, void *arg)
   svc_peer_lock(&s->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && svc_peer_live(&s->peer) && arm_answer_batch(s, ptr[i]) < 0)
+      if (info[i].valid_data && svc_peer_live(&s->peer) && arm_answer_batch(s, ptr[i], &info[i]) < 0)
         break;
     dds_return_loan(rd, ptr, n);
   }
@@ -149,9 +154,9 @@ static int arm_endpoints(armsvc *s)
   s->rd_rec = svc_reader(a, pp, svc_topic(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
                                           SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMassProps"};
-  m[1] = (svc_match){s->wr_arm, 1, {"logger", NULL}, "ArmStates"};
-  m[2] = (svc_match){s->rd_rec, 0, {"plant", NULL}, "PlantRecords"};
+  m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMassProps", NULL};
+  m[1] = (svc_match){s->wr_arm, 1, {"logger", NULL}, "ArmStates", NULL};
+  m[2] = (svc_match){s->rd_rec, 0, {"plant", NULL}, "PlantRecords", &s->pin_rec};
   return svc_peer_ready(&s->peer, m, 3);
 }
 
@@ -167,6 +172,7 @@ int main(int argc, char **argv)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
   svc_signals_install();
   s = calloc(1, sizeof(*s));
+  s->rec_last = -1;
   svc_peer_init(&s->peer, &a, "arm", SVC_PEER_GRANTS, arm_pump, s);
   if (svc_peer_params(&s->peer) < 0 || arm_endpoints(s) < 0) {
     r = svc_peer_exit_setup(&s->peer);

@@ -30,6 +30,10 @@ typedef struct {
   int gone[SVC_MAX_PEERS];      /* 1 once its StepAck instance has no writer */
   int heard[SVC_MAX_PEERS];     /* 1 once any StepAck of it came (present, ready, ...) */
   char waiting[SVC_MAX_PEERS][32]; /* whom it said it waits for, from its last StepAck ("" = nobody) */
+  char detail[SVC_MAX_PEERS][128]; /* why it is stuck, from its last StepAck ("" = not said) */
+  svc_pin pin[SVC_MAX_PEERS];   /* the StepAck writer of each, once heard: any other is a stranger */
+  uint64_t rejected[SVC_MAX_PEERS][HX_VAL_N]; /* its counts, from its last StepAck ([0] accepted) */
+  hx_val_counts val;            /* the clock's own verdicts on the StepAck samples it took */
 
   int64_t steps;                /* N */
   double dt;                    /* s */
@@ -56,6 +60,10 @@ static void clk_status(clk *c)
   snprintf(st.culprit, sizeof(st.culprit), "%s", c->culprit);
   st.sim_time = (double)st.step * c->dt;
   st.wall_time = c->t_start > 0 ? svc_now() - c->t_start : 0.0;
+  _Static_assert(sizeof(st.rejected) == sizeof(c->rejected), "counts of every participant");
+  memcpy(st.rejected, c->rejected, sizeof(st.rejected));
+  memcpy(st.clock_rejected, c->val.rejected, sizeof(st.clock_rejected));
+  st.clock_rejected[HX_VAL_OK] = c->val.accepted;
   if (dds_write(c->wr_status, &st) < 0)
     svc_log(c->args->prog, "error: writing RunStatus failed");
 }
@@ -133,15 +141,43 @@ static void clk_advance(clk *c)
     clk_grant(c, g);
 }
 
+/* the verdict on a StepAck of participant i (-1: not one of the run): of this run, its strings
+ * terminated, its step not behind the last one taken, from the writer first heard under that
+ * name; counted; 1 if accepted (lock held) */
+static int clk_take_ack(clk *c, int i, const hexsim_StepAck *a, const dds_sample_info_t *info,
+                        hx_val_reason r)
+{
+  if (r == HX_VAL_OK && i < 0)
+    r = HX_VAL_SOURCE;
+  if (r == HX_VAL_OK && (!memchr(a->error, 0, sizeof(a->error)) ||
+                         !memchr(a->waiting_on, 0, sizeof(a->waiting_on)) ||
+                         !memchr(a->detail, 0, sizeof(a->detail))))
+    r = HX_VAL_RANGE;
+  if (r == HX_VAL_OK && a->step < c->acked[i])
+    r = HX_VAL_STALE;
+  if (r == HX_VAL_OK)
+    r = svc_pin_check(&c->pin[i], info);
+  if (!svc_val_verdict(c->args->prog, &c->val, NULL, "StepAck", a->step, r))
+    return 0;
+  if (c->pin[i].writer == 0)
+    c->pin[i].writer = info->publication_handle;
+  memcpy(c->rejected[i], a->rejected, sizeof(c->rejected[i]));
+  snprintf(c->detail[i], sizeof(c->detail[i]), "%s", a->detail);
+  return 1;
+}
+
 /* one acknowledgement sample (lock held) */
 static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_info_t *info)
 {
   char msg[256];
-  int i = clk_find(c, a->participant);
-  if (strcmp(a->run_id, c->args->run_id) != 0 || i < 0)
-    return;
+  hx_val_reason r = hx_validate_run_id(a->run_id, sizeof(a->run_id), c->args->run_id);
+  int i = r == HX_VAL_OK && memchr(a->participant, 0, sizeof(a->participant)) ?
+          clk_find(c, a->participant) : -1;
   if (!info->valid_data) {
-    if (info->instance_state == DDS_IST_ALIVE || c->gone[i])
+    /* gone: no writer left, or disposed by its own (a stranger's dispose is ignored) */
+    if (i < 0 || info->instance_state == DDS_IST_ALIVE || c->gone[i] ||
+        (info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED &&
+         svc_pin_check(&c->pin[i], info) != HX_VAL_OK))
       return;
     c->gone[i] = 1;
     if (c->acked[i] >= c->steps - 1)
@@ -155,6 +191,8 @@ static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_inf
     clk_abort(c, c->name[i], msg);
     return;
   }
+  if (!clk_take_ack(c, i, a, info, r))
+    return;
   c->heard[i] = 1;
   snprintf(c->waiting[i], sizeof(c->waiting[i]), "%s", a->waiting_on);
   if (a->error[0]) {
@@ -288,6 +326,16 @@ static int clk_chain_end(const clk *c, const int *stuck)
   return -1;
 }
 
+/* "P: step K: no valid TOPIC (2 rejected: ...)" for every stuck participant that said why, "; "
+ * between them (lock held) */
+static void clk_details(const clk *c, const int *stuck, char *buf, size_t len)
+{
+  for (int i = 0; i < c->n; i++)
+    if (stuck[i] && c->heard[i] && !c->gone[i] && c->detail[i][0])
+      snprintf(buf + strlen(buf), len - strlen(buf), "%s%s: %s", buf[0] ? "; " : "", c->name[i],
+               c->detail[i]);
+}
+
 /* "; P waits for X" for every stuck participant that said whom it waits for (lock held) */
 static void clk_waits(const clk *c, const int *stuck, char *buf, size_t len)
 {
@@ -328,17 +376,19 @@ static void clk_startup_expired(clk *c)
   clk_abort(c, j >= 0 ? c->name[j] : "", msg);
 }
 
-/* the step deadline passed: name whom each participant waits for; the culprit is the end of the
- * waiting chain, else (nobody said) the first of the slowest (lock held) */
+/* the step deadline passed: name why a participant is stuck where samples were rejected, and
+ * whom each participant waits for; the culprit is the end of the waiting chain, else (nobody
+ * said) the first of the slowest (lock held) */
 static void clk_deadline_expired(clk *c)
 {
-  char who[200] = "", msg[256];
+  char who[256] = "", msg[400];
   int stuck[SVC_MAX_PEERS], j, first = -1;
   for (int i = 0; i < c->n; i++) {
     stuck[i] = c->acked[i] < c->steps - 1;
     if (c->acked[i] == c->min_ack && first < 0)
       first = i;
   }
+  clk_details(c, stuck, who, sizeof(who));
   clk_waits(c, stuck, who, sizeof(who));
   if ((j = clk_chain_end(c, stuck)) < 0)   /* nobody said, or a cycle */
     j = first;
@@ -464,6 +514,7 @@ int main(int argc, char **argv)
   pthread_mutex_unlock(&c.lock);
   r = clk_loop(&c);
   clk_finish(&c);
+  svc_val_report(a.prog, &c.val);
   dds_delete(c.pp);
   free(rp.scenario);
   free(rp.participants._buffer);

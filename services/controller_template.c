@@ -23,6 +23,8 @@ typedef struct {
   dds_entity_t wr_cmd;    /* ActuatorCommand writer */
   int hold;               /* P, base steps each command holds for */
   int64_t next;           /* step of the next state expected (a multiple of P) */
+  int64_t last;           /* step of the last state answered, -1 before */
+  svc_pin pin_state;      /* the plant's VehicleState writer: states from any other are rejected */
   double u_trim[4];       /* rad/s, hover trim virtual inputs (u_T, u_p, u_r, u_y) */
 } ctl;
 
@@ -66,6 +68,7 @@ static int ctl_answer(ctl *c, const hx_vehicle_msg *st)
     svc_peer_fail(&c->peer, "writing ActuatorCommand %lld", (long long)s.step);
     return -1;
   }
+  c->last = st->step;
   c->next = st->step + c->hold;
   return 0;
 }
@@ -90,11 +93,10 @@ static void ctl_on_state(dds_entity_t rd, void *arg)
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++) {
       hx_vehicle_msg st;
-      if (!info[i].valid_data || !svc_peer_live(&c->peer))
+      /* validated (run, numbers, step, writer) and counted; a rejected state is not answered */
+      if (!info[i].valid_data || !svc_peer_live(&c->peer) ||
+          !svc_take_vehicle(&c->peer, &c->pin_state, &buf[i], &info[i], c->next, c->last, &st))
         continue;
-      if (svc_peer_check(&c->peer, buf[i].run_id, buf[i].step, c->next, "VehicleState") < 0)
-        break;
-      svc_vehicle_from(&buf[i], &st);
       if (ctl_answer(c, &st) < 0)
         break;
       ctl_pump(c);
@@ -115,8 +117,8 @@ static int ctl_endpoints(ctl *c)
   rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
                                    SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand"};
-  m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState"};
+  m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand", NULL};
+  m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState", &c->pin_state};
   return svc_peer_ready(&c->peer, m, 2);
 }
 
@@ -130,6 +132,7 @@ int main(int argc, char **argv)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
   svc_signals_install();
   c = calloc(1, sizeof(*c));
+  c->last = -1;
   svc_peer_init(&c->peer, &a, "controller", 0, ctl_pump, c);
   if (svc_peer_params(&c->peer) < 0) {
     r = svc_peer_exit_setup(&c->peer);

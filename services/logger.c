@@ -22,6 +22,10 @@ typedef struct {
   hx_records rec;                  /* the files and the step-response trackers */
   int64_t rec_next;                /* next PlantRecord step expected (N + 1 after the last) */
   int64_t arm_next;                /* next ArmState step expected (N after the last) */
+  int64_t rec_last, arm_last;      /* steps of the last PlantRecord and ArmState taken, -1 before */
+  svc_pin pin_rec, pin_arm;        /* the plant's PlantRecords and the arm's ArmStates writers */
+  hx_plant_record recs[hexsim_MAX_BATCH]; /* one PlantRecords batch as taken */
+  hx_arm_msg arms[hexsim_MAX_BATCH];      /* one ArmStates batch as taken */
 } logger;
 
 /* acknowledge whatever is now complete in every file: done through k when every row of a step
@@ -31,45 +35,48 @@ static void lg_progress(void *arg)
   logger *lg = arg;
   int64_t n = lg->peer.steps;
   int64_t d = lg->rec_next > n ? n - 1 : (lg->rec_next - 1 < n - 2 ? lg->rec_next - 1 : n - 2);
-  const char *by = "plant";
+  const char *by = "plant", *topic = "PlantRecords";
+  int64_t want = lg->rec_next;
   if (lg->arm_next - 1 < d) {
     d = lg->arm_next - 1;
     by = "arm";
+    topic = "ArmStates";
+    want = lg->arm_next;
   }
   if (d > lg->peer.done)
     svc_peer_done(&lg->peer, d);
   /* whose records the logger waits for */
-  svc_peer_wait(&lg->peer, d < n - 1 ? by : NULL);
+  if (d < n - 1)
+    svc_peer_wait_for(&lg->peer, by, topic, want);
+  else
+    svc_peer_wait(&lg->peer, NULL);
 }
 
-/* one PlantRecords batch: each record must be the next one expected (lock held); 0 or -1 */
-static int lg_take_records(logger *lg, const hexsim_PlantRecords *b)
+/* one PlantRecords batch, rows only once the whole batch is valid: each record the next one
+ * expected (lock held) */
+static void lg_take_records(logger *lg, const hexsim_PlantRecords *b, const dds_sample_info_t *info)
 {
-  for (uint32_t j = 0; j < b->records._length; j++) {
-    const hexsim_PlantRecord *r = &b->records._buffer[j];
-    hx_plant_record pr;
-    if (svc_peer_check(&lg->peer, b->run_id, r->step, lg->rec_next, "PlantRecords") < 0)
-      return -1;
-    svc_record_from(r, &pr);
-    hx_records_plant(&lg->peer.sc, &lg->rec, &pr);
-    lg->rec_next = hx_msg_record_next(&lg->peer.sc, r->step + 1);
+  uint32_t n;
+  if (!svc_take_records(&lg->peer, &lg->pin_rec, b, info, lg->rec_next, lg->rec_last, lg->recs, &n))
+    return;
+  for (uint32_t j = 0; j < n; j++) {
+    hx_records_plant(&lg->peer.sc, &lg->rec, &lg->recs[j]);
+    lg->rec_last = lg->recs[j].step;
+    lg->rec_next = hx_msg_record_next(&lg->peer.sc, lg->rec_last + 1);
   }
-  return 0;
 }
 
-/* one ArmStates batch: each state must be the next logged step expected (lock held); 0 or -1 */
-static int lg_take_arm(logger *lg, const hexsim_ArmStates *b)
+/* one ArmStates batch, the same way: each state the next logged step expected (lock held) */
+static void lg_take_arm(logger *lg, const hexsim_ArmStates *b, const dds_sample_info_t *info)
 {
-  for (uint32_t j = 0; j < b->states._length; j++) {
-    const hexsim_ArmState *a = &b->states._buffer[j];
-    hx_arm_msg am;
-    if (svc_peer_check(&lg->peer, b->run_id, a->step, lg->arm_next, "ArmStates") < 0)
-      return -1;
-    svc_arm_from(a, &am);
-    hx_records_arm(&lg->peer.sc, &lg->rec, &am);
-    lg->arm_next = hx_msg_arm_next(&lg->peer.sc, a->step + 1);
+  uint32_t n;
+  if (!svc_take_arm(&lg->peer, &lg->pin_arm, b, info, lg->arm_next, lg->arm_last, lg->arms, &n))
+    return;
+  for (uint32_t j = 0; j < n; j++) {
+    hx_records_arm(&lg->peer.sc, &lg->rec, &lg->arms[j]);
+    lg->arm_last = lg->arms[j].step;
+    lg->arm_next = hx_msg_arm_next(&lg->peer.sc, lg->arm_last + 1);
   }
-  return 0;
 }
 
 /* listener: PlantRecords batches */
@@ -82,8 +89,8 @@ static void lg_on_rec(dds_entity_t rd, void *arg)
   svc_peer_lock(&lg->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && svc_peer_live(&lg->peer) && lg_take_records(lg, ptr[i]) < 0)
-        break;
+      if (info[i].valid_data && svc_peer_live(&lg->peer))
+        lg_take_records(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
   if (svc_peer_live(&lg->peer))
@@ -101,8 +108,8 @@ static void lg_on_arm(dds_entity_t rd, void *arg)
   svc_peer_lock(&lg->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && svc_peer_live(&lg->peer) && lg_take_arm(lg, ptr[i]) < 0)
-        break;
+      if (info[i].valid_data && svc_peer_live(&lg->peer))
+        lg_take_arm(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
   if (svc_peer_live(&lg->peer))
@@ -125,8 +132,8 @@ static int lg_endpoints(logger *lg)
   lg->rd_arm = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
                                            SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){lg->rd_rec, 0, {"plant", NULL}, "PlantRecords"};
-  m[1] = (svc_match){lg->rd_arm, 0, {"arm", NULL}, "ArmStates"};
+  m[0] = (svc_match){lg->rd_rec, 0, {"plant", NULL}, "PlantRecords", &lg->pin_rec};
+  m[1] = (svc_match){lg->rd_arm, 0, {"arm", NULL}, "ArmStates", &lg->pin_arm};
   return svc_peer_ready(&lg->peer, m, 2);
 }
 
@@ -142,6 +149,32 @@ static int lg_setup(logger *lg)
   }
   lg->arm_next = hx_msg_arm_next(&lg->peer.sc, 0);
   return 0;
+}
+
+/* counts as RunStatus carries them ([0] accepted) */
+static void lg_counts(const uint64_t *v, hx_val_counts *c)
+{
+  c->accepted = v[HX_VAL_OK];
+  memcpy(c->rejected, v, sizeof(c->rejected));
+  c->rejected[HX_VAL_OK] = 0;
+}
+
+/* every service's rejections for the summary: the others' as the clock last reported them
+ * (each from its last StepAck), the logger's own as they are now (lock held) */
+static void lg_rejected(const logger *lg, hx_run_summary *sum)
+{
+  const svc_peer *p = &lg->peer;
+  sum->n_services = 0;
+  for (int i = 0; i < p->n_peers && sum->n_services < HX_SUM_SERVICES - 1; i++) {
+    hx_sum_service *s = &sum->rejected[sum->n_services++];
+    s->name = p->peers[i];
+    if (strcmp(p->peers[i], p->name) == 0)
+      s->counts = p->val;
+    else
+      lg_counts(p->run_rejected[i], &s->counts);
+  }
+  sum->rejected[sum->n_services].name = "clock";
+  lg_counts(p->clock_rejected, &sum->rejected[sum->n_services++].counts);
 }
 
 /* flush the files and write the summary; returns the exit code */
@@ -162,6 +195,7 @@ static int lg_finish(logger *lg, int code)
   sum.steps = completed ? p->steps : p->done + 1;
   sum.wall_time = p->wall_time > 0 ? p->wall_time : (p->t_first > 0 ? svc_now() - p->t_first : 0);
   sum.window = p->window;
+  lg_rejected(lg, &sum);
   if (hx_records_summary(&p->sc, &lg->rec, &sum) < 0) {
     svc_log(p->args->prog, "error: writing %s/summary.json failed", lg->rec.dir);
     code = SVC_EXIT_ABORT;
@@ -195,6 +229,7 @@ int main(int argc, char **argv)
   svc_signals_install();
   lg = calloc(1, sizeof(*lg));
   lg->rec.state.fd = lg->rec.arm.fd = lg->rec.cmd.fd = -1;
+  lg->rec_last = lg->arm_last = -1;
   svc_peer_init(&lg->peer, &a, "logger", 0, lg_progress, lg);
   if (svc_peer_params(&lg->peer) < 0 || lg_setup(lg) < 0) {
     r = svc_peer_exit_setup(&lg->peer);

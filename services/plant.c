@@ -34,10 +34,14 @@ typedef struct {
   dds_entity_t wr_state;               /* VehicleState writer (to the controller) */
   dds_entity_t wr_rec;                 /* PlantRecords writer (to the arm and the logger) */
   hx_plantsim sim;                     /* the plant's state and integrator */
+  svc_pin pin_mp;                      /* the arm's ArmMassProps writer */
+  svc_pin pin_cmd;                     /* the controller's ActuatorCommand writer */
   int64_t mp_next;                     /* next step whose mass properties are expected */
   hx_massprops mp[SVC_RING];           /* mass properties by step (ring) */
+  hx_massprops mp_in[hexsim_MAX_BATCH]; /* one batch as taken, before it is accepted */
   int64_t cmd_next;                    /* step the next command received must start at */
-  hx_cmd_msg cmd[SVC_RING];            /* commands by the step they start at (ring) */
+  int64_t cmd_last;                    /* step of the last command accepted, -1 before */
+  hx_cmd_msg cmd[SVC_RING];            /* commands by the step they start at (ring), accepted only */
   int have_cmd[SVC_RING];              /* 1 where cmd[] holds a command not yet used */
   hx_vehicle_msg held;                 /* a state for the controller whose step is not yet granted */
   int have_held;                       /* 1 while `held` waits for its grant */
@@ -175,12 +179,12 @@ static void plant_pump(void *arg)
   /* whom the plant waits for, should it stay stuck: the controller's command, or the arm's mass
    * properties (a missing grant is the clock's to know) */
   if (w == PLANT_NO_COMMAND)
-    svc_peer_wait(&p->peer, "controller");
+    svc_peer_wait_for(&p->peer, "controller", "ActuatorCommand", p->sim.next);
   else if (w == PLANT_NO_WINDOW && p->sim.next >= 0 && p->sim.next <= p->peer.grant &&
            p->sim.next >= p->mp_next)
-    svc_peer_wait(&p->peer, "arm");
+    svc_peer_wait_for(&p->peer, "arm", "ArmMassProps", p->mp_next);
   else if (p->sim.next < 0 && p->peer.grant >= 0 && p->mp_next == 0)
-    svc_peer_wait(&p->peer, "arm");
+    svc_peer_wait_for(&p->peer, "arm", "ArmMassProps", 0);
   else
     svc_peer_wait(&p->peer, NULL);
   if (svc_peer_live(&p->peer) && p->n_pend > 0 &&
@@ -188,21 +192,16 @@ static void plant_pump(void *arg)
     plant_flush(p);
 }
 
-/* one ArmMassProps batch: steps step..step+n-1, in order after the last one (lock held); 0 or -1 */
-static int plant_take_batch(plant *p, const hexsim_ArmMassProps *b)
+/* one ArmMassProps batch: steps step..step+n-1, in order after the last one; stored only once
+ * the whole batch is valid (lock held) */
+static void plant_take_batch(plant *p, const hexsim_ArmMassProps *b, const dds_sample_info_t *info)
 {
-  uint32_t n = b->mp._length;
-  if (svc_peer_check(&p->peer, b->run_id, b->step, p->mp_next, "ArmMassProps") < 0)
-    return -1;
-  if (n < 1 || b->step + (int64_t)n > p->peer.steps) {
-    svc_peer_fail(&p->peer, "ArmMassProps %lld: %u steps, past the run's %lld", (long long)b->step,
-                  n, (long long)p->peer.steps);
-    return -1;
-  }
+  uint32_t n;
+  if (!svc_take_mp(&p->peer, &p->pin_mp, b, info, p->mp_next, p->mp_in, &n))
+    return;
   for (uint32_t j = 0; j < n; j++)
-    svc_mp_from(&b->mp._buffer[j], &p->mp[(b->step + (int64_t)j) % SVC_RING]);
+    p->mp[(b->step + (int64_t)j) % SVC_RING] = p->mp_in[j];
   p->mp_next += n;
-  return 0;
 }
 
 /* listener: ArmMassProps batches (a sequence, so taken on loan) */
@@ -215,15 +214,17 @@ static void plant_on_mp(dds_entity_t rd, void *arg)
   svc_peer_lock(&p->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && svc_peer_live(&p->peer) && plant_take_batch(p, ptr[i]) < 0)
-        break;
+      if (info[i].valid_data && svc_peer_live(&p->peer))
+        plant_take_batch(p, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
   plant_pump(p);
   svc_peer_unlock(&p->peer);
 }
 
-/* listener: ActuatorCommand samples, each starting where the last one's hold ends */
+/* listener: ActuatorCommand samples, each starting where the last one's hold ends. A command is
+ * stored (and can reach the integrator) only once accepted: validated in full, from the
+ * controller's writer */
 static void plant_on_cmd(dds_entity_t rd, void *arg)
 {
   plant *p = arg;
@@ -233,20 +234,16 @@ static void plant_on_cmd(dds_entity_t rd, void *arg)
   svc_peer_lock(&p->peer);
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++) {
-      const hexsim_ActuatorCommand *c = &buf[i];
-      int slot = (int)(c->step % SVC_RING);
-      if (!info[i].valid_data || !svc_peer_live(&p->peer))
+      hx_cmd_msg cmd;
+      int slot;
+      if (!info[i].valid_data || !svc_peer_live(&p->peer) ||
+          !svc_take_cmd(&p->peer, &p->pin_cmd, &buf[i], &info[i], p->cmd_next, p->cmd_last, &cmd))
         continue;
-      if (svc_peer_check(&p->peer, c->run_id, c->step, p->cmd_next, "ActuatorCommand") < 0)
-        break;
-      if (c->hold_steps < 1) {
-        svc_peer_fail(&p->peer, "ActuatorCommand %lld: hold %d steps", (long long)c->step,
-                      (int)c->hold_steps);
-        break;
-      }
-      svc_cmd_from(c, &p->cmd[slot]);
+      slot = (int)(cmd.step % SVC_RING);
+      p->cmd[slot] = cmd;
       p->have_cmd[slot] = 1;
-      p->cmd_next = c->step + c->hold_steps;
+      p->cmd_last = cmd.step;
+      p->cmd_next = cmd.step + cmd.hold_steps;
     }
   plant_pump(p);
   svc_peer_unlock(&p->peer);
@@ -272,10 +269,10 @@ static int plant_endpoints(plant *p)
   p->rd_cmd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ActuatorCommand_desc,
                                           "hexsim_ActuatorCommand", SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){p->wr_state, 1, {"controller", NULL}, "VehicleState"};
-  m[1] = (svc_match){p->wr_rec, 1, {"arm", "logger", NULL}, "PlantRecords"};
-  m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMassProps"};
-  m[3] = (svc_match){p->rd_cmd, 0, {"controller", NULL}, "ActuatorCommand"};
+  m[0] = (svc_match){p->wr_state, 1, {"controller", NULL}, "VehicleState", NULL};
+  m[1] = (svc_match){p->wr_rec, 1, {"arm", "logger", NULL}, "PlantRecords", NULL};
+  m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMassProps", &p->pin_mp};
+  m[3] = (svc_match){p->rd_cmd, 0, {"controller", NULL}, "ActuatorCommand", &p->pin_cmd};
   return svc_peer_ready(&p->peer, m, 4);
 }
 
@@ -304,6 +301,7 @@ int main(int argc, char **argv)
   svc_signals_install();
   p = calloc(1, sizeof(*p));
   p->sim.next = -1;
+  p->cmd_last = -1;
   svc_peer_init(&p->peer, &a, "plant", SVC_PEER_GRANTS, plant_pump, p);
   if (svc_peer_params(&p->peer) < 0 || plant_setup(p) < 0 || plant_endpoints(p) < 0)
     r = svc_peer_exit_setup(&p->peer);

@@ -8,8 +8,10 @@
  *   run status, the start-up match barrier and a bounded main loop.
  * - svc_msg: copies between the IDL samples and the plain C payloads of
  *   common/hx_msg.h, which the participants' step logic in common/ works on.
+ * - svc_val: every sample taken checked (common/hx_validate), its writer
+ *   pinned, rejections counted and logged (docs/protocol.md, Validation).
  *
- * A service is a thin adapter: it takes samples, checks their run and step,
+ * A service is a thin adapter: it takes samples, validates them (svc_val),
  * calls its participant's functions in common/ (hx_plantsim, hx_armsim,
  * hx_ctlsim, hx_records) and writes what they return.
  *
@@ -29,6 +31,7 @@
 #include "hx_metrics.h"
 #include "hx_msg.h"
 #include "hx_scenario.h"
+#include "hx_validate.h"
 
 #define SVC_RING 1024          /* per-step ring buffers; the window is at most SVC_RING / 2 */
 #define SVC_WINDOW_MAX (SVC_RING / 2)
@@ -38,6 +41,7 @@
 #define SVC_LINGER 2           /* s, how long a failed service waits for the clock to get its reason */
 #define SVC_LEAVE_MS 500       /* ms, how long a leaving service waits for the clock to see it go */
 #define SVC_NOTE_AGE 0.25      /* s, stuck this long, a service tells the clock what it waits for */
+#define SVC_REJECT_LOG 3       /* rejected samples of each reason logged in full; the rest are only counted */
 
 /* exit codes of every service */
 enum { SVC_EXIT_OK = 0, SVC_EXIT_SETUP = 1, SVC_EXIT_ABORT = 2, SVC_EXIT_SIGNAL = 3 };
@@ -112,12 +116,18 @@ int svc_take_loan(dds_entity_t rd, void **ptr, dds_sample_info_t *info);
 
 /* ---- svc_peer ---- */
 
+/* the one writer a reader follows: samples of any other are rejected (HX_VAL_SOURCE) */
+typedef struct {
+  dds_instance_handle_t writer;  /* its publication handle; 0 until known */
+} svc_pin;
+
 /* what a service waits for before it says "ready": an endpoint and the peers it must match */
 typedef struct {
   dds_entity_t entity;      /* reader or writer */
   int is_writer;            /* 1: count matched readers; 0: count matched writers */
   const char *roles[4];     /* peers on the other side (NULL-terminated); only those in the run count */
   const char *what;         /* topic, for messages */
+  svc_pin *pin;             /* a reader's pin, set at "ready" to the one writer then matched (or NULL) */
 } svc_match;
 
 typedef struct svc_peer svc_peer;
@@ -164,6 +174,17 @@ struct svc_peer {
   char note[32];              /* whom this service waits for now ("" = nobody): svc_peer_wait */
   char note_sent[32];         /* the waiting_on of the last StepAck written */
   double t_step;              /* monotonic s of the last step done (or "ready") */
+
+  hx_val_counts val;          /* verdicts on every sample this service took */
+  hx_val_counts val_wait;     /* the rejections among them since the last step done */
+  char wait_topic[32];        /* topic of the sample it waits for ("" = none): svc_peer_wait_for */
+  int64_t wait_step;          /* the step of that sample */
+  char detail_sent[128];      /* the detail of the last StepAck written */
+  svc_pin pin_grant;          /* the clock's StepGrant writer, once heard */
+  svc_pin pin_status;         /* the clock's RunStatus writer, once heard */
+  uint64_t run_rejected[SVC_MAX_PEERS][HX_VAL_N]; /* each participant's counts (peers[] order), as
+                                                    * RunStatus last said */
+  uint64_t clock_rejected[HX_VAL_N]; /* the clock's counts, as RunStatus last said */
 };
 
 /* svc_peer_init flags */
@@ -191,10 +212,11 @@ void svc_peer_done(svc_peer *p, int64_t k);
  * clock, or nothing to wait for). Cleared by svc_peer_done; the main loop tells the clock once
  * the service has been stuck for SVC_NOTE_AGE (lock held) */
 void svc_peer_wait(svc_peer *p, const char *role);
+/* svc_peer_wait, and the sample missing: its topic and step, so that a stuck service whose
+ * samples were rejected says "step K: no valid TOPIC (2 rejected: ...)" (lock held) */
+void svc_peer_wait_for(svc_peer *p, const char *role, const char *topic, int64_t step);
 /* give up: say why to the clock and stop (lock held) */
 void svc_peer_fail(svc_peer *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-/* check a sample's run id and step against the expected step; 0, or -1 after svc_peer_fail (lock held) */
-int svc_peer_check(svc_peer *p, const char *run_id, int64_t step, int64_t expect, const char *topic);
 /* 1 while the run goes on (not completed, aborted or failed) (lock held) */
 int svc_peer_live(const svc_peer *p);
 /* the exit code after a start-up step failed: aborted (2) if the clock aborted the run or went
@@ -205,6 +227,45 @@ int svc_peer_run(svc_peer *p);
 /* delete everything (participant cascade); after a failure, first wait (bounded) until the
  * clock has the StepAck that says why, so that the run aborts with that reason at once */
 void svc_peer_fini(svc_peer *p);
+
+/* ---- svc_val ---- */
+
+/* count a verdict on a sample of topic at step in all (and a rejection in wait, if not NULL); a
+ * rejection is logged, the first SVC_REJECT_LOG of each reason in full; 1 if accepted */
+int svc_val_verdict(const char *prog, hx_val_counts *all, hx_val_counts *wait, const char *topic,
+                    int64_t step, hx_val_reason r);
+/* log the totals of c ("samples taken: ..."), if anything was rejected */
+void svc_val_report(const char *prog, const hx_val_counts *c);
+/* pin the writer of a reader if it has matched exactly one now */
+void svc_pin_matched(svc_pin *pin, dds_entity_t rd);
+/* HX_VAL_OK if the sample comes from the pinned writer (or none is pinned yet), else HX_VAL_SOURCE */
+hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info);
+/* svc_val_verdict into the peer's counts (lock held) */
+int svc_peer_verdict(svc_peer *p, const char *topic, int64_t step, hx_val_reason r);
+
+/* The svc_take_* functions check one sample in this order: run id, its numbers (finite, within
+ * the scenario's limits), its step (expect: the step wanted next; last: the last one taken),
+ * its writer (pin: rejected if another writer's; an accepted sample pins its writer if none
+ * was). They copy it out (into out[0..*n-1] for batches), count the verdict and return 1 if
+ * it is accepted, 0 if not; nothing of a rejected sample may be used (lock held). */
+
+/* a VehicleState */
+int svc_take_vehicle(svc_peer *p, svc_pin *pin, const hexsim_VehicleState *s,
+                     const dds_sample_info_t *info, int64_t expect, int64_t last, hx_vehicle_msg *st);
+/* an ActuatorCommand */
+int svc_take_cmd(svc_peer *p, svc_pin *pin, const hexsim_ActuatorCommand *s,
+                 const dds_sample_info_t *info, int64_t expect, int64_t last, hx_cmd_msg *cmd);
+/* an ArmMassProps batch: steps expect.. in order; out holds MAX_BATCH */
+int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
+                const dds_sample_info_t *info, int64_t expect, hx_massprops *out, uint32_t *n);
+/* a PlantRecords batch: the record steps from expect on (hx_msg_record_next); out holds MAX_BATCH */
+int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
+                     const dds_sample_info_t *info, int64_t expect, int64_t last,
+                     hx_plant_record *out, uint32_t *n);
+/* an ArmStates batch: the arm steps from expect on (hx_msg_arm_next); out holds MAX_BATCH */
+int svc_take_arm(svc_peer *p, svc_pin *pin, const hexsim_ArmStates *b,
+                 const dds_sample_info_t *info, int64_t expect, int64_t last, hx_arm_msg *out,
+                 uint32_t *n);
 
 /* ---- svc_msg ---- */
 

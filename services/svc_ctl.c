@@ -19,18 +19,22 @@ static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
     svc_peer_fail(&c->peer, "writing ActuatorCommand %lld: %s", (long long)s.step, dds_strretcode(-rc));
     return -1;
   }
+  c->last = st->step;
   c->next = cmd.step + cmd.hold_steps;
   return 0;
 }
 
 /* pump: every step before the next state is done, since there is nothing to do for them
- * until their state comes (lock held) */
+ * until their state comes (lock held). The controller notes whom it waits for only once it
+ * rejected states meanwhile: then it is stuck on the plant's data, not just idle */
 static void svc_ctl_pump(void *arg)
 {
   svc_ctl *c = arg;
   int64_t d = c->next - 1 < c->peer.steps - 1 ? c->next - 1 : c->peer.steps - 1;
   if (d > c->peer.done)
     svc_peer_done(&c->peer, d);
+  if (hx_val_rejected_total(&c->peer.val_wait) > 0 && c->next < c->peer.steps)
+    svc_peer_wait_for(&c->peer, "plant", "VehicleState", c->next);
 }
 
 /* listener: VehicleState samples, exactly the steps the controller answers */
@@ -44,15 +48,15 @@ static void svc_ctl_on_state(dds_entity_t rd, void *arg)
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++) {
       hx_vehicle_msg st;
-      if (!info[i].valid_data || !svc_peer_live(&c->peer))
+      if (!info[i].valid_data || !svc_peer_live(&c->peer) ||
+          !svc_take_vehicle(&c->peer, &c->pin_state, &buf[i], &info[i], c->next, c->last, &st))
         continue;
-      if (svc_peer_check(&c->peer, buf[i].run_id, buf[i].step, c->next, "VehicleState") < 0)
-        break;
-      svc_vehicle_from(&buf[i], &st);
       if (svc_ctl_answer(c, &st) < 0)
         break;
       svc_ctl_pump(c);
     }
+  if (svc_peer_live(&c->peer))
+    svc_ctl_pump(c);
   svc_peer_unlock(&c->peer);
 }
 
@@ -61,6 +65,7 @@ void svc_ctl_init(svc_ctl *c, const svc_args *a, svc_ctl_law law, void *law_stat
   c->law = law;
   c->law_state = law_state;
   c->next = 0;
+  c->last = -1;
   svc_peer_init(&c->peer, a, "controller", 0, svc_ctl_pump, c);
 }
 
@@ -77,8 +82,8 @@ static int svc_ctl_endpoints(svc_ctl *c)
   rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
                                    SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand"};
-  m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState"};
+  m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand", NULL};
+  m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState", &c->pin_state};
   return svc_peer_ready(&c->peer, m, 2);
 }
 

@@ -24,6 +24,8 @@ struct svc_ctl {
   svc_ctl_law law;         /* the controller's own law */
   void *law_state;         /* its state, handed back through c->law_state */
   int64_t next;            /* step of the next state expected: the last command's step + hold */
+  int64_t last;            /* step of the last state answered, -1 before */
+  svc_pin pin_state;       /* the plant's VehicleState writer */
 };
 
 /* participant and run-control endpoints of a controller with this law (exits on DDS setup errors) */

@@ -1,7 +1,8 @@
 /* svc_msg: copies between the IDL samples (hexsim_*) and the plain C payloads of
  * common/hx_msg.h, field by field. Arrays are copied through SVC_COPY, which
- * refuses to compile if the two sides ever differ in size. Counts that come
- * from the network (n_rotors, n_joints) are clamped to the arrays' bounds. */
+ * refuses to compile if the two sides ever differ in size. A count that comes
+ * from the network (n_rotors, n_joints) outside the arrays' bounds becomes -1,
+ * which no scenario has, so that validation (svc_val) rejects the sample. */
 #include "svc.h"
 
 #include <stdio.h>
@@ -14,10 +15,10 @@
     memcpy((dst), (src), sizeof(dst));                                       \
   } while (0)
 
-/* n clamped to 0..max */
-static int svc_clamp_count(long n, int max)
+/* n if within 0..max, else -1 */
+static int svc_count(long n, int max)
 {
-  return n < 0 ? 0 : (n > max ? max : (int)n);
+  return n < 0 || n > max ? -1 : (int)n;
 }
 
 void svc_vehicle_to(const char *run_id, const hx_vehicle_msg *m, hexsim_VehicleState *s)
@@ -56,7 +57,7 @@ void svc_vehicle_from(const hexsim_VehicleState *s, hx_vehicle_msg *m)
   SVC_COPY(m->pos_o, s->pos_o);
   SVC_COPY(m->vel_o, s->vel_o);
   m->altitude = s->altitude;
-  m->n_rotors = svc_clamp_count(s->n_rotors, HX_MAX_ROTORS);
+  m->n_rotors = svc_count(s->n_rotors, HX_MAX_ROTORS);
   SVC_COPY(m->rotor_speed, s->rotor_speed);
   m->thrust = s->thrust;
   SVC_COPY(m->accel_c, s->accel_c);
@@ -154,7 +155,7 @@ void svc_arm_from(const hexsim_ArmState *s, hx_arm_msg *m)
   memset(m, 0, sizeof(*m));
   m->step = s->step;
   m->t = s->t;
-  m->n_joints = svc_clamp_count(s->n_joints, HX_MAX_JOINTS);
+  m->n_joints = svc_count(s->n_joints, HX_MAX_JOINTS);
   SVC_COPY(m->q, s->q);
   SVC_COPY(m->qd, s->qd);
   SVC_COPY(m->qdd, s->qdd);

@@ -13,12 +13,27 @@ static void svc_peer_wake(svc_peer *p)
   dds_set_guardcondition(p->guard, true);
 }
 
+/* why the service is stuck, if samples it took since its last step were rejected: "step K: no
+ * valid TOPIC (2 rejected: 1 nonfinite, 1 range)", else "" (lock held) */
+static void svc_peer_detail(const svc_peer *p, char *buf, size_t len)
+{
+  char counts[64];
+  buf[0] = 0;
+  if (!p->wait_topic[0] || hx_val_rejected_total(&p->val_wait) == 0)
+    return;
+  hx_val_format(&p->val_wait, counts, sizeof(counts));
+  snprintf(buf, len, "step %lld: no valid %.20s (%s)", (long long)p->wait_step, p->wait_topic, counts);
+}
+
 /* write one acknowledgement; the error text may be empty (lock held) */
 static void svc_peer_ack(svc_peer *p, int64_t step, const char *error)
 {
   hexsim_StepAck ack;
   dds_return_t rc;
   memset(&ack, 0, sizeof(ack));
+  _Static_assert(sizeof(ack.rejected) == sizeof(p->val.rejected), "ValCounts = hx_val_counts");
+  memcpy(ack.rejected, p->val.rejected, sizeof(ack.rejected));
+  ack.rejected[HX_VAL_OK] = p->val.accepted;
   strcpy(ack.run_id, p->args->run_id);
   snprintf(ack.participant, sizeof(ack.participant), "%s", p->name);
   ack.step = step;
@@ -26,6 +41,9 @@ static void svc_peer_ack(svc_peer *p, int64_t step, const char *error)
   /* a step acknowledged means progress: the note goes out only once the service is stuck */
   snprintf(ack.waiting_on, sizeof(ack.waiting_on), "%s", step == p->acked ? p->note : "");
   snprintf(p->note_sent, sizeof(p->note_sent), "%s", ack.waiting_on);
+  if (step == p->acked)
+    svc_peer_detail(p, ack.detail, sizeof(ack.detail));
+  snprintf(p->detail_sent, sizeof(p->detail_sent), "%s", ack.detail);
   if ((rc = dds_write(p->wr_ack, &ack)) < 0 && !p->failed) {
     p->failed = 1;
     snprintf(p->reason, sizeof(p->reason), "writing StepAck: %s", dds_strretcode(-rc));
@@ -80,22 +98,16 @@ void svc_peer_fail(svc_peer *p, const char *fmt, ...)
   svc_peer_wake(p);
 }
 
-int svc_peer_check(svc_peer *p, const char *run_id, int64_t step, int64_t expect, const char *topic)
-{
-  if (strcmp(run_id, p->args->run_id) != 0) {
-    svc_peer_fail(p, "%s sample of run \"%s\" seen in run \"%s\"", topic, run_id, p->args->run_id);
-    return -1;
-  }
-  if (step != expect) {
-    svc_peer_fail(p, "%s: got step %lld, expected %lld", topic, (long long)step, (long long)expect);
-    return -1;
-  }
-  return 0;
-}
-
 void svc_peer_wait(svc_peer *p, const char *role)
 {
+  svc_peer_wait_for(p, role, NULL, 0);
+}
+
+void svc_peer_wait_for(svc_peer *p, const char *role, const char *topic, int64_t step)
+{
   snprintf(p->note, sizeof(p->note), "%s", role ? role : "");
+  snprintf(p->wait_topic, sizeof(p->wait_topic), "%s", topic ? topic : "");
+  p->wait_step = step;
 }
 
 void svc_peer_done(svc_peer *p, int64_t k)
@@ -105,6 +117,8 @@ void svc_peer_done(svc_peer *p, int64_t k)
   p->last_progress = now;
   p->t_step = now;
   p->note[0] = 0;
+  p->wait_topic[0] = 0;
+  memset(&p->val_wait, 0, sizeof(p->val_wait));
   if (p->t_first == 0)
     p->t_first = now;
   if (k >= p->steps - 1)
@@ -115,14 +129,44 @@ void svc_peer_done(svc_peer *p, int64_t k)
     svc_peer_ack(p, k, "");
 }
 
-/* stuck for SVC_NOTE_AGE and the note changed: republish the acknowledgement (same step) with
- * whom this service waits for, so that a step deadline names the right one (lock held) */
+/* stuck for SVC_NOTE_AGE and the note (or the rejections behind it) changed: republish the
+ * acknowledgement (same step) with whom this service waits for and why, so that a step
+ * deadline names the right one (lock held) */
 static void svc_peer_note(svc_peer *p)
 {
-  if (p->acked < -1 || !svc_peer_live(p) || p->finished || strcmp(p->note, p->note_sent) == 0 ||
+  char detail[128];
+  svc_peer_detail(p, detail, sizeof(detail));
+  if (p->acked < -1 || !svc_peer_live(p) || p->finished ||
+      (strcmp(p->note, p->note_sent) == 0 && strcmp(detail, p->detail_sent) == 0) ||
       svc_now() - p->t_step < SVC_NOTE_AGE)
     return;
   svc_peer_ack(p, p->acked, "");
+}
+
+/* 1 if a sample that is not valid data tells the clock is gone: its instance of this run has no
+ * writer left, or the writer followed disposed it (a stranger's dispose is ignored) (lock held) */
+static int svc_peer_gone(const svc_peer *p, const char *run_id, size_t cap, const svc_pin *pin,
+                         const dds_sample_info_t *info)
+{
+  if (info->instance_state == DDS_IST_ALIVE || !svc_peer_live(p) ||
+      hx_validate_run_id(run_id, cap, p->args->run_id) != HX_VAL_OK)
+    return 0;
+  return info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS ||
+         (pin->writer != 0 && svc_pin_check(pin, info) == HX_VAL_OK);
+}
+
+/* the verdict on a run-control sample of the clock, counted (not toward the wait: the
+ * clock's business); an accepted one pins its writer; 1 if accepted (lock held) */
+static int svc_peer_control(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info,
+                            const char *topic, int64_t step, hx_val_reason r)
+{
+  if (r == HX_VAL_OK)
+    r = svc_pin_check(pin, info);
+  if (!svc_val_verdict(p->args->prog, &p->val, NULL, topic, step, r))
+    return 0;
+  if (pin->writer == 0)
+    pin->writer = info->publication_handle;
+  return 1;
 }
 
 /* call the service's pump once it is running (lock held) */
@@ -142,17 +186,23 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
   svc_peer_lock(p);
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0) {
     for (int i = 0; i < n; i++) {
+      hx_val_reason r;
       if (!info[i].valid_data) {
-        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p)) {
+        if (svc_peer_gone(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_grant, &info[i])) {
           p->clock_gone = 1;
           svc_peer_fail(p, "the clock is gone (its StepGrant writer left or lost liveliness)");
         }
         continue;
       }
-      if (strcmp(buf[i].run_id, p->args->run_id) != 0) {
-        svc_peer_fail(p, "StepGrant of run \"%s\" seen in run \"%s\"", buf[i].run_id, p->args->run_id);
+      if (!svc_peer_live(p))
         continue;
-      }
+      r = hx_validate_run_id(buf[i].run_id, sizeof(buf[i].run_id), p->args->run_id);
+      if (r == HX_VAL_OK && (buf[i].step < -1 || buf[i].step >= p->steps))
+        r = HX_VAL_RANGE;
+      if (r == HX_VAL_OK && buf[i].step < p->grant)
+        r = HX_VAL_STALE;   /* grants only grow */
+      if (!svc_peer_control(p, &p->pin_grant, &info[i], "StepGrant", buf[i].step, r))
+        continue;
       if (buf[i].step > p->grant) {
         p->grant = buf[i].step;
         p->last_progress = svc_now();
@@ -173,17 +223,25 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
   svc_peer_lock(p);
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0) {
     for (int i = 0; i < n; i++) {
+      hx_val_reason r;
       if (!info[i].valid_data) {
-        if (info[i].instance_state != DDS_IST_ALIVE && svc_peer_live(p)) {
+        if (svc_peer_gone(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_status, &info[i])) {
           p->clock_gone = 1;
           svc_peer_fail(p, "the clock is gone (its RunStatus writer left or lost liveliness)");
         }
         continue;
       }
-      if (strcmp(buf[i].run_id, p->args->run_id) != 0)
-        continue;
       if (!svc_peer_live(p))
         continue;
+      r = hx_validate_run_id(buf[i].run_id, sizeof(buf[i].run_id), p->args->run_id);
+      if (r == HX_VAL_OK && (buf[i].state < hexsim_RUN_WAITING || buf[i].state > hexsim_RUN_ABORTED ||
+                             !memchr(buf[i].reason, 0, sizeof(buf[i].reason))))
+        r = HX_VAL_RANGE;
+      if (!svc_peer_control(p, &p->pin_status, &info[i], "RunStatus", buf[i].step, r))
+        continue;
+      _Static_assert(sizeof(p->run_rejected) == sizeof(buf[i].rejected), "counts of every participant");
+      memcpy(p->run_rejected, buf[i].rejected, sizeof(p->run_rejected));
+      memcpy(p->clock_rejected, buf[i].clock_rejected, sizeof(p->clock_rejected));
       p->state = (int)buf[i].state;
       p->wall_time = buf[i].wall_time;
       /* the run moving on counts as progress: a service that reads no grants may have nothing
@@ -424,6 +482,10 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     return -1;
   }
   svc_peer_lock(p);
+  /* the writers matched now are the run's own: follow them (a later one is a stranger) */
+  for (int i = 0; i < n; i++)
+    if (m[i].pin && !m[i].is_writer)
+      svc_pin_matched(m[i].pin, m[i].entity);
   p->last_progress = p->t_step = svc_now();
   p->was_ready = 1;
   svc_peer_wait(p, NULL);
@@ -480,7 +542,7 @@ int svc_peer_run(svc_peer *p)
  * its writer, so only then is the match waited for */
 static void svc_peer_linger(svc_peer *p)
 {
-  svc_match m = {p->wr_ack, 1, {NULL}, "StepAck"};
+  svc_match m = {p->wr_ack, 1, {NULL}, "StepAck", NULL};
   double t_end = svc_now() + SVC_LINGER;
   int needed, was_ready;
   svc_peer_lock(p);
@@ -518,6 +580,7 @@ static void svc_peer_leave(svc_peer *p)
 
 void svc_peer_fini(svc_peer *p)
 {
+  svc_val_report(p->args->prog, &p->val);
   svc_peer_linger(p);
   svc_peer_leave(p);
   dds_delete(p->pp);

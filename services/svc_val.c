@@ -1,0 +1,195 @@
+/* svc_val: every sample a service takes goes through common/hx_validate here (docs/protocol.md,
+ * "Validation"). A sample is checked in a fixed order (run id, its numbers, its step, its
+ * writer), so that the reason counted is always the same for the same sample; a rejected one is
+ * counted, logged (the first SVC_REJECT_LOG of each reason in full) and dropped before anything
+ * of it is stored, and the service goes on waiting for a valid one. */
+#include "svc.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* what each reason means, for the log */
+static const char *svc_val_why(hx_val_reason r)
+{
+  switch (r) {
+  case HX_VAL_NONFINITE: return "a NaN or infinite value";
+  case HX_VAL_RANGE: return "a value outside the scenario's limits";
+  case HX_VAL_RUN_ID: return "the sample belongs to another run";
+  case HX_VAL_DUPLICATE: return "its step was already taken";
+  case HX_VAL_STALE: return "its step is before the one expected";
+  case HX_VAL_FUTURE: return "its step is after the one expected";
+  case HX_VAL_SOURCE: return "from a writer other than the one followed";
+  default: return "accepted";
+  }
+}
+
+int svc_val_verdict(const char *prog, hx_val_counts *all, hx_val_counts *wait, const char *topic,
+                    int64_t step, hx_val_reason r)
+{
+  uint64_t n;
+  hx_val_count(all, r);
+  if (r == HX_VAL_OK)
+    return 1;
+  if (wait)
+    hx_val_count(wait, r);
+  n = all->rejected[r];
+  if (n <= SVC_REJECT_LOG)
+    svc_log(prog, "rejected %s (step %lld): %s, %s%s", topic, (long long)step, hx_val_reason_name(r),
+            svc_val_why(r), n == SVC_REJECT_LOG ? " (further ones are counted, not logged)" : "");
+  return 0;
+}
+
+void svc_val_report(const char *prog, const hx_val_counts *c)
+{
+  char buf[160];
+  if (hx_val_rejected_total(c) == 0)
+    return;
+  hx_val_format(c, buf, sizeof(buf));
+  svc_log(prog, "samples taken: %llu accepted, %s", (unsigned long long)c->accepted, buf);
+}
+
+void svc_pin_matched(svc_pin *pin, dds_entity_t rd)
+{
+  dds_instance_handle_t h[2];
+  if (dds_get_matched_publications(rd, h, 2) == 1)
+    pin->writer = h[0];
+}
+
+hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info)
+{
+  return pin->writer == 0 || info->publication_handle == pin->writer ? HX_VAL_OK : HX_VAL_SOURCE;
+}
+
+/* count the verdict r (the writer checked last, if all else passed); an accepted sample pins its
+ * writer if none was followed yet; 1 if accepted (lock held) */
+static int svc_val_end(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info, const char *topic,
+                       int64_t step, hx_val_reason r)
+{
+  if (r == HX_VAL_OK && pin)
+    r = svc_pin_check(pin, info);
+  if (!svc_peer_verdict(p, topic, step, r))
+    return 0;
+  if (pin && pin->writer == 0)
+    pin->writer = info->publication_handle;
+  return 1;
+}
+
+int svc_peer_verdict(svc_peer *p, const char *topic, int64_t step, hx_val_reason r)
+{
+  return svc_val_verdict(p->args->prog, &p->val, &p->val_wait, topic, step, r);
+}
+
+/* the run id of a sample against the service's */
+#define SVC_VAL_RUN(p, s) hx_validate_run_id((s)->run_id, sizeof((s)->run_id), (p)->args->run_id)
+
+int svc_take_vehicle(svc_peer *p, svc_pin *pin, const hexsim_VehicleState *s,
+                     const dds_sample_info_t *info, int64_t expect, int64_t last, hx_vehicle_msg *st)
+{
+  hx_val_reason r = SVC_VAL_RUN(p, s);
+  svc_vehicle_from(s, st);
+  if (r == HX_VAL_OK)
+    r = hx_validate_vehicle(&p->sc, st);
+  if (r == HX_VAL_OK)
+    r = hx_validate_step(st->step, expect, last);
+  return svc_val_end(p, pin, info, "VehicleState", s->step, r);
+}
+
+int svc_take_cmd(svc_peer *p, svc_pin *pin, const hexsim_ActuatorCommand *s,
+                 const dds_sample_info_t *info, int64_t expect, int64_t last, hx_cmd_msg *cmd)
+{
+  hx_val_reason r = SVC_VAL_RUN(p, s);
+  svc_cmd_from(s, cmd);
+  if (r == HX_VAL_OK)
+    r = hx_validate_command(&p->sc, cmd);
+  if (r == HX_VAL_OK)
+    r = hx_validate_step(cmd->step, expect, last);
+  return svc_val_end(p, pin, info, "ActuatorCommand", s->step, r);
+}
+
+/* a batch's length: 1..MAX_BATCH */
+static hx_val_reason svc_val_length(uint32_t n)
+{
+  return n >= 1 && n <= hexsim_MAX_BATCH ? HX_VAL_OK : HX_VAL_RANGE;
+}
+
+int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
+                const dds_sample_info_t *info, int64_t expect, hx_massprops *out, uint32_t *n)
+{
+  hx_val_reason r = SVC_VAL_RUN(p, b);
+  *n = b->mp._length;
+  if (r == HX_VAL_OK)
+    r = svc_val_length(*n);
+  for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
+    svc_mp_from(&b->mp._buffer[j], &out[j]);
+    r = hx_validate_massprops(&out[j]);
+  }
+  if (r == HX_VAL_OK && (b->step < 0 || b->step + (int64_t)*n > p->steps))
+    r = HX_VAL_RANGE;
+  if (r == HX_VAL_OK)
+    r = hx_validate_step(b->step, expect, expect - 1);   /* every step comes once, in order */
+  return svc_val_end(p, pin, info, "ArmMassProps", b->step, r);
+}
+
+/* one plant record of a run of N steps: its state of its step, and the command in force over
+ * it below N (none at N) */
+static hx_val_reason svc_val_record(const svc_peer *p, const hx_plant_record *m)
+{
+  hx_val_reason r = hx_validate_vehicle(&p->sc, &m->state);
+  if (r == HX_VAL_OK && m->has_command)
+    r = hx_validate_command(&p->sc, &m->command);
+  if (r != HX_VAL_OK)
+    return r;
+  if (m->step < 0 || m->step > p->steps || m->state.step != m->step ||
+      m->has_command != (m->step < p->steps))
+    return HX_VAL_RANGE;
+  if (m->has_command && !(m->command.step <= m->step && m->step < m->command.step + m->command.hold_steps))
+    return HX_VAL_RANGE;
+  return HX_VAL_OK;
+}
+
+int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
+                     const dds_sample_info_t *info, int64_t expect, int64_t last,
+                     hx_plant_record *out, uint32_t *n)
+{
+  hx_val_reason r = SVC_VAL_RUN(p, b);
+  *n = b->records._length;
+  if (r == HX_VAL_OK)
+    r = svc_val_length(*n);
+  for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
+    svc_record_from(&b->records._buffer[j], &out[j]);
+    r = svc_val_record(p, &out[j]);
+  }
+  if (r == HX_VAL_OK && b->step != out[0].step)
+    r = HX_VAL_RANGE;
+  /* the first where expected, each next one the next record step after it */
+  for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
+    r = hx_validate_step(out[j].step, expect, last);
+    last = out[j].step;
+    expect = hx_msg_record_next(&p->sc, last + 1);
+  }
+  return svc_val_end(p, pin, info, "PlantRecords", b->step, r);
+}
+
+int svc_take_arm(svc_peer *p, svc_pin *pin, const hexsim_ArmStates *b,
+                 const dds_sample_info_t *info, int64_t expect, int64_t last, hx_arm_msg *out,
+                 uint32_t *n)
+{
+  hx_val_reason r = SVC_VAL_RUN(p, b);
+  *n = b->states._length;
+  if (r == HX_VAL_OK)
+    r = svc_val_length(*n);
+  for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
+    svc_arm_from(&b->states._buffer[j], &out[j]);
+    r = hx_validate_arm(&p->sc, &out[j]);
+    if (r == HX_VAL_OK && (out[j].step < 0 || out[j].step >= p->steps))
+      r = HX_VAL_RANGE;
+  }
+  if (r == HX_VAL_OK && b->step != out[0].step)
+    r = HX_VAL_RANGE;
+  for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
+    r = hx_validate_step(out[j].step, expect, last);
+    last = out[j].step;
+    expect = hx_msg_arm_next(&p->sc, last + 1);
+  }
+  return svc_val_end(p, pin, info, "ArmStates", b->step, r);
+}
