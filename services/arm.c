@@ -154,9 +154,9 @@ static int arm_endpoints(armsvc *s)
   s->rd_rec = svc_reader(a, pp, svc_topic(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
                                           SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMassProps", NULL};
-  m[1] = (svc_match){s->wr_arm, 1, {"logger", NULL}, "ArmStates", NULL};
-  m[2] = (svc_match){s->rd_rec, 0, {"plant", NULL}, "PlantRecords", &s->pin_rec};
+  m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMassProps"};
+  m[1] = (svc_match){s->wr_arm, 1, {"logger", NULL}, "ArmStates"};
+  m[2] = (svc_match){s->rd_rec, 0, {"plant", NULL}, "PlantRecords"};
   return svc_peer_ready(&s->peer, m, 3);
 }
 

@@ -132,8 +132,8 @@ static int lg_endpoints(logger *lg)
   lg->rd_arm = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
                                            SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){lg->rd_rec, 0, {"plant", NULL}, "PlantRecords", &lg->pin_rec};
-  m[1] = (svc_match){lg->rd_arm, 0, {"arm", NULL}, "ArmStates", &lg->pin_arm};
+  m[0] = (svc_match){lg->rd_rec, 0, {"plant", NULL}, "PlantRecords"};
+  m[1] = (svc_match){lg->rd_arm, 0, {"arm", NULL}, "ArmStates"};
   return svc_peer_ready(&lg->peer, m, 2);
 }
 

@@ -269,10 +269,10 @@ static int plant_endpoints(plant *p)
   p->rd_cmd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ActuatorCommand_desc,
                                           "hexsim_ActuatorCommand", SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){p->wr_state, 1, {"controller", NULL}, "VehicleState", NULL};
-  m[1] = (svc_match){p->wr_rec, 1, {"arm", "logger", NULL}, "PlantRecords", NULL};
-  m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMassProps", &p->pin_mp};
-  m[3] = (svc_match){p->rd_cmd, 0, {"controller", NULL}, "ActuatorCommand", &p->pin_cmd};
+  m[0] = (svc_match){p->wr_state, 1, {"controller", NULL}, "VehicleState"};
+  m[1] = (svc_match){p->wr_rec, 1, {"arm", "logger", NULL}, "PlantRecords"};
+  m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMassProps"};
+  m[3] = (svc_match){p->rd_cmd, 0, {"controller", NULL}, "ActuatorCommand"};
   return svc_peer_ready(&p->peer, m, 4);
 }
 

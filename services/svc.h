@@ -116,7 +116,9 @@ int svc_take_loan(dds_entity_t rd, void **ptr, dds_sample_info_t *info);
 
 /* ---- svc_peer ---- */
 
-/* the one writer a reader follows: samples of any other are rejected (HX_VAL_SOURCE) */
+/* the one writer a reader follows, the writer of the first sample it accepted: samples of any
+ * other are rejected (HX_VAL_SOURCE). Pinned by the first valid sample, not by the match at
+ * "ready": the start-up barrier counts matches, and a stranger's endpoint counts too */
 typedef struct {
   dds_instance_handle_t writer;  /* its publication handle; 0 until known */
 } svc_pin;
@@ -127,7 +129,6 @@ typedef struct {
   int is_writer;            /* 1: count matched readers; 0: count matched writers */
   const char *roles[4];     /* peers on the other side (NULL-terminated); only those in the run count */
   const char *what;         /* topic, for messages */
-  svc_pin *pin;             /* a reader's pin, set at "ready" to the one writer then matched (or NULL) */
 } svc_match;
 
 typedef struct svc_peer svc_peer;
@@ -236,8 +237,6 @@ int svc_val_verdict(const char *prog, hx_val_counts *all, hx_val_counts *wait, c
                     int64_t step, hx_val_reason r);
 /* log the totals of c ("samples taken: ..."), if anything was rejected */
 void svc_val_report(const char *prog, const hx_val_counts *c);
-/* pin the writer of a reader if it has matched exactly one now */
-void svc_pin_matched(svc_pin *pin, dds_entity_t rd);
 /* HX_VAL_OK if the sample comes from the pinned writer (or none is pinned yet), else HX_VAL_SOURCE */
 hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info);
 /* svc_val_verdict into the peer's counts (lock held) */

@@ -82,8 +82,8 @@ static int svc_ctl_endpoints(svc_ctl *c)
   rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
                                    SVC_QOS_STREAM), SVC_QOS_STREAM, l);
   dds_delete_listener(l);
-  m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand", NULL};
-  m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState", &c->pin_state};
+  m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand"};
+  m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState"};
   return svc_peer_ready(&c->peer, m, 2);
 }
 

@@ -482,10 +482,6 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     return -1;
   }
   svc_peer_lock(p);
-  /* the writers matched now are the run's own: follow them (a later one is a stranger) */
-  for (int i = 0; i < n; i++)
-    if (m[i].pin && !m[i].is_writer)
-      svc_pin_matched(m[i].pin, m[i].entity);
   p->last_progress = p->t_step = svc_now();
   p->was_ready = 1;
   svc_peer_wait(p, NULL);
@@ -542,7 +538,7 @@ int svc_peer_run(svc_peer *p)
  * its writer, so only then is the match waited for */
 static void svc_peer_linger(svc_peer *p)
 {
-  svc_match m = {p->wr_ack, 1, {NULL}, "StepAck", NULL};
+  svc_match m = {p->wr_ack, 1, {NULL}, "StepAck"};
   double t_end = svc_now() + SVC_LINGER;
   int needed, was_ready;
   svc_peer_lock(p);

@@ -48,13 +48,6 @@ void svc_val_report(const char *prog, const hx_val_counts *c)
   svc_log(prog, "samples taken: %llu accepted, %s", (unsigned long long)c->accepted, buf);
 }
 
-void svc_pin_matched(svc_pin *pin, dds_entity_t rd)
-{
-  dds_instance_handle_t h[2];
-  if (dds_get_matched_publications(rd, h, 2) == 1)
-    pin->writer = h[0];
-}
-
 hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info)
 {
   return pin->writer == 0 || info->publication_handle == pin->writer ? HX_VAL_OK : HX_VAL_SOURCE;

@@ -14,3 +14,10 @@ endforeach
 test('inprocess-identical', find_program('inprocess-identical.sh'), suite : 'integration',
   is_parallel : false, timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
   depends : [hexsim] + service_targets)
+
+# A stranger writing ActuatorCommands into a run (security off): validation and source pinning.
+rogue = executable('rogue', 'rogue.c', dependencies : svc_dep)
+test('rogue-publisher', find_program('rogue-publisher.sh'), suite : 'integration',
+  is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path(), 'ROGUE=' + rogue.full_path()],
+  depends : [hexsim, rogue] + service_targets)
