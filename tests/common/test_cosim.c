@@ -123,6 +123,10 @@ static void test_abort(void)
   CHECK(strstr(r.reason, "trim") != NULL);
   sum = slurp(dir, "summary.json", &n);
   CHECK(sum && strstr(sum, "\"status\": \"aborted\"") && strstr(sum, "trim"));
+  /* the same "rejected" keys as a distributed run's, nothing counted */
+  CHECK(sum && strstr(sum, "    \"plant\": {\"nonfinite\": 0, \"range\": 0, \"run_id\": 0, \"duplicate\": 0, "
+                           "\"stale\": 0, \"future\": 0, \"source\": 0, \"total\": 0},\n"));
+  CHECK(sum && strstr(sum, "\"controller\": {") && strstr(sum, "\"clock\": {\"nonfinite\": 0"));
   free(sum);
   remove_run(dir);
 }

@@ -132,7 +132,7 @@ static void test_files(hx_scenario *sc)
 {
   static hx_records rec;
   char dir[512], path[600], err[512];
-  hx_run_summary sum = {"test", 1, NULL, 25, 0.5, 4};
+  hx_run_summary sum = {"test", 1, NULL, 25, 0.5, 4, 0, {{0}}};
   int whole = 0;
   FILE *f;
   char text[8192];
@@ -159,6 +159,12 @@ static void test_files(hx_scenario *sc)
   }
   CHECK(rec.n_states == 4);
   CHECK(hx_records_close(&rec) == 0);
+  /* the five services, the plant with rejections */
+  hx_records_services(&sum);
+  CHECK(sum.n_services == 5);
+  sum.rejected[0].counts.rejected[HX_VAL_NONFINITE] = 2;
+  sum.rejected[0].counts.rejected[HX_VAL_SOURCE] = 1;
+  sum.rejected[0].counts.accepted = 1000;
   CHECK(hx_records_summary(sc, &rec, &sum) == 0);
   snprintf(path, sizeof(path), "%s/state.csv", dir);
   CHECK(count_lines(path, &whole) == 1 + 3 && whole);
@@ -177,6 +183,11 @@ static void test_files(hx_scenario *sc)
     CHECK(strstr(text, "\"steps\": 25,") != NULL);
     CHECK(strstr(text, "\"window\": 4,") != NULL);
     CHECK(strstr(text, "\"altitude\": {\"response_time_s\": ") != NULL);
+    CHECK(strstr(text, "\"rejected\": {\n    \"plant\": {\"nonfinite\": 2, \"range\": 0, \"run_id\": 0, "
+                       "\"duplicate\": 0, \"stale\": 0, \"future\": 0, \"source\": 1, \"total\": 3},\n") != NULL);
+    CHECK(strstr(text, "    \"clock\": {\"nonfinite\": 0, \"range\": 0, \"run_id\": 0, \"duplicate\": 0, "
+                       "\"stale\": 0, \"future\": 0, \"source\": 0, \"total\": 0}\n  },\n") != NULL);
+    CHECK(strstr(text, "\"arm\": {") && strstr(text, "\"controller\": {") && strstr(text, "\"logger\": {"));
   }
   for (const char *n = "state.csv\0arm.csv\0command.csv\0summary.json\0"; *n; n += strlen(n) + 1) {
     snprintf(path, sizeof(path), "%s/%s", dir, n);
