@@ -481,6 +481,22 @@ static void summary_cell(struct fy_document *doc, const char *loop, const char *
     snprintf(cell, len, "-");
 }
 
+/* one line with the samples each service rejected, if any did (summary.json's "rejected") */
+static void print_rejected(struct fy_document *doc)
+{
+  static const char *const svcs[] = {"plant", "arm", "controller", "logger", "clock"};
+  char line[256] = "", path[64], buf[32];
+  for (int i = 0; i < 5; i++) {
+    snprintf(path, sizeof path, "/rejected/%s/total", svcs[i]);
+    const char *v = summary_value(doc, path, buf, sizeof buf);
+    if (v && strtoull(v, NULL, 10) > 0)
+      snprintf(line + strlen(line), sizeof line - strlen(line), "%s%s %s", line[0] ? ", " : "",
+               svcs[i], v);
+  }
+  if (line[0])
+    printf("samples rejected: %s (by reason in summary.json, in full in logs/SERVICE.log)\n", line);
+}
+
 /* print the per-loop figures of summary.json */
 static void print_metrics(const char *out)
 {
@@ -504,6 +520,7 @@ static void print_metrics(const char *out)
     printf("%-9s %18s %13s %24s %14s\n", loops[i], c1, c2, sse, c4);
   }
   printf("(response time: 2 %% settling; '-': the loop did not settle, or its step was zero)\n");
+  print_rejected(doc);
   fy_document_destroy(doc);
 }
 

@@ -176,8 +176,7 @@ static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_inf
   if (!info->valid_data) {
     /* gone: no writer left, or disposed by its own (a stranger's dispose is ignored) */
     if (i < 0 || info->instance_state == DDS_IST_ALIVE || c->gone[i] ||
-        (info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED &&
-         svc_pin_check(&c->pin[i], info) != HX_VAL_OK))
+        (info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED && svc_pin_stranger(&c->pin[i], info)))
       return;
     c->gone[i] = 1;
     if (c->acked[i] >= c->steps - 1)

@@ -239,6 +239,9 @@ int svc_val_verdict(const char *prog, hx_val_counts *all, hx_val_counts *wait, c
 void svc_val_report(const char *prog, const hx_val_counts *c);
 /* HX_VAL_OK if the sample comes from the pinned writer (or none is pinned yet), else HX_VAL_SOURCE */
 hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info);
+/* 1 if a sample (valid or not) surely comes from another writer than the pinned one: an instance
+ * state change with no writer named is not a stranger's */
+int svc_pin_stranger(const svc_pin *pin, const dds_sample_info_t *info);
 /* svc_val_verdict into the peer's counts (lock held) */
 int svc_peer_verdict(svc_peer *p, const char *topic, int64_t step, hx_val_reason r);
 

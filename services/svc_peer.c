@@ -144,15 +144,15 @@ static void svc_peer_note(svc_peer *p)
 }
 
 /* 1 if a sample that is not valid data tells the clock is gone: its instance of this run has no
- * writer left, or the writer followed disposed it (a stranger's dispose is ignored) (lock held) */
+ * writer left, or it was disposed, not by a stranger (deleting a writer disposes its instances)
+ * (lock held) */
 static int svc_peer_gone(const svc_peer *p, const char *run_id, size_t cap, const svc_pin *pin,
                          const dds_sample_info_t *info)
 {
   if (info->instance_state == DDS_IST_ALIVE || !svc_peer_live(p) ||
       hx_validate_run_id(run_id, cap, p->args->run_id) != HX_VAL_OK)
     return 0;
-  return info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS ||
-         (pin->writer != 0 && svc_pin_check(pin, info) == HX_VAL_OK);
+  return info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info);
 }
 
 /* the verdict on a run-control sample of the clock, counted (not toward the wait: the

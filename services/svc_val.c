@@ -53,6 +53,11 @@ hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info)
   return pin->writer == 0 || info->publication_handle == pin->writer ? HX_VAL_OK : HX_VAL_SOURCE;
 }
 
+int svc_pin_stranger(const svc_pin *pin, const dds_sample_info_t *info)
+{
+  return pin->writer != 0 && info->publication_handle != 0 && info->publication_handle != pin->writer;
+}
+
 /* count the verdict r (the writer checked last, if all else passed); an accepted sample pins its
  * writer if none was followed yet; 1 if accepted (lock held) */
 static int svc_val_end(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info, const char *topic,

@@ -36,7 +36,10 @@ ref=$TMP/ref
 # 2. the same run with the rogue joining it at step 20000
 id=$(run_id rogue)
 out=$TMP/rogue
-start_run scenarios/hover-arm.yaml "${SET[@]}" --run-id "$id" --out "$out" --no-report
+"$HEXSIM" run scenarios/hover-arm.yaml "${SET[@]}" --run-id "$id" --out "$out" --no-report \
+  > "$TMP/rogue-run.out" 2>&1 &
+RUN_PID=$!
+STARTED_PIDS+=("$RUN_PID")
 "$ROGUE" --at-step 20000 --rounds 3 --run-id "$id" > "$TMP/sent" 2> "$TMP/rogue.err"
 rc_rogue=$?
 wait "$RUN_PID"
@@ -74,6 +77,7 @@ for svc in arm controller logger clock; do
 done
 grep -q "rejected ActuatorCommand" "$out/logs/plant.log" || fail "the plant's log names no rejected command"
 grep -q "samples taken: .* $total rejected" "$out/logs/plant.log" || fail "the plant's log has no totals line"
+grep -q "^samples rejected: plant $total " "$TMP/rogue-run.out" || fail "hexsim run does not print the total rejected"
 check_no_leftovers "$id"
 
 # 3. the rogue as the only controller, every command invalid: the deadline aborts, saying why
