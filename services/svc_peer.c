@@ -507,8 +507,11 @@ static int svc_peer_check_loop(svc_peer *p)
   if (p->state == hexsim_RUN_COMPLETED)
     return p->finished ? SVC_EXIT_OK : SVC_EXIT_ABORT;
   if (svc_now() - p->last_progress > p->timeout) {
-    svc_peer_fail(p, "no progress for %g s (done through step %lld, waiting for data%s)",
-                  p->timeout, (long long)p->done, p->reads_grants ? " or a grant" : "");
+    char detail[128];
+    svc_peer_detail(p, detail, sizeof(detail));
+    svc_peer_fail(p, "no progress for %g s (done through step %lld, waiting for data%s)%s%s",
+                  p->timeout, (long long)p->done, p->reads_grants ? " or a grant" : "",
+                  detail[0] ? ": " : "", detail);
     return SVC_EXIT_ABORT;
   }
   return -1;
