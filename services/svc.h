@@ -242,8 +242,12 @@ hx_val_reason svc_pin_check(const svc_pin *pin, const dds_sample_info_t *info);
 /* 1 if a sample (valid or not) surely comes from another writer than the pinned one: an instance
  * state change with no writer named is not a stranger's */
 int svc_pin_stranger(const svc_pin *pin, const dds_sample_info_t *info);
-/* svc_val_verdict into the peer's counts (lock held) */
-int svc_peer_verdict(svc_peer *p, const char *topic, int64_t step, hx_val_reason r);
+/* the verdict r on a sample of topic at step, if r is HX_VAL_OK checked last against its writer
+ * (pin, or NULL); counted in the peer's counts (and, if `waited`, among the rejections behind
+ * what the service waits for: data, not run control) and logged; an accepted sample pins its
+ * writer if none was; 1 if accepted (lock held) */
+int svc_peer_verdict(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info, const char *topic,
+                     int64_t step, hx_val_reason r, int waited);
 
 /* The svc_take_* functions check one sample in this order: run id, its numbers (finite, within
  * the scenario's limits), its step (expect: the step wanted next; last: the last one taken),

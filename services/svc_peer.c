@@ -155,20 +155,6 @@ static int svc_peer_gone(const svc_peer *p, const char *run_id, size_t cap, cons
   return info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info);
 }
 
-/* the verdict on a run-control sample of the clock, counted (not toward the wait: the
- * clock's business); an accepted one pins its writer; 1 if accepted (lock held) */
-static int svc_peer_control(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info,
-                            const char *topic, int64_t step, hx_val_reason r)
-{
-  if (r == HX_VAL_OK)
-    r = svc_pin_check(pin, info);
-  if (!svc_val_verdict(p->args->prog, &p->val, NULL, topic, step, r))
-    return 0;
-  if (pin->writer == 0)
-    pin->writer = info->publication_handle;
-  return 1;
-}
-
 /* call the service's pump once it is running (lock held) */
 static void svc_peer_pump(svc_peer *p)
 {
@@ -201,7 +187,7 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
         r = HX_VAL_RANGE;
       if (r == HX_VAL_OK && buf[i].step < p->grant)
         r = HX_VAL_STALE;   /* grants only grow */
-      if (!svc_peer_control(p, &p->pin_grant, &info[i], "StepGrant", buf[i].step, r))
+      if (!svc_peer_verdict(p, &p->pin_grant, &info[i], "StepGrant", buf[i].step, r, 0))
         continue;
       if (buf[i].step > p->grant) {
         p->grant = buf[i].step;
@@ -237,7 +223,7 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
       if (r == HX_VAL_OK && (buf[i].state < hexsim_RUN_WAITING || buf[i].state > hexsim_RUN_ABORTED ||
                              !memchr(buf[i].reason, 0, sizeof(buf[i].reason))))
         r = HX_VAL_RANGE;
-      if (!svc_peer_control(p, &p->pin_status, &info[i], "RunStatus", buf[i].step, r))
+      if (!svc_peer_verdict(p, &p->pin_status, &info[i], "RunStatus", buf[i].step, r, 0))
         continue;
       _Static_assert(sizeof(p->run_rejected) == sizeof(buf[i].rejected), "counts of every participant");
       memcpy(p->run_rejected, buf[i].rejected, sizeof(p->run_rejected));

@@ -58,24 +58,20 @@ int svc_pin_stranger(const svc_pin *pin, const dds_sample_info_t *info)
   return pin->writer != 0 && info->publication_handle != 0 && info->publication_handle != pin->writer;
 }
 
-/* count the verdict r (the writer checked last, if all else passed); an accepted sample pins its
- * writer if none was followed yet; 1 if accepted (lock held) */
-static int svc_val_end(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info, const char *topic,
-                       int64_t step, hx_val_reason r)
+int svc_peer_verdict(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info, const char *topic,
+                     int64_t step, hx_val_reason r, int waited)
 {
   if (r == HX_VAL_OK && pin)
     r = svc_pin_check(pin, info);
-  if (!svc_peer_verdict(p, topic, step, r))
+  if (!svc_val_verdict(p->args->prog, &p->val, waited ? &p->val_wait : NULL, topic, step, r))
     return 0;
   if (pin && pin->writer == 0)
     pin->writer = info->publication_handle;
   return 1;
 }
 
-int svc_peer_verdict(svc_peer *p, const char *topic, int64_t step, hx_val_reason r)
-{
-  return svc_val_verdict(p->args->prog, &p->val, &p->val_wait, topic, step, r);
-}
+/* the verdict on a data sample: what the service waits for */
+#define SVC_VAL_END(p, pin, info, topic, step, r) svc_peer_verdict((p), (pin), (info), (topic), (step), (r), 1)
 
 /* the run id of a sample against the service's */
 #define SVC_VAL_RUN(p, s) hx_validate_run_id((s)->run_id, sizeof((s)->run_id), (p)->args->run_id)
@@ -89,7 +85,7 @@ int svc_take_vehicle(svc_peer *p, svc_pin *pin, const hexsim_VehicleState *s,
     r = hx_validate_vehicle(&p->sc, st);
   if (r == HX_VAL_OK)
     r = hx_validate_step(st->step, expect, last);
-  return svc_val_end(p, pin, info, "VehicleState", s->step, r);
+  return SVC_VAL_END(p, pin, info, "VehicleState", s->step, r);
 }
 
 int svc_take_cmd(svc_peer *p, svc_pin *pin, const hexsim_ActuatorCommand *s,
@@ -101,7 +97,7 @@ int svc_take_cmd(svc_peer *p, svc_pin *pin, const hexsim_ActuatorCommand *s,
     r = hx_validate_command(&p->sc, cmd);
   if (r == HX_VAL_OK)
     r = hx_validate_step(cmd->step, expect, last);
-  return svc_val_end(p, pin, info, "ActuatorCommand", s->step, r);
+  return SVC_VAL_END(p, pin, info, "ActuatorCommand", s->step, r);
 }
 
 /* a batch's length: 1..MAX_BATCH */
@@ -125,7 +121,7 @@ int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
     r = HX_VAL_RANGE;
   if (r == HX_VAL_OK)
     r = hx_validate_step(b->step, expect, expect - 1);   /* every step comes once, in order */
-  return svc_val_end(p, pin, info, "ArmMassProps", b->step, r);
+  return SVC_VAL_END(p, pin, info, "ArmMassProps", b->step, r);
 }
 
 /* one plant record of a run of N steps: its state of its step, and the command in force over
@@ -165,7 +161,7 @@ int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
     last = out[j].step;
     expect = hx_msg_record_next(&p->sc, last + 1);
   }
-  return svc_val_end(p, pin, info, "PlantRecords", b->step, r);
+  return SVC_VAL_END(p, pin, info, "PlantRecords", b->step, r);
 }
 
 int svc_take_arm(svc_peer *p, svc_pin *pin, const hexsim_ArmStates *b,
@@ -189,5 +185,5 @@ int svc_take_arm(svc_peer *p, svc_pin *pin, const hexsim_ArmStates *b,
     last = out[j].step;
     expect = hx_msg_arm_next(&p->sc, last + 1);
   }
-  return svc_val_end(p, pin, info, "ArmStates", b->step, r);
+  return SVC_VAL_END(p, pin, info, "ArmStates", b->step, r);
 }
