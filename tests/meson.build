@@ -39,3 +39,6 @@ subdir('cli')
 subdir('integration')
 subdir('crash')
 subdir('multihost')
+
+# Benchmarks that print figures (tests/bench/); built, never run as tests.
+executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_sim_dep)
