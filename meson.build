@@ -5,6 +5,19 @@ project('hexsim', 'c',
   default_options : ['c_std=gnu11', 'warning_level=2', 'buildtype=debugoptimized'])
 
 cc = meson.get_compiler('c')
+
+# -Dfuzz=true: every object carries libFuzzer's coverage hooks and the sanitizers, so the
+# libraries the fuzz targets exercise are checked too (tests/fuzz/meson.build links libFuzzer).
+fuzz = get_option('fuzz')
+if fuzz
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=true needs clang as the C compiler (CC=clang meson setup build-fuzz -Dfuzz=true)')
+  endif
+  fuzz_sanitize = ['-fsanitize=address,undefined', '-fno-sanitize-recover=undefined']
+  add_project_arguments(fuzz_sanitize + ['-fsanitize=fuzzer-no-link', '-fno-omit-frame-pointer',
+    '-g'], language : 'c')
+  add_project_link_arguments(fuzz_sanitize, language : 'c')
+endif
 m_dep = cc.find_library('m')
 sundials_dep = dependency('SUNDIALS', method : 'cmake',
   modules : ['SUNDIALS::cvode_shared', 'SUNDIALS::nvecserial_shared',
@@ -26,3 +39,6 @@ hexsim = executable('hexsim', hexsim_sources, c_args : hexsim_c_args,
   dependencies : [hxcommon_dep, svc_dep], install : true)
 
 subdir('tests')
+if fuzz
+  subdir('tests/fuzz')
+endif

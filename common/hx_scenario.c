@@ -612,11 +612,60 @@ static hx_node *parse_stream(hx_parse *ps, int *empty)
   return root;
 }
 
+/* length of the well-formed UTF-8 sequence at s[0..n), or 0 if it is not one (overlong forms,
+ * surrogates and code points above U+10FFFF are not) */
+static size_t utf8_seq(const unsigned char *s, size_t n)
+{
+  size_t len = s[0] < 0x80 ? 1 : s[0] >= 0xc2 && s[0] <= 0xdf ? 2 : s[0] >= 0xe0 && s[0] <= 0xef ? 3
+               : s[0] >= 0xf0 && s[0] <= 0xf4 ? 4 : 0;
+  if (len == 0 || len > n) {
+    return 0;
+  }
+  for (size_t i = 1; i < len; i++) {
+    if ((s[i] & 0xc0) != 0x80) {
+      return 0;
+    }
+  }
+  unsigned lo = 0x80, hi = 0xbf;   // the range of the second byte, narrower after some leads
+  if (s[0] == 0xe0) {
+    lo = 0xa0;
+  } else if (s[0] == 0xed) {
+    hi = 0x9f;
+  } else if (s[0] == 0xf0) {
+    lo = 0x90;
+  } else if (s[0] == 0xf4) {
+    hi = 0x8f;
+  }
+  return len == 1 || (s[1] >= lo && s[1] <= hi) ? len : 0;
+}
+
+/* text that is not UTF-8 is refused before libfyaml sees it: YAML is Unicode text, and
+ * libfyaml 0.7 loops forever on some invalid bytes (a directive line "%\x9b"); 0, or -1 with
+ * the line of the first bad byte reported */
+static int utf8_check(hx_ld *ld, const char *text, size_t len, int src, int fixed_line, const char *key)
+{
+  const unsigned char *s = (const unsigned char *)text;
+  int line = 1;
+  for (size_t i = 0; i < len;) {
+    size_t n = utf8_seq(s + i, len - i);
+    if (n == 0) {
+      return ld_err_key(ld, src, fixed_line > 0 ? fixed_line : line, key,
+                        "not UTF-8 text (byte 0x%02x)", s[i]);
+    }
+    line += s[i] == '\n';
+    i += n;
+  }
+  return 0;
+}
+
 /* parse YAML text into a tree; NULL with a message, or NULL with *empty = 1 for no document */
 static hx_node *yaml_tree(hx_ld *ld, const char *text, size_t len, int src, int fixed_line,
                           const char *key, int *empty)
 {
   *empty = 0;
+  if (utf8_check(ld, text, len, src, fixed_line, key) < 0) {
+    return NULL;
+  }
   struct fy_diag_cfg dcfg;
   fy_diag_cfg_default(&dcfg);
   dcfg.fp = NULL;          // messages are collected and reported in our own format

@@ -539,6 +539,26 @@ static void test_string(void)
   CHECK_STR(err, "--set:1: plant.gravity: must be finite (got .inf)");
 }
 
+/* text that is not UTF-8 is refused with its line, before the YAML parser, which loops forever
+ * on some of it (tests/fuzz/corpus/scenario/hang-directive-not-utf8); UTF-8 text loads */
+static void test_not_utf8(void)
+{
+  static hx_scenario sc;
+  char err[ERRLEN];
+  const char *t1 = "%!\x9b\x97";
+  CHECK(hx_scenario_load_string(t1, strlen(t1), "RunParams", &sc, err, sizeof(err)) == -1);
+  CHECK_STR(err, "RunParams:1: (syntax): not UTF-8 text (byte 0x9b)");
+  const char *t2 = "name: a\n%\xed\xa0\x80\n";   // a UTF-16 surrogate, not a code point
+  CHECK(hx_scenario_load_string(t2, strlen(t2), "RunParams", &sc, err, sizeof(err)) == -1);
+  CHECK_STR(err, "RunParams:2: (syntax): not UTF-8 text (byte 0xed)");
+  const char *bad_set[] = {"description=caf\xe9"};
+  CHECK(hx_scenario_load("scenarios/paper-table7.yaml", bad_set, 1, &sc, err, sizeof(err)) == -1);
+  CHECK_STR(err, "--set:1: description: not UTF-8 text (byte 0xe9)");
+  const char *good_set[] = {"description=caf\xc3\xa9 \xf0\x9f\x9a\x81"};
+  CHECK(load_ok("scenarios/paper-table7.yaml", good_set, 1, &sc) == 0);
+  CHECK_STR(sc.description, "caf\xc3\xa9 \xf0\x9f\x9a\x81");
+}
+
 int main(void)
 {
   test_shipped();
@@ -550,5 +570,6 @@ int main(void)
   test_set();
   test_hover_arm();
   test_string();
+  test_not_utf8();
   return hx_check_done();
 }

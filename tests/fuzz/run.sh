@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Run one libFuzzer target for a bounded time; exit non-zero on any crash, leak, timeout or
+# sanitizer report. New inputs go to a fresh temporary directory given first, so the committed
+# corpus directories (read after it) are never modified; a crashing input is kept in KEEPDIR.
+#
+#   run.sh TARGET SECONDS KEEPDIR [--dict FILE] [--flatten HELPER DIR] -- CORPUS_DIR...
+#
+# --flatten: seed the temporary corpus with every DIR/*.yaml flattened by HELPER
+# (tests/fuzz/fuzz_flatten), since the scenario target refuses `base:` in text.
+# FUZZ_ARGS: extra libFuzzer flags (e.g. FUZZ_ARGS=-max_len=65536).
+set -uo pipefail
+
+target=$1 seconds=$2 keep=$3
+shift 3
+dict=() flatten=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do
+  case $1 in
+    --dict) dict=("-dict=$2"); shift 2 ;;
+    --flatten) flatten=("$2" "$3"); shift 3 ;;
+    *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[ "${1:-}" = "--" ] && shift
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/hexsim-fuzz.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+mkdir "$work/corpus" "$work/artifacts"
+if [ ${#flatten[@]} -gt 0 ]; then
+  "${flatten[0]}" "$work/corpus" "${flatten[1]}"/*.yaml || exit 1
+fi
+
+# ASan's leak check is on by default; UBSan findings abort (the build adds -fno-sanitize-recover)
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# shellcheck disable=SC2086
+"$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  -artifact_prefix="$work/artifacts/" "${dict[@]}" ${FUZZ_ARGS:-} "$work/corpus" "$@"
+status=$?
+
+found=$(ls -A "$work/artifacts")
+if [ -n "$found" ]; then
+  mkdir -p "$keep"
+  cp "$work/artifacts/"* "$keep/"
+  echo "run.sh: $(basename "$target"): inputs kept in $keep: $found" >&2
+  [ "$status" -eq 0 ] && status=1
+fi
+echo "run.sh: $(basename "$target"): exit $status, new corpus inputs: $(ls "$work/corpus" | wc -l)"
+exit "$status"
