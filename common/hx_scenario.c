@@ -2111,7 +2111,9 @@ char *hx_scenario_flatten(const char *path, const char *const *sets, int nsets, 
   if (root && read_scenario(&ld, root, path, sc) == 0) {
     struct fy_document *fyd = fy_document_create(NULL);
     struct fy_node *fr = fyd ? emit_node(fyd, root) : NULL;
-    char *body = fr && fy_document_set_root(fyd, fr) == 0 ? fy_emit_document_to_string(fyd, FYECF_MODE_BLOCK) : NULL;
+    // no line width: libfyaml 0.7 folds a long double-quoted scalar with escapes at a space
+    // and drops that space, so the text would load to another scenario
+    char *body = fr && fy_document_set_root(fyd, fr) == 0 ? fy_emit_document_to_string(fyd, FYECF_MODE_BLOCK | FYECF_WIDTH_INF) : NULL;
     if (body) {
       const char *head = "# flattened scenario: bases and settings merged\n";
       text = malloc(strlen(head) + strlen(body) + 1);

@@ -559,6 +559,15 @@ static void test_not_utf8(void)
   CHECK_STR(sc.description, "caf\xc3\xa9 \xf0\x9f\x9a\x81");
 }
 
+/* a long quoted text with escapes flattens without losing a space where a line would fold
+ * (tests/fuzz/corpus/scenario/flatten-fold-space) */
+static void test_flatten_long_quoted(void)
+{
+  const char *sets[] = {"description=\"Figure 14\x14\x14\x14\x14\x14\x14\x14\x14\x14\x14\x14\x14\x14\x14"
+                        "\x14\x14\x14\x14\x14\x14:  a 2deg pitch step (a change of u_p) at t = 10 s while the arm moves\""};
+  check_round_trip("scenarios/paper-fig-14.yaml", sets, 1);
+}
+
 int main(void)
 {
   test_shipped();
@@ -571,5 +580,6 @@ int main(void)
   test_hover_arm();
   test_string();
   test_not_utf8();
+  test_flatten_long_quoted();
   return hx_check_done();
 }

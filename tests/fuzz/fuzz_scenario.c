@@ -68,6 +68,19 @@ static int fz_same(const hx_scenario *a, const hx_scenario *b)
          memcmp((const char *)a + end, (const char *)b + end, sizeof(*a) - end) == 0;
 }
 
+/* first byte (offset into hx_scenario) where two scenarios differ, path aside; -1 if none */
+static long fz_diff(const hx_scenario *a, const hx_scenario *b)
+{
+  const unsigned char *p = (const unsigned char *)a, *q = (const unsigned char *)b;
+  size_t off = offsetof(hx_scenario, path), end = off + sizeof(a->path);
+  for (size_t i = 0; i < sizeof(*a); i++) {
+    if ((i < off || i >= end) && p[i] != q[i]) {
+      return (long)i;
+    }
+  }
+  return -1;
+}
+
 /* the text as an anonymous in-memory file; its fd (name in path), or -1 */
 static int fz_memfile(const char *text, size_t len, char *path, size_t cap)
 {
@@ -108,7 +121,9 @@ static void fz_round_trip(const char *path, const fz_input *in, const hx_scenari
     fz_fail("the flattened text does not load", err);
   }
   if (!fz_same(sc, again)) {
-    fprintf(stderr, "%s\n", flat);
+    fprintf(stderr, "%s\nfirst difference at byte %ld of hx_scenario (description at %zu)\n", flat,
+            fz_diff(sc, again), offsetof(hx_scenario, description));
+    fprintf(stderr, "[%s]\n[%s]\n", sc->description, again->description);
     fz_fail("the flattened text loads to another scenario", NULL);
   }
   char path2[64];

@@ -44,5 +44,7 @@ if [ -n "$found" ]; then
   echo "run.sh: $(basename "$target"): inputs kept in $keep: $found" >&2
   [ "$status" -eq 0 ] && status=1
 fi
+# libFuzzer's error exit code is 77, which meson reads as a skip
+[ "$status" -eq 77 ] && status=1
 echo "run.sh: $(basename "$target"): exit $status, new corpus inputs: $(ls "$work/corpus" | wc -l)"
 exit "$status"
