@@ -3,20 +3,20 @@
 # sanitizer report. New inputs go to a fresh temporary directory given first, so the committed
 # corpus directories (read after it) are never modified; a crashing input is kept in KEEPDIR.
 #
-#   run.sh TARGET SECONDS KEEPDIR [--dict FILE] [--flatten HELPER DIR] -- CORPUS_DIR...
+#   run.sh TARGET SECONDS KEEPDIR [--dict FILE] [--seed HELPER [ARG...]] -- CORPUS_DIR...
 #
-# --flatten: seed the temporary corpus with every DIR/*.yaml flattened by HELPER
-# (tests/fuzz/fuzz_flatten), since the scenario target refuses `base:` in text.
+# --seed: seed the temporary corpus by running HELPER TMPCORPUS ARG... first (fuzz_flatten:
+# the shipped scenarios flattened, fuzz_sample_seeds: one valid sample of each kind).
 # FUZZ_ARGS: extra libFuzzer flags (e.g. FUZZ_ARGS=-max_len=65536).
 set -uo pipefail
 
 target=$1 seconds=$2 keep=$3
 shift 3
-dict=() flatten=()
+dict=() seed=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
   case $1 in
     --dict) dict=("-dict=$2"); shift 2 ;;
-    --flatten) flatten=("$2" "$3"); shift 3 ;;
+    --seed) shift; while [ $# -gt 0 ] && [ "$1" != "--" ]; do seed+=("$1"); shift; done ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -25,8 +25,8 @@ done
 work=$(mktemp -d "${TMPDIR:-/tmp}/hexsim-fuzz.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 mkdir "$work/corpus" "$work/artifacts"
-if [ ${#flatten[@]} -gt 0 ]; then
-  "${flatten[0]}" "$work/corpus" "${flatten[1]}"/*.yaml || exit 1
+if [ ${#seed[@]} -gt 0 ]; then
+  "${seed[0]}" "$work/corpus" "${seed[@]:1}" || exit 1
 fi
 
 # ASan's leak check is on by default; UBSan findings abort (the build adds -fno-sanitize-recover)
