@@ -191,7 +191,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   if (fz_split(data, size, &in) < 0) {
     return 0;
   }
-  // three scenarios of ~100 kB each: on the heap, so ASan sees every access
+  // three scenarios (large structs): on the heap, so ASan sees every access past them
   hx_scenario *sc = malloc(3 * sizeof(*sc));
   char err[FZ_ERRLEN];
   err[0] = '\0';
