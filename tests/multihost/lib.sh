@@ -123,6 +123,63 @@ XML
   } > "$file"
 }
 
+# Route the hosts' traffic through a userspace impairer (tests/multihost/impair.c,
+# $IMPAIR) in the switch namespace, for kernels without sch_netem. The switch
+# stops bridging and routes instead: each host keeps its address and /24, the
+# switch answers its ARP for the others (proxy ARP) and has a /32 route to each
+# host on its veth. A policy rule sends every packet that arrives from a host's
+# veth to table 100, whose only route is tun0, where the impairer reads it; what
+# the impairer writes back into tun0 arrives from tun0, matches no rule, and the
+# main table routes it to the destination host. So each packet between two hosts
+# passes the impairer exactly once (as netem on each host's link would), and
+# traffic inside a host (its loopback) not at all. Arguments go to the impairer;
+# its pid goes to MH_IMPAIR_PID, its output to $TMP/impair.out. 0, or 1 (a
+# message on stderr) if the TUN device cannot be made.
+MH_IMPAIR_PID=""
+mh_impair_start() {
+  local i sw=$MH_SW
+  [ -x "${IMPAIR:-}" ] || { echo "no impairer (IMPAIR=${IMPAIR:-})" >&2; return 1; }
+  ip -n "$sw" tuntap add dev tun0 mode tun 2> "$TMP/tun.err" ||
+    { echo "cannot create a TUN device in a namespace: $(cat "$TMP/tun.err")" >&2; return 1; }
+  ip netns exec "$sw" sysctl -qw net.ipv4.ip_forward=1 net.ipv4.conf.all.rp_filter=0 \
+    net.ipv4.conf.default.rp_filter=0 net.ipv4.conf.all.send_redirects=0 net.ipv4.conf.tun0.rp_filter=0
+  for i in 1 2 3; do
+    ip -n "$sw" link set "p$i" nomaster
+    ip netns exec "$sw" sysctl -qw "net.ipv4.conf.p$i.proxy_arp=1" "net.ipv4.conf.p$i.rp_filter=0"
+    ip -n "$sw" addr add 198.18.0.254/32 dev "p$i"     # the source of the switch's own ARP requests
+    ip -n "$sw" route add "${MH_ADDR[$((i - 1))]}/32" dev "p$i"
+    ip -n "$sw" rule add iif "p$i" lookup 100
+  done
+  ip -n "$sw" link set tun0 up
+  ip -n "$sw" route add default dev tun0 table 100
+  ip netns exec "$sw" "$IMPAIR" --dev tun0 "$@" > "$TMP/impair.out" 2>&1 &
+  MH_IMPAIR_PID=$!
+  STARTED_PIDS+=("$MH_IMPAIR_PID")
+  # the device has carrier once the impairer has attached to it (bounded wait)
+  for _ in $(seq 1 250); do
+    ip -n "$sw" link show tun0 | grep -q NO-CARRIER || return 0
+    kill -0 "$MH_IMPAIR_PID" 2>/dev/null || break
+    sleep 0.02
+  done
+  echo "the impairer did not attach to tun0: $(cat "$TMP/impair.out")" >&2
+  return 1
+}
+
+# stop the impairer (SIGTERM: it prints its counts) and set MH_IMPAIR_COUNTS to them
+MH_IMPAIR_COUNTS=""
+mh_impair_stop() {
+  [ -n "$MH_IMPAIR_PID" ] || return
+  kill "$MH_IMPAIR_PID" 2>/dev/null
+  wait "$MH_IMPAIR_PID"
+  MH_IMPAIR_PID=""
+  MH_IMPAIR_COUNTS=$(grep '^impair: seen' "$TMP/impair.out")
+}
+
+# count $1 (seen, dropped, held, reordered, delivered, overflow, failed) of MH_IMPAIR_COUNTS
+mh_impair_count() {
+  echo "$MH_IMPAIR_COUNTS" | awk -v k="$1" '{ for (i = 2; i < NF; i++) if ($i == k) print $(i + 1) }'
+}
+
 # the services each host runs
 MH_ONLY=(clock,arm,logger plant controller)
 

@@ -1,7 +1,10 @@
 # Multi-host tests: three hosts as network namespaces joined by veth pairs to a
 # bridge, addressed only in 198.18.0.0/15, one Cyclone configuration per host
 # (tests/multihost/lib.sh). They need root and iproute2 and skip (77) without;
-# the netem one also skips where the kernel has no sch_netem. One at a time.
+# the netem one uses the userspace link impairer (impair.c, a test helper, not
+# installed) where the kernel has no sch_netem. One at a time.
+impair = executable('impair', 'impair.c', install : false)
+
 multihost_tests = {
   'distributed' : ['distributed.sh', []],
   'netem' : ['lossy-netem.sh', []],
@@ -13,5 +16,6 @@ multihost_tests = {
 foreach name, cmd : multihost_tests
   test('multihost-' + name, find_program(cmd[0]), args : cmd[1], suite : 'multihost',
     is_parallel : false, timeout : 600,
-    env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
+    env : ['HEXSIM=' + hexsim.full_path(), 'IMPAIR=' + impair.full_path()],
+    depends : [hexsim, impair] + service_targets)
 endforeach
