@@ -378,6 +378,7 @@ static int clk_loop(clk *c)
 {
   double t_status = svc_now() + CLK_STATUS_PERIOD, t_line = svc_now() + 1.0;
   int code = -1;
+  int64_t trimmed = 0;
   while (code < 0) {
     dds_waitset_wait(c->ws, NULL, 0, DDS_MSECS(50));
     dds_set_guardcondition(c->guard, false);
@@ -393,7 +394,9 @@ static int clk_loop(clk *c)
       code = SVC_EXIT_OK;
     else if (c->state == hexsim_RUN_ABORTED)
       code = svc_stopping() ? SVC_EXIT_SIGNAL : SVC_EXIT_ABORT;
+    int64_t done = c->min_ack;
     pthread_mutex_unlock(&c->lock);
+    svc_mem_trim(done, &trimmed);
   }
   return code;
 }

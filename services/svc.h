@@ -38,6 +38,7 @@
 #define SVC_LINGER 2           /* s, how long a failed service waits for the clock to get its reason */
 #define SVC_LEAVE_MS 500       /* ms, how long a leaving service waits for the clock to see it go */
 #define SVC_NOTE_AGE 0.25      /* s, stuck this long, a service tells the clock what it waits for */
+#define SVC_TRIM_STEPS 10000   /* steps between two releases of free heap memory (svc_mem_trim) */
 
 /* exit codes of every service */
 enum { SVC_EXIT_OK = 0, SVC_EXIT_SETUP = 1, SVC_EXIT_ABORT = 2, SVC_EXIT_SIGNAL = 3 };
@@ -109,6 +110,12 @@ int svc_take(dds_entity_t rd, void *buf, size_t elem_size, int max, dds_sample_i
 /* take up to SVC_TAKE_MAX samples on loan into ptr (types with sequences); hand them back with
  * dds_return_loan(rd, ptr, n) */
 int svc_take_loan(dds_entity_t rd, void **ptr, dds_sample_info_t *info);
+
+/* ---- svc_mem ---- */
+
+/* at step `step`, release the heap's free pages to the system if SVC_TRIM_STEPS have passed since
+ * *trimmed (the step of the last release, updated; start it at 0) */
+void svc_mem_trim(int64_t step, int64_t *trimmed);
 
 /* ---- svc_peer ---- */
 

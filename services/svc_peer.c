@@ -459,6 +459,7 @@ static int svc_peer_check_loop(svc_peer *p)
 int svc_peer_run(svc_peer *p)
 {
   int code = -1;
+  int64_t trimmed = 0;
   while (code < 0) {
     dds_waitset_wait(p->ws, NULL, 0, DDS_MSECS(100));
     dds_set_guardcondition(p->guard, false);
@@ -469,7 +470,9 @@ int svc_peer_run(svc_peer *p)
       svc_peer_pump(p);
       svc_peer_note(p);
     }
+    int64_t done = p->done;
     svc_peer_unlock(p);
+    svc_mem_trim(done, &trimmed);   /* off the lock: the listeners go on meanwhile */
   }
   return code;
 }
