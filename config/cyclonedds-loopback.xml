@@ -20,15 +20,16 @@
        (a killed peer) must not hold a service's exit up.
      - The participant lease is short so that a killed process is noticed in
        about 2 s (the clock also uses writer liveliness and a step deadline).
-     - Receive buffers of 256 KiB (Cyclone's default is 1 MiB): each receive
+     - Receive buffers of 128 KiB (Cyclone's default is 1 MiB): each receive
        thread fills its buffer message by message and takes a new one only
-       when it is full, so a thread that receives little (discovery, the
-       clock's own sockets) keeps one buffer for minutes while its pages are
-       touched one by one: resident memory creeps up by as much as a buffer
-       (measured: ~750 KiB per service over 1,000,000 steps) although nothing
-       leaks. 256 KiB bounds that creep; a chunk (the most one datagram may
-       take) of 64 KiB is well above the largest datagram hexsim sends
-       (14,720 B, Cyclone's MaxMessageSize). See docs/decisions.md.
+       when it is full, so a thread that receives little keeps one buffer for
+       minutes while its pages are touched one by one: resident memory crept
+       up by as much as a buffer (measured: ~750 KiB per service over
+       1,000,000 steps) although nothing leaked. 128 KiB bounds that creep. A
+       chunk (the room one received datagram may take) of 32 KiB is twice the
+       largest datagram Cyclone sends by default (MaxMessageSize 14,720 B);
+       a peer configured with larger datagrams would need a larger chunk.
+       See docs/decisions.md.
 
      Use it with `--dds-config FILE` or CYCLONEDDS_URI=file://FILE. For runs
      across hosts, write one configuration per host instead (see docs/protocol.md). -->
@@ -49,8 +50,8 @@
       <LeaseDuration>2 s</LeaseDuration>
     </Discovery>
     <Sizing>
-      <ReceiveBufferSize>256 KiB</ReceiveBufferSize>
-      <ReceiveBufferChunkSize>64 KiB</ReceiveBufferChunkSize>
+      <ReceiveBufferSize>128 KiB</ReceiveBufferSize>
+      <ReceiveBufferChunkSize>32 KiB</ReceiveBufferChunkSize>
     </Sizing>
     <Internal>
       <WriterLingerDuration>100 ms</WriterLingerDuration>
