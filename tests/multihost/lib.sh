@@ -6,6 +6,9 @@
 #        h2 198.18.0.2 (plant)             -- eth0 <veth> pN -- br0 in sw
 #        h3 198.18.0.3 (controller)
 #
+# For link impairment without the kernel's netem, mh_impair_start turns the
+# switch from a bridge into a router through a userspace impairer (below).
+#
 # Every link is made inside the namespaces (`ip -n NS ... netns NS`): the
 # host's own network namespace, interfaces, routes and firewall are never
 # touched. The namespaces are named hxmh<pid>-* and removed on exit, whatever
