@@ -2,6 +2,8 @@
 #ifndef CLI_H
 #define CLI_H
 
+#include "hx_scenario.h"
+
 #include <stdio.h>
 
 #define CLI_MAX_SETS 64
@@ -30,6 +32,25 @@ int cli_parse_list(const char *text, double *out, int max);
 
 /* parse a positive integer; returns 0, or -1 if text is not one */
 int cli_parse_count(const char *text, long *out);
+
+/* one option of a subcommand: 0, 1 for --help, -1 on a usage error (with a message) */
+typedef int (*cli_option_fn)(int ch, const char *arg, void *ctx);
+
+struct option;
+
+/* the options of argv (getopt_long, each to opt with ctx), then exactly one SCENARIO argument
+ * (into *scenario) if want_scenario, else none; 0, 1 for --help, -1 on a usage error */
+int cli_getopt(const char *cmd, int argc, char **argv, const struct option *longopts,
+               cli_option_fn opt, void *ctx, int want_scenario, const char **scenario);
+
+/* load a scenario with its --set items; 0, or 1 after printing the loader's message */
+int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
+
+/* the last non-empty line of a file (at most len - 1 characters of it), or "" */
+void cli_last_line(const char *path, char *line, size_t len);
+
+/* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
+int cli_gnuplot(const char *cmd, const char *dir, const char *script);
 
 /* the run subcommand */
 int cli_run_main(int argc, char **argv);

@@ -1,10 +1,15 @@
-/* cli_common: argument helpers shared by the subcommands. */
+/* cli_common: argument, file and gnuplot helpers shared by the subcommands. */
 #include "cli.h"
 
 #include <errno.h>
+#include <getopt.h>
+#include <limits.h>
+#include <stdio.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 /* print "hexsim CMD: error: ..." to stderr */
 void cli_error(const char *cmd, const char *fmt, ...)
@@ -66,4 +71,105 @@ int cli_parse_count(const char *text, long *out)
     return -1;
   *out = v;
   return 0;
+}
+
+/* the last non-empty line of a file (at most len - 1 characters of it), or "" */
+void cli_last_line(const char *path, char *line, size_t len)
+{
+  char buf[2048];
+  line[0] = '\0';
+  FILE *f = fopen(path, "r");
+  if (!f)
+    return;
+  long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+  long from = size > (long)sizeof buf - 1 ? size - (long)sizeof buf + 1 : 0;
+  size_t n = size > 0 && fseek(f, from, SEEK_SET) == 0 ? fread(buf, 1, sizeof buf - 1, f) : 0;
+  fclose(f);
+  buf[n] = '\0';
+  while (n > 0 && (buf[n - 1] == '\n' || buf[n - 1] == '\r'))
+    buf[--n] = '\0';
+  char *start = strrchr(buf, '\n');
+  snprintf(line, len, "%s", start ? start + 1 : buf);
+}
+
+/* print the first error line of gnuplot's log */
+static void show_gnuplot_error(const char *cmd, const char *log)
+{
+  FILE *in = fopen(log, "r");
+  char line[512], first[512] = "";
+  while (in && fgets(line, sizeof line, in))
+    if (!first[0] && (strstr(line, "rror") || strstr(line, "line ")))
+      snprintf(first, sizeof first, "%s", line);
+  if (in)
+    fclose(in);
+  first[strcspn(first, "\n")] = '\0';
+  cli_error(cmd, "gnuplot failed%s%s; its messages are in %s", first[0] ? ": " : "", first, log);
+}
+
+/* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
+int cli_gnuplot(const char *cmd, const char *dir, const char *script)
+{
+  char log[PATH_MAX + 16];
+  snprintf(log, sizeof log, "%s/gnuplot.log", dir);
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) {
+    cli_error(cmd, "cannot start gnuplot: %s", strerror(errno));
+    return -1;
+  }
+  if (pid == 0) {
+    FILE *out = chdir(dir) == 0 ? freopen("gnuplot.log", "w", stdout) : NULL;
+    if (out && dup2(STDOUT_FILENO, STDERR_FILENO) >= 0)
+      execlp("gnuplot", "gnuplot", script, (char *)NULL);
+    _exit(127);
+  }
+  int status;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      cli_error(cmd, "waiting for gnuplot: %s", strerror(errno));
+      return -1;
+    }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    cli_error(cmd, "gnuplot not found on PATH (Debian: apt-get install gnuplot-nox; see "
+              "scripts/install-deps)");
+    return -1;
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    show_gnuplot_error(cmd, log);
+    return -1;
+  }
+  return 0;
+}
+
+/* the options of argv, each given to opt; then the SCENARIO argument if want_scenario, or none */
+int cli_getopt(const char *cmd, int argc, char **argv, const struct option *longopts,
+               cli_option_fn opt, void *ctx, int want_scenario, const char **scenario)
+{
+  optind = 1;
+  int ch;
+  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    int rc = opt(ch, optarg, ctx);
+    if (rc != 0)
+      return rc;
+  }
+  if (optind + (want_scenario ? 1 : 0) != argc) {
+    if (want_scenario && optind == argc)
+      cli_error(cmd, "a SCENARIO is required");
+    else
+      cli_error(cmd, "unexpected argument '%s'", argv[optind + (want_scenario ? 1 : 0)]);
+    return -1;
+  }
+  if (want_scenario)
+    *scenario = argv[optind];
+  return 0;
+}
+
+/* load a scenario with its --set items; 0, or 1 after printing the loader's message */
+int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc)
+{
+  char err[1024];
+  if (hx_scenario_load(path, sets->item, sets->n, sc, err, sizeof err) == 0)
+    return 0;
+  fprintf(stderr, "%s\n", err);
+  return 1;
 }

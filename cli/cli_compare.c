@@ -148,8 +148,9 @@ static void record_command(int argc, char **argv, cmp_opts *o)
 }
 
 /* handle one option; 0, 1 for --help, -1 on a usage error */
-static int parse_option(int ch, const char *arg, cmp_opts *o)
+static int parse_option(int ch, const char *arg, void *ctx)
 {
+  cmp_opts *o = ctx;
   switch (ch) {
   case 'c': return parse_controllers(arg, o);
   case 'o': snprintf(o->out, sizeof o->out, "%s", arg); return 0;
@@ -177,19 +178,9 @@ static int parse_args(int argc, char **argv, cmp_opts *o)
   record_command(argc, argv, o);
   parse_controllers("pid,cascade,cascade-massprops", o);
   snprintf(o->run_id, sizeof o->run_id, "cmp%ld", (long)getpid());
-  optind = 1;
-  int ch;
-  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
-    int rc = parse_option(ch, optarg, o);
-    if (rc != 0)
-      return rc;
-  }
-  if (optind + 1 != argc) {
-    cli_error(CMD, optind == argc ? "a SCENARIO is required" : "unexpected argument '%s'",
-              argv[optind + (optind < argc)]);
-    return -1;
-  }
-  o->scenario = argv[optind];
+  int rc = cli_getopt(CMD, argc, argv, longopts, parse_option, o, 1, &o->scenario);
+  if (rc != 0)
+    return rc;
   return 0;
 }
 
@@ -257,20 +248,6 @@ static void run_args(const cmp_opts *o, int i, cli_proc *p, char buf[][PATH_MAX]
   cli_proc_arg(p, "--quiet");
 }
 
-/* the last non-empty line of a file */
-static void last_line(const char *path, char *line, size_t len)
-{
-  char buf[1024];
-  FILE *in = fopen(path, "r");
-  line[0] = '\0';
-  while (in && fgets(buf, sizeof buf, in))
-    if (buf[0] != '\n')
-      snprintf(line, len, "%s", buf);
-  if (in)
-    fclose(in);
-  line[strcspn(line, "\n")] = '\0';
-}
-
 /* run the scenario with controller i and wait for it; 0, 1 if it failed, 3 if interrupted */
 static int run_one(const cmp_opts *o, int i, double *wall)
 {
@@ -309,7 +286,7 @@ static int run_one(const cmp_opts *o, int i, double *wall)
   if (!cli_proc_ok(&p)) {
     char how[128], tail[1024];
     cli_proc_describe(&p, how, sizeof how);
-    last_line(p.log, tail, sizeof tail);
+    cli_last_line(p.log, tail, sizeof tail);
     cli_error(CMD, "the run with %s failed (%s)%s%s; see %s", o->names[i], how, tail[0] ? ": " : "",
               tail, p.log);
     return 1;
@@ -496,30 +473,6 @@ static int write_script(const cmp_opts *o, const hx_compare_cfg *cfg)
   return 0;
 }
 
-/* run gnuplot on DIR/comparison.gp in DIR; 0, or 1 with a message (the table stands anyway) */
-static int run_gnuplot(const cmp_opts *o)
-{
-  char log[PATH_MAX];
-  snprintf(log, sizeof log, "%s/gnuplot.log", o->out);
-  fflush(NULL);
-  pid_t pid = fork();
-  if (pid == 0) {
-    FILE *out = chdir(o->out) == 0 ? freopen("gnuplot.log", "w", stdout) : NULL;
-    if (out && dup2(STDOUT_FILENO, STDERR_FILENO) >= 0)
-      execlp("gnuplot", "gnuplot", "comparison.gp", (char *)NULL);
-    _exit(127);
-  }
-  int status = 0;
-  while (pid > 0 && waitpid(pid, &status, 0) < 0 && errno == EINTR)
-    ;
-  if (pid < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    cli_error(CMD, "gnuplot did not draw the plot (%s; Debian: apt-get install gnuplot-nox); "
-              "the table is written", pid < 0 ? strerror(errno) : log);
-    return 1;
-  }
-  return 0;
-}
-
 /* ------------------------------------------------------------ main */
 
 /* the comparison's settings from the scenario and the options; 0 or 1 */
@@ -555,7 +508,8 @@ static int compare(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cf
   }
   if (write_csv(o, r) != 0 || write_md(o, sc, cfg, r) != 0 || write_script(o, cfg) != 0)
     return 1;
-  run_gnuplot(o);
+  if (cli_gnuplot(CMD, o->out, "comparison.gp") != 0)
+    fprintf(stderr, "hexsim compare: the table is written without its plot\n");
   table_md(stdout, o, r);
   printf("\ntable in %s/comparison.md (and .csv), plot %s/comparison.png\n", o->out, o->out);
   return 0;
@@ -571,11 +525,8 @@ int cli_compare_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  char err[1024];
-  if (hx_scenario_load(o.scenario, o.sets.item, o.sets.n, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return 1;
-  }
   hx_compare_cfg cfg;
   if (check_controllers(&o) != 0 || compare_cfg(&o, &sc, &cfg) != 0)
     return 1;

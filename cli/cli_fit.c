@@ -163,8 +163,9 @@ static void default_tables(const char *scenario, char *path, size_t len)
 }
 
 /* handle one option; 0, 1 for --help, -1 on a usage error */
-static int parse_option(int ch, const char *arg, fit_opts *o)
+static int parse_option(int ch, const char *arg, void *ctx)
 {
+  fit_opts *o = ctx;
   switch (ch) {
   case 't': snprintf(o->tables, sizeof o->tables, "%s", arg); return 0;
   case 'o': o->out = arg; return 0;
@@ -217,18 +218,9 @@ static int parse_args(int argc, char **argv, fit_opts *o)
   for (int i = 0; i < HX_FIT_NFIG; i++)
     o->weight[i] = NAN;
   command_text(argc, argv, o->command, sizeof o->command);
-  optind = 1;
-  int ch;
-  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
-    int rc = parse_option(ch, optarg, o);
-    if (rc != 0)
-      return rc;
-  }
-  if (optind != argc - 1) {
-    cli_error(CMD, "expected one SCENARIO file");
-    return -1;
-  }
-  o->scenario = argv[optind];
+  int rc = cli_getopt(CMD, argc, argv, longopts, parse_option, o, 1, &o->scenario);
+  if (rc != 0)
+    return rc;
   if (!o->tables[0])
     default_tables(o->scenario, o->tables, sizeof o->tables);
   return 0;

@@ -397,11 +397,8 @@ int cli_massprops_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  char err[1024];
-  if (hx_scenario_load(o.scenario, o.sets.item, o.sets.n, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return 1;
-  }
   if (o.sweep)
     return sweep(&sc, &o) == 0 ? 0 : 1;
   double q[HX_MAX_JOINTS] = {0}, zero[HX_MAX_JOINTS] = {0};

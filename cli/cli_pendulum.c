@@ -78,8 +78,9 @@ static int parse_periods(const char *text, pendulum_opts *o)
 }
 
 /* handle one option; 0, 1 for --help, -1 on a usage error */
-static int parse_option(int ch, const char *arg, pendulum_opts *o)
+static int parse_option(int ch, const char *arg, void *ctx)
 {
+  pendulum_opts *o = ctx;
   switch (ch) {
   case 'm': return parse_positive("mass", arg, 0, &o->mass);
   case 'd': return parse_positive("distance", arg, 0, &o->distance);
@@ -115,17 +116,9 @@ static int parse_args(int argc, char **argv, pendulum_opts *o)
     {"help", no_argument, NULL, 'h'},            {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   o->gravity = G_DEFAULT;
-  optind = 1;
-  int ch;
-  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
-    int rc = parse_option(ch, optarg, o);
-    if (rc != 0)
-      return rc;
-  }
-  if (optind != argc) {
-    cli_error(CMD, "unexpected argument '%s'", argv[optind]);
-    return -1;
-  }
+  int rc = cli_getopt(CMD, argc, argv, longopts, parse_option, o, 0, NULL);
+  if (rc != 0)
+    return rc;
   const char *missing = o->mass == 0.0 ? "--mass" : o->distance == 0.0 ? "--distance"
                         : o->n_period == 0 ? "--period" : NULL;
   if (missing) {

@@ -520,55 +520,6 @@ static int write_script(const rp_report *r, const char *path)
   return 0;
 }
 
-/* print the first error line of gnuplot's log */
-static void show_gnuplot_error(const char *log)
-{
-  FILE *in = fopen(log, "r");
-  char line[512], first[512] = "";
-  while (in && fgets(line, sizeof line, in))
-    if (!first[0] && (strstr(line, "rror") || strstr(line, "line ")))
-      snprintf(first, sizeof first, "%s", line);
-  if (in)
-    fclose(in);
-  first[strcspn(first, "\n")] = '\0';
-  cli_error(CMD, "gnuplot failed%s%s; its messages are in %s", first[0] ? ": " : "", first, log);
-}
-
-/* run gnuplot on the script inside the plots folder; 0, or -1 with a message */
-static int run_gnuplot(const char *plots_dir)
-{
-  char log[PATH_MAX + 16];
-  snprintf(log, sizeof log, "%s/gnuplot.log", plots_dir);
-  fflush(NULL);
-  pid_t pid = fork();
-  if (pid < 0) {
-    cli_error(CMD, "cannot start gnuplot: %s", strerror(errno));
-    return -1;
-  }
-  if (pid == 0) {
-    FILE *out = chdir(plots_dir) == 0 ? freopen("gnuplot.log", "w", stdout) : NULL;
-    if (out && dup2(STDOUT_FILENO, STDERR_FILENO) >= 0)
-      execlp("gnuplot", "gnuplot", "plots.gp", (char *)NULL);
-    _exit(127);
-  }
-  int status;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) {
-      cli_error(CMD, "waiting for gnuplot: %s", strerror(errno));
-      return -1;
-    }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    cli_error(CMD, "gnuplot not found on PATH (Debian: apt-get install gnuplot-nox; see "
-              "scripts/install-deps)");
-    return -1;
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    show_gnuplot_error(log);
-    return -1;
-  }
-  return 0;
-}
-
 /* check that gnuplot wrote every image; 0, or -1 naming the first one missing */
 static int check_images(const rp_report *r, const char *plots_dir)
 {
@@ -826,7 +777,8 @@ static int report(rp_report *r, int quiet)
     return -1;
   if (!quiet)
     fprintf(stderr, "hexsim report: drawing %d plots (PNG and SVG) with gnuplot ...\n", n_drawn(r));
-  if (run_gnuplot(plots_dir) != 0 || check_images(r, plots_dir) != 0 || write_html(r, html) != 0)
+  if (cli_gnuplot(CMD, plots_dir, "plots.gp") != 0 || check_images(r, plots_dir) != 0 ||
+      write_html(r, html) != 0)
     return -1;
   char log[PATH_MAX + 16];
   snprintf(log, sizeof log, "%s/gnuplot.log", plots_dir);

@@ -559,25 +559,6 @@ static void print_metrics(const char *out)
   fy_document_destroy(doc);
 }
 
-/* the last non-empty line of a file (at most len - 1 characters of it), or "" */
-static void last_line(const char *path, char *line, size_t len)
-{
-  char buf[2048];
-  line[0] = '\0';
-  FILE *f = fopen(path, "r");
-  if (!f)
-    return;
-  long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
-  long from = size > (long)sizeof buf - 1 ? size - (long)sizeof buf + 1 : 0;
-  size_t n = size > 0 && fseek(f, from, SEEK_SET) == 0 ? fread(buf, 1, sizeof buf - 1, f) : 0;
-  fclose(f);
-  buf[n] = '\0';
-  while (n > 0 && (buf[n - 1] == '\n' || buf[n - 1] == '\r'))
-    buf[--n] = '\0';
-  char *start = strrchr(buf, '\n');
-  snprintf(line, len, "%s", start ? start + 1 : buf);
-}
-
 /* print how each service ended, and the tail of the log of those that failed */
 static void report_services(const cli_proc *procs, int n)
 {
@@ -586,7 +567,7 @@ static void report_services(const cli_proc *procs, int n)
       continue;
     char how[64], tail[512];
     cli_proc_describe(&procs[i], how, sizeof how);
-    last_line(procs[i].log, tail, sizeof tail);
+    cli_last_line(procs[i].log, tail, sizeof tail);
     fprintf(stderr, "hexsim run: %s (pid %d): %s; log: %s\n", procs[i].name, (int)procs[i].pid, how,
             procs[i].log);
     if (tail[0])
@@ -726,11 +707,8 @@ int cli_run_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  char err[1024];
-  if (hx_scenario_load(o.scenario, o.sets.item, o.sets.n, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return 1;
-  }
   if (!o.run_id[0])
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])

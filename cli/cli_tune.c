@@ -94,8 +94,9 @@ static int parse_range(const char *text, tune_opts *o)
 }
 
 /* handle one option; 0, 1 for --help, -1 on a usage error */
-static int parse_option(int ch, const char *arg, tune_opts *o)
+static int parse_option(int ch, const char *arg, void *ctx)
 {
+  tune_opts *o = ctx;
   switch (ch) {
   case 'l':
     if ((o->loop = parse_loop(arg)) < 0) {
@@ -129,19 +130,9 @@ static int parse_args(int argc, char **argv, tune_opts *o)
   memset(o, 0, sizeof *o);
   o->loop = -1;
   o->rule = 'd';
-  optind = 1;
-  int ch;
-  while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
-    int rc = parse_option(ch, optarg, o);
-    if (rc != 0)
-      return rc;
-  }
-  if (optind + 1 != argc) {
-    cli_error(CMD, optind == argc ? "a SCENARIO is required" : "unexpected argument '%s'",
-              argv[optind + (optind < argc)]);
-    return -1;
-  }
-  o->scenario = argv[optind];
+  int rc = cli_getopt(CMD, argc, argv, longopts, parse_option, o, 1, &o->scenario);
+  if (rc != 0)
+    return rc;
   if (o->loop < 0) {
     cli_error(CMD, "--loop is required");
     return -1;
@@ -266,11 +257,8 @@ int cli_tune_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  char err[1024];
-  if (hx_scenario_load(o.scenario, o.sets.item, o.sets.n, &sc, err, sizeof err) != 0) {
-    fprintf(stderr, "%s\n", err);
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return 1;
-  }
   hx_tune_cfg cfg;
   hx_tune_scenario ts;
   hx_tune_result res;

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "hx_ctlsim.h"
+#include "hx_math.h"
 
 #define HX_VAL_QUAT_TOL 1e-6   /* |norm - 1| of a unit quaternion */
 #define HX_VAL_SYM_TOL 1e-9    /* asymmetry of an inertia, relative to its largest entry */
@@ -105,7 +106,10 @@ hx_val_reason hx_validate_massprops(const hx_massprops *mp)
       !HX_VAL_FINITE(mp->cdd) || !HX_VAL_FINITE(mp->J_o) || !HX_VAL_FINITE(mp->J_c) ||
       !HX_VAL_FINITE(mp->J_c_dot) || !HX_VAL_FINITE(mp->h_rel) || !HX_VAL_FINITE(mp->h_rel_dot))
     return HX_VAL_NONFINITE;
-  if (!(mp->mass > 0) || !hx_val_symmetric(mp->J_o) || !hx_val_symmetric(mp->J_c))
+  /* symmetric is not enough: a singular J_c passes the plant's sample checks and then fails its
+   * right-hand side, which would end the run instead of counting the sample */
+  if (!(mp->mass > 0) || !hx_val_symmetric(mp->J_o) || !hx_val_symmetric(mp->J_c) ||
+      !hx_m3_is_spd(mp->J_o) || !hx_m3_is_spd(mp->J_c))
     return HX_VAL_RANGE;
   return HX_VAL_OK;
 }

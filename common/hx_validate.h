@@ -51,7 +51,8 @@ hx_val_reason hx_validate_command(const hx_scenario *sc, const hx_cmd_msg *cmd);
  * (to 1e-6) */
 hx_val_reason hx_validate_vehicle(const hx_scenario *sc, const hx_vehicle_msg *st);
 
-/* composite mass properties: finite, mass > 0, J_o and J_c symmetric (to 1e-9 relative) */
+/* composite mass properties: finite, mass > 0, J_o and J_c symmetric (to 1e-9 relative) and
+ * positive definite */
 hx_val_reason hx_validate_massprops(const hx_massprops *mp);
 
 /* an arm state record (for the logger): finite, its mass properties as hx_validate_massprops,

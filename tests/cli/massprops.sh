@@ -61,11 +61,11 @@ expect_error 1 "no-such-file.yaml" massprops no-such-file.yaml
 expect_error 2 "unknown command 'nonsense'" nonsense
 
 # every subcommand and service answers --help with exit 0
-for sub in "" massprops run; do
+for sub in "" massprops run report pendulum fit-geometry tune compare security; do
   "$HEXSIM" $sub --help > "$TMP/help" 2>&1 || fail "hexsim $sub --help exited non-zero"
   grep -q "usage:" "$TMP/help" || fail "hexsim $sub --help printed no usage"
 done
-for svc in clock plant arm controller-pid logger; do
+for svc in clock plant arm controller-pid controller-cascade controller-openloop controller-template logger; do
   exe="$(dirname "$HEXSIM")/services/hexsim-$svc"
   "$exe" --help > "$TMP/help" 2>&1 || fail "hexsim-$svc --help exited non-zero"
   grep -q "usage:" "$TMP/help" || fail "hexsim-$svc --help printed no usage"

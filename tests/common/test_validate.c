@@ -250,6 +250,18 @@ static void test_massprops(const hx_scenario *sc)
     J[5] += 1e-8 * scale;
     CHECK(hx_validate_massprops(&m) == HX_VAL_RANGE);
   }
+  /* symmetric but not positive definite (zero, or one negative principal moment): the plant's
+   * right-hand side would fail on it, so it is a rejected sample, not a run-ending fault */
+  for (int w = 0; w < 2; w++) {
+    m = mp;
+    double *J = w ? m.J_c : m.J_o;
+    memset(J, 0, 9 * sizeof *J);
+    CHECK(hx_validate_massprops(&m) == HX_VAL_RANGE);
+    m = mp;
+    J = w ? m.J_c : m.J_o;
+    J[8] = -J[8];
+    CHECK(hx_validate_massprops(&m) == HX_VAL_RANGE);
+  }
   /* J_c_dot need not be symmetric-checked beyond finiteness: it is a rate */
   m = mp;
   m.J_c_dot[1] += 1;
