@@ -2,10 +2,12 @@
  *
  * A controller with no inputs, for validation and system identification: it answers each
  * VehicleState k (k = 0, P, 2P, ...; P = controller.period) with ActuatorCommand k, the script's
- * rotor speeds at t_k held for P steps, whatever the state says. The script's base is the hover
- * trim at step 0's arm pose; with nothing else configured the trim is held. --table FILE adds a
- * table of rotor-speed deviations (rows "t dw_1 .. dw_n", rad/s, held between rows and outside
- * them; hx_openloop_parse_table). Contract: docs/controllers.md. */
+ * rotor speeds at t_k held for P steps, whatever the state says. The script's channels are of one
+ * kind (--kind): rotor speeds (default), the paper's virtual inputs, or a wrench (thrust and moment
+ * about O); their base is the hover trim at step 0's arm pose in that kind, held with nothing else
+ * configured. --table FILE adds a table of deviations from it (rows "t v_1 .. v_n" in the kind's
+ * units, held between rows and outside them; hx_openloop_parse_table). Contract:
+ * docs/controllers.md. */
 #include "svc_ctl.h"
 
 #include <stdio.h>
@@ -44,24 +46,44 @@ static char *read_text(const char *path, size_t *len)
   return buf;
 }
 
-/* the script: rotor speeds, base the hover trim, plus the table if given; 0, or -1 after
+/* the hover trim in the script's kind: rotor speeds, virtual inputs, or the wrench they make
+ * (thrust N up along -z_B, moment about O) */
+static void trim_base(hx_openloop_cfg *cfg, const hx_rotor_cfg *rotor, const double u[4],
+                      const double *omega)
+{
+  static const double origin[3] = {0, 0, 0};
+  double force[3], moment[3];
+  if (cfg->kind == HX_OL_VIRTUAL) {
+    memcpy(cfg->base, u, 4 * sizeof(double));
+  } else if (cfg->kind == HX_OL_WRENCH) {
+    hx_rotor_wrench(rotor, omega, origin, force, moment);
+    cfg->base[0] = -force[2];
+    memcpy(&cfg->base[1], moment, sizeof moment);
+  } else {
+    memcpy(cfg->base, omega, (size_t)rotor->n * sizeof(double));
+  }
+}
+
+/* the script: channels of kind, base the hover trim, plus the table if given; 0, or -1 after
  * svc_peer_fail (lock held) */
-static int ctl_script(ctl *c, const char *table)
+static int ctl_script(ctl *c, hx_ol_kind kind, const char *table)
 {
   const hx_scenario *sc = &c->shell.peer.sc;
   double q[HX_MAX_JOINTS] = {0}, qd[HX_MAX_JOINTS] = {0}, qdd[HX_MAX_JOINTS] = {0}, u[4];
+  double omega[HX_MAX_ROTORS];
   hx_massprops raw, mp;
   char err[256], *text;
   size_t len;
   int rc;
-  hx_openloop_init(&c->cfg, &sc->plant.rotor, HX_OL_ROTOR);
+  hx_openloop_init(&c->cfg, &sc->plant.rotor, kind);
   hx_armsim_joints(sc, 0, q, qd, qdd);
   hx_arm_massprops(&sc->arm, q, qd, qdd, &raw);
   hx_dyn_couple(&sc->plant, &raw, &raw, &mp);
-  if (hx_dyn_trim(&sc->plant, &mp, u, c->cfg.base) < 0) {
+  if (hx_dyn_trim(&sc->plant, &mp, u, omega) < 0) {
     svc_peer_fail(&c->shell.peer, "no hover trim within the rotor limits");
     return -1;
   }
+  trim_base(&c->cfg, &sc->plant.rotor, u, omega);
   if (!table)
     return 0;
   if (!(text = read_text(table, &len))) {
@@ -76,11 +98,11 @@ static int ctl_script(ctl *c, const char *table)
 }
 
 /* ctl_script under the peer's lock; 0 or -1 */
-static int ctl_setup(ctl *c, const char *table)
+static int ctl_setup(ctl *c, hx_ol_kind kind, const char *table)
 {
   int rc;
   svc_peer_lock(&c->shell.peer);
-  rc = ctl_script(c, table);
+  rc = ctl_script(c, kind, table);
   svc_peer_unlock(&c->shell.peer);
   return rc;
 }
@@ -104,18 +126,35 @@ static int openloop_law(svc_ctl *shell, const hx_vehicle_msg *st, hx_cmd_msg *cm
   return 0;
 }
 
-/* take this service's own option --table FILE out of argv; *table = FILE or NULL; 0, or -1 */
-static int take_table(int *argc, char **argv, const char **table)
+/* the kind named (rotor, virtual, wrench); 0, or -1 if none is */
+static int parse_kind(const char *name, hx_ol_kind *kind)
+{
+  static const hx_ol_kind kinds[] = {HX_OL_ROTOR, HX_OL_VIRTUAL, HX_OL_WRENCH};
+  for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+    if (strcmp(name, hx_openloop_kind_name(kinds[i])) == 0) {
+      *kind = kinds[i];
+      return 0;
+    }
+  return -1;
+}
+
+/* take this service's own options --table FILE and --kind KIND out of argv; 0, or -1 */
+static int take_options(int *argc, char **argv, const char **table, hx_ol_kind *kind)
 {
   int j = 1;
   *table = NULL;
+  *kind = HX_OL_ROTOR;
   for (int i = 1; i < *argc; i++) {
-    if (strcmp(argv[i], "--table") != 0) {
+    int is_table = strcmp(argv[i], "--table") == 0, is_kind = strcmp(argv[i], "--kind") == 0;
+    if (!is_table && !is_kind) {
       argv[j++] = argv[i];
-    } else if (i + 1 < *argc) {
+    } else if (i + 1 >= *argc) {
+      fprintf(stderr, "%s: %s needs a value\n", argv[0], argv[i]);
+      return -1;
+    } else if (is_table) {
       *table = argv[++i];
-    } else {
-      fprintf(stderr, "%s: --table needs a FILE\n", argv[0]);
+    } else if (parse_kind(argv[++i], kind) < 0) {
+      fprintf(stderr, "%s: --kind: '%s' is not rotor, virtual or wrench\n", argv[0], argv[i]);
       return -1;
     }
   }
@@ -129,11 +168,14 @@ int main(int argc, char **argv)
   svc_args a;
   ctl *c;
   const char *table;
-  int r = take_table(&argc, argv, &table);
+  hx_ol_kind kind;
+  int r = take_options(&argc, argv, &table, &kind);
   if (r == 0)
     r = svc_args_parse(&a, argc, argv, 0,
-                       "Open-loop rotor speeds: the hover trim, plus --table FILE of rotor-speed\n"
-                       "deviations (rows \"t dw_1 .. dw_n\", rad/s, held).");
+                       "Open-loop inputs: the hover trim, plus --table FILE of deviations from it\n"
+                       "(rows \"t v_1 .. v_n\", held between rows). --kind rotor (default: n rotor\n"
+                       "speeds, rad/s), virtual (u_T u_p u_r u_y, rad/s, mixed as the paper's) or\n"
+                       "wrench (thrust N, moment about O N m in B, allocated).");
   if (r)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
   svc_signals_install();
@@ -141,7 +183,7 @@ int main(int argc, char **argv)
   svc_ctl_init(&c->shell, &a, openloop_law, c);
   if (svc_peer_params(&c->shell.peer) < 0) {
     r = svc_peer_exit_setup(&c->shell.peer);
-  } else if (ctl_setup(c, table) < 0) {
+  } else if (ctl_setup(c, kind, table) < 0) {
     r = svc_peer_exit_setup(&c->shell.peer);
   } else {
     c->hold = hx_ctlsim_hold(&c->shell.peer.sc);
