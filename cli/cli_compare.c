@@ -4,8 +4,8 @@
  * through the launcher, the real service processes and Cyclone DDS on the same configuration
  * as `hexsim run`: --dds-config, else $CYCLONEDDS_URI, else the shipped loopback config). The
  * figures come from each run's CSV files (common/hx_compare) over the arm's motion window; the
- * table goes to DIR/comparison.md and DIR/comparison.csv, the error plot (gnuplot) to
- * DIR/comparison.png and .svg.
+ * table goes to DIR/comparison.md, DIR/comparison.csv and DIR/comparison.html (with the plot),
+ * the error plot (gnuplot) to DIR/comparison.png and .svg.
  */
 #include "cli.h"
 #include "cli_proc.h"
@@ -82,7 +82,7 @@ static void usage(FILE *out)
           "                      controller name as for `hexsim run --controller`; cascade runs with\n"
           "                      cascade.use_massprops=false, cascade-massprops with it true\n"
           "  --out DIR           output folder (default out/compare-SCENARIO_NAME): comparison.md,\n"
-          "                      comparison.csv, comparison.png/.svg (gnuplot), and per controller\n"
+          "                      .csv, .html, comparison.png/.svg (gnuplot), and per controller\n"
           "                      the run's folder NAME/ (with errors.csv) and its log NAME.log\n"
           "  --set KEY=VALUE     override a scenario key in every run (repeatable)\n"
           "  --window T0,T1      the window of the figures, s (default: the arm's motion, from the\n"
@@ -393,6 +393,65 @@ static void table_md(FILE *f, const cmp_opts *o, const cmp_result *r)
   }
 }
 
+/* what the figures are, one paragraph of plain text (for the Markdown and the HTML page), to f */
+static void definitions(FILE *f, const hx_compare_cfg *cfg)
+{
+  fprintf(f, "Figures over the window (common/hx_compare.h): position RMSE = sqrt(mean "
+             "|p_O − p_ref|²) over the logged states, 3-D, p_ref = (north, east, −altitude) "
+             "references; max attitude error = the largest rotation angle between the attitude "
+             "and the reference attitude (the roll, pitch and yaw references), so it includes the "
+             "tilt a position loop needs to move; control effort = ∫ Σ_i (ω_i/ω_max)² dt of the "
+             "rotor commands (ω_max = %g rad/s; %d rotors at hover speed ω_h for T s give "
+             "%d (ω_h/ω_max)² T); saturation time = the time any rotor command is at ω_min = %g "
+             "or ω_max (within %g rad/s).\n\n"
+             "Plots of both errors against time: comparison.png and .svg in the output folder; "
+             "each run in its own folder, with errors.csv (the errors row by row), and NAME.log "
+             "its log.\n",
+          cfg->omega_max, cfg->n_rotors, cfg->n_rotors, cfg->omega_min, cfg->sat_tol);
+}
+
+/* DIR/comparison.html: the table, the ratio and the error plot, for a browser; 0 or 1 */
+static int write_html(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cfg *cfg,
+                      const cmp_result *r)
+{
+  char path[PATH_MAX];
+  snprintf(path, sizeof path, "%s/comparison.html", o->out);
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+    return 1;
+  }
+  fprintf(f, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>hexsim compare: %s</title>\n"
+             "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}"
+             "table{border-collapse:collapse}td,th{border:1px solid #999;padding:.3em .6em}"
+             "td.n{text-align:right}</style></head><body>\n<h1>Controller comparison: %s</h1>\n"
+             "<p>Scenario %s, %g s to %g s (%ld logged states); each controller ran as a "
+             "<code>hexsim run</code> over Cyclone DDS.</p>\n<table>\n<tr><th>controller</th>"
+             "<th>position RMSE (m)</th><th>altitude RMSE (m)</th><th>max attitude error (deg)"
+             "</th><th>control effort (s)</th><th>saturation time (s)</th><th>ratio</th>"
+             "<th>what it is</th></tr>\n",
+          sc->name, sc->name, o->scenario, cfg->t0, cfg->t1, r[0].m.n_state);
+  for (int i = 0; i < o->n; i++) {
+    int j = plain_of(o, i);
+    char ratio[64] = "";
+    if (j >= 0)
+      snprintf(ratio, sizeof ratio, "%.3f of %s", r[i].m.pos_rmse / r[j].m.pos_rmse, o->names[j]);
+    fprintf(f, "<tr><td>%s</td><td class=n>%.4f</td><td class=n>%.4f</td><td class=n>%.2f</td>"
+               "<td class=n>%.3f</td><td class=n>%.3f</td><td>%s</td><td>%s</td></tr>\n",
+            o->names[i], r[i].m.pos_rmse, r[i].m.alt_rmse, hx_rad2deg(r[i].m.att_max),
+            r[i].m.effort, r[i].m.sat_time, ratio, controller_note(o->names[i]));
+  }
+  fprintf(f, "</table>\n<p><img src=\"comparison.svg\" alt=\"position and attitude errors against "
+             "time\" style=\"max-width:100%%\"></p>\n<p>");
+  definitions(f, cfg);
+  fprintf(f, "</p>\n</body></html>\n");
+  if (fclose(f) != 0) {
+    cli_error(CMD, "error writing %s", path);
+    return 1;
+  }
+  return 0;
+}
+
 /* DIR/comparison.md; 0 or 1 */
 static int write_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cfg *cfg,
                     const cmp_result *r)
@@ -413,17 +472,8 @@ static int write_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_c
           o->window_given ? "--window" : "the arm's motion: first to last step at which a joint moves",
           r[0].m.n_state);
   table_md(f, o, r);
-  fprintf(f, "\nFigures over the window (`common/hx_compare.h`): position RMSE = sqrt(mean "
-             "|p_O − p_ref|²) over the logged states, 3-D, p_ref = (north, east, −altitude) "
-             "references; max attitude error = the largest rotation angle between the attitude "
-             "and the reference attitude (the roll, pitch and yaw references), so it includes the "
-             "tilt a position loop needs to move; control effort = ∫ Σ_i (ω_i/ω_max)² dt of the "
-             "rotor commands (ω_max = %g rad/s; %d rotors at hover speed ω_h for T s give "
-             "%d (ω_h/ω_max)² T); saturation time = the time any rotor command is at ω_min = %g "
-             "or ω_max (within %g rad/s).\n\n"
-             "Plots of both errors against time: `comparison.png` and `.svg` in the output folder; "
-             "each run's folder, `errors.csv` the errors row by row, and `NAME.log` its log.\n",
-          cfg->omega_max, cfg->n_rotors, cfg->n_rotors, cfg->omega_min, cfg->sat_tol);
+  fputc('\n', f);
+  definitions(f, cfg);
   if (fclose(f) != 0) {
     cli_error(CMD, "error writing %s", path);
     return 1;
@@ -506,12 +556,14 @@ static int compare(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cf
     if (figures(o, sc, cfg, i, &r[i]) != 0)
       return 1;
   }
-  if (write_csv(o, r) != 0 || write_md(o, sc, cfg, r) != 0 || write_script(o, cfg) != 0)
+  if (write_csv(o, r) != 0 || write_md(o, sc, cfg, r) != 0 || write_html(o, sc, cfg, r) != 0 ||
+      write_script(o, cfg) != 0)
     return 1;
   if (cli_gnuplot(CMD, o->out, "comparison.gp") != 0)
     fprintf(stderr, "hexsim compare: the table is written without its plot\n");
   table_md(stdout, o, r);
-  printf("\ntable in %s/comparison.md (and .csv), plot %s/comparison.png\n", o->out, o->out);
+  printf("\ntable in %s/comparison.md (and .csv), page %s/comparison.html, plot %s/comparison.png\n",
+         o->out, o->out, o->out);
   return 0;
 }
 
