@@ -81,6 +81,9 @@ static void clk_grant(clk *c, int64_t g)
   c->grant = g;
 }
 
+/* whom a participant's failure names (below, with the waiting chain) */
+static int clk_blamed(const clk *c, int i);
+
 /* abort the run naming a participant (lock held) */
 static void clk_abort(clk *c, const char *culprit, const char *reason)
 {
@@ -193,10 +196,11 @@ static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_inf
   if (!clk_take_ack(c, i, a, info, r))
     return;
   c->heard[i] = 1;
-  snprintf(c->waiting[i], sizeof(c->waiting[i]), "%s", a->waiting_on);
+  if (a->waiting_on[0] || !a->error[0])   /* a failure keeps whom it last said it waits for */
+    snprintf(c->waiting[i], sizeof(c->waiting[i]), "%s", a->waiting_on);
   if (a->error[0]) {
     snprintf(msg, sizeof(msg), "participant \"%s\" failed: %s", c->name[i], a->error);
-    clk_abort(c, c->name[i], msg);
+    clk_abort(c, c->name[clk_blamed(c, i)], msg);
     return;
   }
   if (a->step > c->acked[i])
@@ -306,6 +310,29 @@ static int clk_waits_for(const clk *c, int i, int j)
     w += n + (w[n] == ',');
   }
   return 0;
+}
+
+/* whom participant i's failure names. Before the run starts, the end of the chain of whom it
+ * waits for: one that never appeared or is gone, or one that waits for nobody (a service's own
+ * start-up or progress timeout can fire before the barrier's, and its failure is then a
+ * consequence). Once running, or on a cycle, i itself (lock held) */
+static int clk_blamed(const clk *c, int i)
+{
+  int at = i;
+  if (c->state != hexsim_RUN_WAITING)
+    return i;
+  for (int hops = 0; hops < c->n; hops++) {
+    int next = -1;
+    for (int j = 0; j < c->n && next < 0; j++)
+      if (j != at && clk_waits_for(c, at, j))
+        next = j;
+    if (next < 0)
+      return at;
+    if (!c->heard[next] || c->gone[next])
+      return next;
+    at = next;
+  }
+  return i;
 }
 
 /* the participant at the end of the waiting chain among those in `stuck` (1 = still owes

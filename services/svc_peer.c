@@ -480,6 +480,17 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
   return 0;
 }
 
+/* how long without progress a service gives up: the run's timeout, but while the clock has not
+ * started granting at least its start-up bound and a second more, so that the clock, which knows
+ * who never became ready, ends a stuck start-up and names the culprit (lock held) */
+static double svc_peer_progress_limit(const svc_peer *p)
+{
+  double startup = p->args->startup_timeout + 1.0;
+  if (p->state == hexsim_RUN_WAITING && startup > p->timeout)
+    return startup;
+  return p->timeout;
+}
+
 /* one look at the run from the main loop; returns an exit code, or -1 to go on (lock held) */
 static int svc_peer_check_loop(svc_peer *p)
 {
@@ -495,11 +506,12 @@ static int svc_peer_check_loop(svc_peer *p)
   }
   if (p->state == hexsim_RUN_COMPLETED)
     return p->finished ? SVC_EXIT_OK : SVC_EXIT_ABORT;
-  if (svc_now() - p->last_progress > p->timeout) {
+  double limit = svc_peer_progress_limit(p);
+  if (svc_now() - p->last_progress > limit) {
     char detail[128];
     svc_peer_detail(p, detail, sizeof(detail));
     svc_peer_fail(p, "no progress for %g s (done through step %lld, waiting for data%s)%s%s",
-                  p->timeout, (long long)p->done, p->reads_grants ? " or a grant" : "",
+                  limit, (long long)p->done, p->reads_grants ? " or a grant" : "",
                   detail[0] ? ": " : "", detail);
     return SVC_EXIT_ABORT;
   }
