@@ -26,7 +26,11 @@ typedef struct {
   svc_pin pin_rec, pin_arm;        /* the plant's PlantRecords and the arm's ArmStates writers */
   hx_plant_record recs[hexsim_MAX_BATCH]; /* one PlantRecords batch as taken */
   hx_arm_msg arms[hexsim_MAX_BATCH];      /* one ArmStates batch as taken */
+  int draining;                    /* 1 after an early end: still take records, acknowledge nothing */
 } logger;
+
+#define LG_DRAIN_QUIET 0.15  /* s without a new record that ends the drain after an early end */
+#define LG_DRAIN_MAX 0.5     /* s, longest drain */
 
 /* acknowledge whatever is now complete in every file: done through k when every row of a step
  * <= k is in its file's buffer (and, for k = N - 1, the final state) (lock held) */
@@ -89,7 +93,7 @@ static void lg_on_rec(dds_entity_t rd, void *arg)
   svc_peer_lock(&lg->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && svc_peer_live(&lg->peer))
+      if (info[i].valid_data && (svc_peer_live(&lg->peer) || lg->draining))
         lg_take_records(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
@@ -108,7 +112,7 @@ static void lg_on_arm(dds_entity_t rd, void *arg)
   svc_peer_lock(&lg->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && svc_peer_live(&lg->peer))
+      if (info[i].valid_data && (svc_peer_live(&lg->peer) || lg->draining))
         lg_take_arm(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
@@ -177,6 +181,28 @@ static void lg_rejected(const logger *lg, hx_run_summary *sum)
   lg_counts(p->clock_rejected, &sum->rejected[sum->n_services++].counts);
 }
 
+/* after an early end (abort, signal): take the last batches the plant and the arm write as they
+ * stop, until none has come for LG_DRAIN_QUIET s (at most LG_DRAIN_MAX s), so that the files
+ * keep every step that was computed */
+static void lg_drain(logger *lg)
+{
+  double now = svc_now(), t_end = now + LG_DRAIN_MAX, t_quiet = now + LG_DRAIN_QUIET;
+  int64_t rec = -2, arm = -2;
+  svc_peer_lock(&lg->peer);
+  lg->draining = 1;
+  svc_peer_unlock(&lg->peer);
+  while ((now = svc_now()) < t_end && now < t_quiet) {
+    svc_peer_lock(&lg->peer);
+    if (lg->rec_last != rec || lg->arm_last != arm) {
+      rec = lg->rec_last;
+      arm = lg->arm_last;
+      t_quiet = now + LG_DRAIN_QUIET;
+    }
+    svc_peer_unlock(&lg->peer);
+    dds_sleepfor(DDS_MSECS(10));
+  }
+}
+
 /* flush the files and write the summary; returns the exit code */
 static int lg_finish(logger *lg, int code)
 {
@@ -237,6 +263,8 @@ int main(int argc, char **argv)
     /* the files are open: from here on summary.json says how the run ended, also if it was
      * aborted during the start-up */
     r = lg_endpoints(lg) < 0 ? svc_peer_exit_setup(&lg->peer) : svc_peer_run(&lg->peer);
+    if (r != SVC_EXIT_OK)
+      lg_drain(lg);
     r = lg_finish(lg, r);
   }
   svc_peer_fini(&lg->peer);

@@ -289,6 +289,20 @@ static int plant_setup(plant *p)
   return 0;
 }
 
+/* the run ended early: still write the records waiting (at most ack_every steps of them), so
+ * that the log keeps every step integrated; the logger drains them before it closes its files */
+static void plant_flush_last(plant *p)
+{
+  svc_peer_lock(&p->peer);
+  if (p->n_pend > 0) {
+    int64_t last = p->pend[p->n_pend - 1].step;
+    if (plant_flush(p) == 0 && !p->peer.args->quiet)
+      svc_log(p->peer.args->prog, "run %s ended early: records through step %lld written",
+              p->peer.args->run_id, (long long)last);
+  }
+  svc_peer_unlock(&p->peer);
+}
+
 int main(int argc, char **argv)
 {
   svc_args a;
@@ -305,8 +319,8 @@ int main(int argc, char **argv)
   svc_peer_init(&p->peer, &a, "plant", SVC_PEER_GRANTS, plant_pump, p);
   if (svc_peer_params(&p->peer) < 0 || plant_setup(p) < 0 || plant_endpoints(p) < 0)
     r = svc_peer_exit_setup(&p->peer);
-  else
-    r = svc_peer_run(&p->peer);
+  else if ((r = svc_peer_run(&p->peer)) != SVC_EXIT_OK)
+    plant_flush_last(p);
   svc_peer_fini(&p->peer);
   hx_plantsim_free(&p->sim);
   free(p);
