@@ -409,6 +409,8 @@ static void write_network(FILE *f, const sec_opts *o)
   for (int i = 0; i < o->n_hosts; i++)
     fprintf(f, "        <Peer address=\"%s\"/>\n", o->hosts[i]);
   fprintf(f, "      </Peers>\n      <LeaseDuration>2 s</LeaseDuration>\n    </Discovery>\n"
+             "    <Sizing>\n      <ReceiveBufferSize>128 KiB</ReceiveBufferSize>\n"
+             "      <ReceiveBufferChunkSize>32 KiB</ReceiveBufferChunkSize>\n    </Sizing>\n"
              "    <Internal>\n      <WriterLingerDuration>100 ms</WriterLingerDuration>\n"
              "      <Watermarks>\n        <WhcHigh>2 MB</WhcHigh>\n"
              "        <WhcHighInit>2 MB</WhcHighInit>\n        <WhcAdaptive>false</WhcAdaptive>\n"

@@ -187,13 +187,17 @@ mh_impair_count() {
 MH_ONLY=(clock,arm,logger plant controller)
 
 # start `hexsim run` on host index $1 (0..2) in the background with run id $2,
-# output folder $3 and further arguments; its pid goes to MH_PID[$1]
+# output folder $3 and further arguments; its pid goes to MH_PID[$1]. With
+# MH_SECURE=DIR (a `hexsim security init --hosts` set) it runs with --secure DIR
+# instead of the host's plain configuration.
 MH_PID=()
 mh_start_host() {
   local i=$1 id=$2 out=$3
   shift 3
+  local dds=(--dds-config "$TMP/host$((i + 1)).xml")
+  [ -n "${MH_SECURE:-}" ] && dds=(--secure "$MH_SECURE")
   ip netns exec "${MH_HOSTS[$i]}" "$HEXSIM" run "$MH_SCENARIO" --only "${MH_ONLY[$i]}" \
-    --run-id "$id" --dds-config "$TMP/host$((i + 1)).xml" --out "$out" "$@" \
+    --run-id "$id" "${dds[@]}" --out "$out" "$@" \
     > "$out.stdout" 2> "$out.stderr" &
   MH_PID[$i]=$!
   STARTED_PIDS+=("$!")

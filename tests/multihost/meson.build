@@ -7,6 +7,7 @@ impair = executable('impair', 'impair.c', install : false)
 
 multihost_tests = {
   'distributed' : ['distributed.sh', []],
+  'secure' : ['secure.sh', []],
   'netem' : ['lossy-netem.sh', []],
   'cut-plant' : ['link-cut.sh', ['2']],
   'cut-controller' : ['link-cut.sh', ['3']],
