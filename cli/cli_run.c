@@ -586,12 +586,23 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
     if (strcmp(procs[i].name, "clock") == 0)
       clock = &procs[i];
   }
-  int completed = w->seen && w->last.state == hexsim_RUN_COMPLETED && all_ok;
+  int seen_completed = w->seen && w->last.state == hexsim_RUN_COMPLETED;
+  /* with the clock elsewhere, its last RunStatus can be gone before this launcher's reader has
+   * matched it (a short run, a slow secure handshake); a service exits 0 only once it has seen
+   * the run completed and done its part, so every local one having done so is the same answer */
+  int completed_elsewhere = !clock && n > 0 && all_ok && !run_stop_flag &&
+                            !(w->seen && w->last.state == hexsim_RUN_ABORTED);
+  int completed = all_ok && (seen_completed || completed_elsewhere);
   double wall = cli_now() - w->t_start;
-  if (completed) {
+  if (completed && !seen_completed) {
+    printf("run %s completed (every service here finished it; the clock runs elsewhere) in %.1f s; "
+           "output in %s\n", o->run_id, wall, o->out);
+  } else if (completed) {
     printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s); output in %s\n",
            o->run_id, (long long)w->last.step, w->last.sim_time, w->last.wall_time,
            w->last.wall_time > 0 ? (double)w->last.step / w->last.wall_time : 0.0, o->out);
+  }
+  if (completed) {
     if (runs_here(o, "logger")) {
       print_metrics(o->out);
       fflush(stdout);
