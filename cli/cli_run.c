@@ -578,25 +578,28 @@ static void report_services(const cli_proc *procs, int n)
 /* the outcome line and exit status */
 static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_watch *w)
 {
-  int all_ok = 1, setup_failed = 0;
+  int all_ok = 1, setup_failed = 0, n_own = 0;
   const cli_proc *clock = NULL;
   for (int i = 0; i < n; i++) {
     all_ok &= cli_proc_ok(&procs[i]);
+    n_own += !(o->controller_cmd && strcmp(procs[i].name, "controller") == 0);
     setup_failed |= !procs[i].running && WIFEXITED(procs[i].status) && WEXITSTATUS(procs[i].status) == 1;
     if (strcmp(procs[i].name, "clock") == 0)
       clock = &procs[i];
   }
   int seen_completed = w->seen && w->last.state == hexsim_RUN_COMPLETED;
-  /* with the clock elsewhere, its last RunStatus can be gone before this launcher's reader has
-   * matched it (a short run, a slow secure handshake); a service exits 0 only once it has seen
-   * the run completed and done its part, so every local one having done so is the same answer */
-  int completed_elsewhere = !clock && n > 0 && all_ok && !run_stop_flag &&
-                            !(w->seen && w->last.state == hexsim_RUN_ABORTED);
-  int completed = all_ok && (seen_completed || completed_elsewhere);
+  /* the clock's last RunStatus can be gone before this launcher's reader has seen it (with the
+   * clock elsewhere: a short run, a slow secure handshake); a service exits 0 only once it has
+   * seen the run completed and done its part (the clock: once every participant acknowledged the
+   * last step), so every local one having done so is the same answer; a --controller-cmd
+   * program's exit status promises nothing, so it needs a service of the project beside it */
+  int completed_by_exits = n_own > 0 && all_ok && !run_stop_flag &&
+                           !(w->seen && w->last.state == hexsim_RUN_ABORTED);
+  int completed = all_ok && (seen_completed || completed_by_exits);
   double wall = cli_now() - w->t_start;
   if (completed && !seen_completed) {
-    printf("run %s completed (every service here finished it; the clock runs elsewhere) in %.1f s; "
-           "output in %s\n", o->run_id, wall, o->out);
+    printf("run %s completed (every service here finished it%s) in %.1f s; output in %s\n",
+           o->run_id, clock ? "" : "; the clock runs elsewhere", wall, o->out);
   } else if (completed) {
     printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s); output in %s\n",
            o->run_id, (long long)w->last.step, w->last.sim_time, w->last.wall_time,
