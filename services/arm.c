@@ -144,16 +144,13 @@ static int arm_endpoints(armsvc *s)
   const svc_args *a = s->peer.args;
   dds_entity_t pp = s->peer.pp;
   int depth = SVC_DEPTH(s->peer.window);
-  dds_listener_t *l;
   svc_match m[3];
-  s->wr_mp = svc_writer(a, pp, svc_topic(a, pp, &hexsim_ArmMassProps_desc, "hexsim_ArmMassProps",
-                                         SVC_QOS_STREAM), SVC_QOS_STREAM, depth);
-  s->wr_arm = svc_writer(a, pp, svc_topic(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
-                                          SVC_QOS_STREAM), SVC_QOS_STREAM, depth);
-  l = svc_data_listener(arm_on_rec, s);
-  s->rd_rec = svc_reader(a, pp, svc_topic(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
-                                          SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-  dds_delete_listener(l);
+  s->wr_mp = svc_writer_of(a, pp, &hexsim_ArmMassProps_desc, "hexsim_ArmMassProps",
+                           SVC_QOS_STREAM, depth);
+  s->wr_arm = svc_writer_of(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
+                            SVC_QOS_STREAM, depth);
+  s->rd_rec = svc_reader_of(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
+                            SVC_QOS_STREAM, arm_on_rec, s);
   m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMassProps"};
   m[1] = (svc_match){s->wr_arm, 1, {"logger", NULL}, "ArmStates"};
   m[2] = (svc_match){s->rd_rec, 0, {"plant", NULL}, "PlantRecords"};

@@ -281,18 +281,15 @@ static int clk_params(clk *c, hexsim_RunParams *rp)
 static void clk_endpoints(clk *c)
 {
   const svc_args *a = c->args;
-  dds_listener_t *l;
   c->pp = svc_participant(a, "clock");
-  c->wr_params = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
-                                                SVC_QOS_STATE), SVC_QOS_STATE, 0);
-  c->wr_status = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus",
-                                                SVC_QOS_STATE), SVC_QOS_STATE, 0);
-  c->wr_grant = svc_writer(a, c->pp, svc_topic(a, c->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant",
-                                               SVC_QOS_STATE), SVC_QOS_STATE, 0);
-  l = svc_data_listener(clk_on_ack, c);
-  c->rd_ack = svc_reader(a, c->pp, svc_topic(a, c->pp, &hexsim_StepAck_desc, "hexsim_StepAck",
-                                             SVC_QOS_STATE), SVC_QOS_STATE, l);
-  dds_delete_listener(l);
+  c->wr_params = svc_writer_of(a, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+                               SVC_QOS_STATE, 0);
+  c->wr_status = svc_writer_of(a, c->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus",
+                               SVC_QOS_STATE, 0);
+  c->wr_grant = svc_writer_of(a, c->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant",
+                              SVC_QOS_STATE, 0);
+  c->rd_ack = svc_reader_of(a, c->pp, &hexsim_StepAck_desc, "hexsim_StepAck",
+                            SVC_QOS_STATE, clk_on_ack, c);
   c->ws = SVC_CHECK(a->prog, dds_create_waitset(c->pp), "dds_create_waitset");
   c->guard = SVC_CHECK(a->prog, dds_create_guardcondition(c->pp), "dds_create_guardcondition");
   SVC_CHECK(a->prog, dds_waitset_attach(c->ws, c->guard, 0), "dds_waitset_attach");

@@ -58,8 +58,9 @@ static void lg_progress(void *arg)
 
 /* one PlantRecords batch, rows only once the whole batch is valid: each record the next one
  * expected (lock held) */
-static void lg_take_records(logger *lg, const hexsim_PlantRecords *b, const dds_sample_info_t *info)
+static void lg_take_records(logger *lg, const void *sample, const dds_sample_info_t *info)
 {
+  const hexsim_PlantRecords *b = sample;
   uint32_t n;
   if (!svc_take_records(&lg->peer, &lg->pin_rec, b, info, lg->rec_next, lg->rec_last, lg->recs, &n))
     return;
@@ -71,8 +72,9 @@ static void lg_take_records(logger *lg, const hexsim_PlantRecords *b, const dds_
 }
 
 /* one ArmStates batch, the same way: each state the next logged step expected (lock held) */
-static void lg_take_arm(logger *lg, const hexsim_ArmStates *b, const dds_sample_info_t *info)
+static void lg_take_arm(logger *lg, const void *sample, const dds_sample_info_t *info)
 {
+  const hexsim_ArmStates *b = sample;
   uint32_t n;
   if (!svc_take_arm(&lg->peer, &lg->pin_arm, b, info, lg->arm_next, lg->arm_last, lg->arms, &n))
     return;
@@ -83,10 +85,11 @@ static void lg_take_arm(logger *lg, const hexsim_ArmStates *b, const dds_sample_
   }
 }
 
-/* listener: PlantRecords batches */
-static void lg_on_rec(dds_entity_t rd, void *arg)
+/* take every batch waiting on rd with take (under the peer's lock), then
+ * acknowledge what is complete; after an early end only the drain takes, nothing is acked */
+static void lg_on_batches(dds_entity_t rd, logger *lg,
+                          void (*take)(logger *, const void *, const dds_sample_info_t *))
 {
-  logger *lg = arg;
   void *ptr[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
   int n;
@@ -94,7 +97,7 @@ static void lg_on_rec(dds_entity_t rd, void *arg)
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
       if (info[i].valid_data && (svc_peer_live(&lg->peer) || lg->draining))
-        lg_take_records(lg, ptr[i], &info[i]);
+        take(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
   if (svc_peer_live(&lg->peer))
@@ -102,23 +105,16 @@ static void lg_on_rec(dds_entity_t rd, void *arg)
   svc_peer_unlock(&lg->peer);
 }
 
+/* listener: PlantRecords batches */
+static void lg_on_rec(dds_entity_t rd, void *arg)
+{
+  lg_on_batches(rd, arg, lg_take_records);
+}
+
 /* listener: ArmStates batches */
 static void lg_on_arm(dds_entity_t rd, void *arg)
 {
-  logger *lg = arg;
-  void *ptr[SVC_TAKE_MAX];
-  dds_sample_info_t info[SVC_TAKE_MAX];
-  int n;
-  svc_peer_lock(&lg->peer);
-  while ((n = svc_take_loan(rd, ptr, info)) > 0) {
-    for (int i = 0; i < n; i++)
-      if (info[i].valid_data && (svc_peer_live(&lg->peer) || lg->draining))
-        lg_take_arm(lg, ptr[i], &info[i]);
-    dds_return_loan(rd, ptr, n);
-  }
-  if (svc_peer_live(&lg->peer))
-    lg_progress(lg);
-  svc_peer_unlock(&lg->peer);
+  lg_on_batches(rd, arg, lg_take_arm);
 }
 
 /* data endpoints and what they must match before "ready" */
@@ -126,16 +122,11 @@ static int lg_endpoints(logger *lg)
 {
   const svc_args *a = lg->peer.args;
   dds_entity_t pp = lg->peer.pp;
-  dds_listener_t *l;
   svc_match m[2];
-  l = svc_data_listener(lg_on_rec, lg);
-  lg->rd_rec = svc_reader(a, pp, svc_topic(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
-                                           SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-  dds_delete_listener(l);
-  l = svc_data_listener(lg_on_arm, lg);
-  lg->rd_arm = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
-                                           SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-  dds_delete_listener(l);
+  lg->rd_rec = svc_reader_of(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
+                             SVC_QOS_STREAM, lg_on_rec, lg);
+  lg->rd_arm = svc_reader_of(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
+                             SVC_QOS_STREAM, lg_on_arm, lg);
   m[0] = (svc_match){lg->rd_rec, 0, {"plant", NULL}, "PlantRecords"};
   m[1] = (svc_match){lg->rd_arm, 0, {"arm", NULL}, "ArmStates"};
   return svc_peer_ready(&lg->peer, m, 2);

@@ -255,20 +255,15 @@ static int plant_endpoints(plant *p)
   const svc_args *a = p->peer.args;
   dds_entity_t pp = p->peer.pp;
   int depth = SVC_DEPTH(p->peer.window);
-  dds_listener_t *l;
   svc_match m[4];
-  p->wr_state = svc_writer(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
-                                            SVC_QOS_STREAM), SVC_QOS_STREAM, depth);
-  p->wr_rec = svc_writer(a, pp, svc_topic(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
-                                          SVC_QOS_STREAM), SVC_QOS_STREAM, depth);
-  l = svc_data_listener(plant_on_mp, p);
-  p->rd_mp = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ArmMassProps_desc, "hexsim_ArmMassProps",
-                                         SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-  dds_delete_listener(l);
-  l = svc_data_listener(plant_on_cmd, p);
-  p->rd_cmd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_ActuatorCommand_desc,
-                                          "hexsim_ActuatorCommand", SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-  dds_delete_listener(l);
+  p->wr_state = svc_writer_of(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
+                              SVC_QOS_STREAM, depth);
+  p->wr_rec = svc_writer_of(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
+                            SVC_QOS_STREAM, depth);
+  p->rd_mp = svc_reader_of(a, pp, &hexsim_ArmMassProps_desc, "hexsim_ArmMassProps",
+                           SVC_QOS_STREAM, plant_on_mp, p);
+  p->rd_cmd = svc_reader_of(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
+                            SVC_QOS_STREAM, plant_on_cmd, p);
   m[0] = (svc_match){p->wr_state, 1, {"controller", NULL}, "VehicleState"};
   m[1] = (svc_match){p->wr_rec, 1, {"arm", "logger", NULL}, "PlantRecords"};
   m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMassProps"};

@@ -419,6 +419,23 @@ dds_listener_t *svc_data_listener(dds_on_data_available_fn fn, void *arg)
   return l;
 }
 
+dds_entity_t svc_reader_of(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
+                           const char *name, svc_qos_class cls, dds_on_data_available_fn fn,
+                           void *arg)
+{
+  dds_listener_t *l = fn ? svc_data_listener(fn, arg) : NULL;
+  dds_entity_t rd = svc_reader(a, pp, svc_topic(a, pp, desc, name, cls), cls, l);
+  if (l)
+    dds_delete_listener(l);
+  return rd;
+}
+
+dds_entity_t svc_writer_of(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
+                           const char *name, svc_qos_class cls, int depth)
+{
+  return svc_writer(a, pp, svc_topic(a, pp, desc, name, cls), cls, depth);
+}
+
 int svc_take(dds_entity_t rd, void *buf, size_t elem_size, int max, dds_sample_info_t *info)
 {
   void *ptr[SVC_TAKE_MAX];

@@ -111,6 +111,14 @@ dds_entity_t svc_reader(const svc_args *a, dds_entity_t pp, dds_entity_t topic, 
 /* writer in the run's partition; a stream writer keeps the last `depth` samples (SVC_DEPTH) */
 dds_entity_t svc_writer(const svc_args *a, dds_entity_t pp, dds_entity_t topic, svc_qos_class cls,
                         int depth);
+/* reader of topic `name` (type desc, class cls) in the run's partition, calling fn(reader, arg)
+ * when data arrive (fn NULL: no listener) */
+dds_entity_t svc_reader_of(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
+                           const char *name, svc_qos_class cls, dds_on_data_available_fn fn,
+                           void *arg);
+/* writer of topic `name` (type desc, class cls) in the run's partition, depth as svc_writer */
+dds_entity_t svc_writer_of(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
+                           const char *name, svc_qos_class cls, int depth);
 /* history depth of a stream writer in a run of window W: more than a reader can ever lag */
 #define SVC_DEPTH(window) ((window) + 8)
 /* listener calling fn(reader, arg) on data available (caller deletes it) */

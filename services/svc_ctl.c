@@ -74,14 +74,11 @@ static int svc_ctl_endpoints(svc_ctl *c)
 {
   const svc_args *a = c->peer.args;
   dds_entity_t pp = c->peer.pp, rd;
-  dds_listener_t *l = svc_data_listener(svc_ctl_on_state, c);
   svc_match m[2];
-  c->wr_cmd = svc_writer(a, pp, svc_topic(a, pp, &hexsim_ActuatorCommand_desc,
-                                          "hexsim_ActuatorCommand", SVC_QOS_STREAM),
-                         SVC_QOS_STREAM, SVC_DEPTH(c->peer.window));
-  rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
-                                   SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-  dds_delete_listener(l);
+  c->wr_cmd = svc_writer_of(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
+                            SVC_QOS_STREAM, SVC_DEPTH(c->peer.window));
+  rd = svc_reader_of(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
+                     SVC_QOS_STREAM, svc_ctl_on_state, c);
   m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand"};
   m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState"};
   return svc_peer_ready(&c->peer, m, 2);

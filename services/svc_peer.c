@@ -143,16 +143,19 @@ static void svc_peer_note(svc_peer *p)
   svc_peer_ack(p, p->acked, "");
 }
 
-/* 1 if a sample that is not valid data tells the clock is gone: its instance of this run has no
- * writer left, or it was disposed, not by a stranger (deleting a writer disposes its instances)
- * (lock held) */
-static int svc_peer_gone(const svc_peer *p, const char *run_id, size_t cap, const svc_pin *pin,
-                         const dds_sample_info_t *info)
+/* a sample that is not valid data on one of the clock's topics: the run fails as "the clock is
+ * gone" if its instance of this run has no writer left, or it was disposed, not by a stranger
+ * (deleting a writer disposes its instances) (lock held) */
+static void svc_peer_clock_left(svc_peer *p, const char *run_id, size_t cap, const svc_pin *pin,
+                                const dds_sample_info_t *info, const char *topic)
 {
   if (info->instance_state == DDS_IST_ALIVE || !svc_peer_live(p) ||
       hx_validate_run_id(run_id, cap, p->args->run_id) != HX_VAL_OK)
-    return 0;
-  return info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info);
+    return;
+  if (info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info)) {
+    p->clock_gone = 1;
+    svc_peer_fail(p, "the clock is gone (its %s writer left or lost liveliness)", topic);
+  }
 }
 
 /* call the service's pump once it is running (lock held) */
@@ -174,10 +177,7 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
     for (int i = 0; i < n; i++) {
       hx_val_reason r;
       if (!info[i].valid_data) {
-        if (svc_peer_gone(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_grant, &info[i])) {
-          p->clock_gone = 1;
-          svc_peer_fail(p, "the clock is gone (its StepGrant writer left or lost liveliness)");
-        }
+        svc_peer_clock_left(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_grant, &info[i], "StepGrant");
         continue;
       }
       if (!svc_peer_live(p))
@@ -211,10 +211,7 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
     for (int i = 0; i < n; i++) {
       hx_val_reason r;
       if (!info[i].valid_data) {
-        if (svc_peer_gone(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_status, &info[i])) {
-          p->clock_gone = 1;
-          svc_peer_fail(p, "the clock is gone (its RunStatus writer left or lost liveliness)");
-        }
+        svc_peer_clock_left(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_status, &info[i], "RunStatus");
         continue;
       }
       if (!svc_peer_live(p))

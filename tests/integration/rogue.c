@@ -115,8 +115,8 @@ static void rogue_round(const svc_args *a, const hx_scenario *sc, dds_entity_t w
 /* the run's scenario from its RunParams; 0 or -1 */
 static int rogue_params(const svc_args *a, dds_entity_t pp, hx_scenario *sc)
 {
-  dds_entity_t rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_RunParams_desc, "hexsim_RunParams",
-                                                SVC_QOS_STATE), SVC_QOS_STATE, NULL);
+  dds_entity_t rd = svc_reader_of(a, pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+                                  SVC_QOS_STATE, NULL, NULL);
   double t_end = svc_now() + ROGUE_WAIT;
   char err[512];
   while (svc_now() < t_end) {
@@ -168,10 +168,10 @@ static int rogue_stranger(const svc_args *a, const rogue_opts *o)
   double t_end;
   if (rogue_params(a, pp, sc) < 0)
     return 1;
-  rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
-                                   SVC_QOS_STREAM), SVC_QOS_STREAM, NULL);
-  wr = svc_writer(a, pp, svc_topic(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
-                                   SVC_QOS_STREAM), SVC_QOS_STREAM, 64);
+  rd = svc_reader_of(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
+                     SVC_QOS_STREAM, NULL, NULL);
+  wr = svc_writer_of(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
+                     SVC_QOS_STREAM, 64);
   for (t_end = svc_now() + ROGUE_WAIT; st.current_count < 1 && svc_now() < t_end;) {
     dds_get_publication_matched_status(wr, &st);
     dds_sleepfor(DDS_MSECS(5));
@@ -233,7 +233,6 @@ static int rogue_controller(const svc_args *a)
 {
   rogue_ctl *c = calloc(1, sizeof(*c));
   dds_entity_t pp, rd;
-  dds_listener_t *l;
   svc_match m[2];
   int r;
   svc_peer_init(&c->peer, a, "controller", 0, rogue_ctl_pump, c);
@@ -241,12 +240,10 @@ static int rogue_controller(const svc_args *a)
     r = svc_peer_exit_setup(&c->peer);
   } else {
     pp = c->peer.pp;
-    c->wr_cmd = svc_writer(a, pp, svc_topic(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
-                                            SVC_QOS_STREAM), SVC_QOS_STREAM, SVC_DEPTH(c->peer.window));
-    l = svc_data_listener(rogue_ctl_on_state, c);
-    rd = svc_reader(a, pp, svc_topic(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
-                                     SVC_QOS_STREAM), SVC_QOS_STREAM, l);
-    dds_delete_listener(l);
+    c->wr_cmd = svc_writer_of(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
+                              SVC_QOS_STREAM, SVC_DEPTH(c->peer.window));
+    rd = svc_reader_of(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",
+                       SVC_QOS_STREAM, rogue_ctl_on_state, c);
     m[0] = (svc_match){c->wr_cmd, 1, {"plant", NULL}, "ActuatorCommand"};
     m[1] = (svc_match){rd, 0, {"plant", NULL}, "VehicleState"};
     r = svc_peer_ready(&c->peer, m, 2) < 0 ? svc_peer_exit_setup(&c->peer) : svc_peer_run(&c->peer);
