@@ -11,27 +11,16 @@
 #include "hx_check.h"
 #include "hx_math.h"
 #include "hx_openloop.h"
+#include "hx_testcfg.h"
 
-/* a hexacopter of MODEL.md section 2 with generous limits */
+/* the shared test hexacopter, larger (the manipulator's size), with generous limits */
 static void hexa(hx_rotor_cfg *rc)
 {
-  static const double deg[6] = {0, 180, 300, 120, 60, 240};
-  static const int spin[6] = {+1, -1, -1, +1, -1, +1};
-  memset(rc, 0, sizeof(*rc));
-  rc->n = 6;
-  for (int i = 0; i < 6; i++) {
-    rc->angle[i] = hx_deg2rad(deg[i]);
-    rc->spin[i] = spin[i];
-  }
+  hx_test_hexa_rotors(rc, 350);
   rc->arm_length = 1.2;
   rc->z = -0.5;
-  rc->rho = 1.293;
-  rc->c_t = 0.01458;
-  rc->c_q = 1.037e-3;
   rc->disc_area = 0.502655;
   rc->radius = 0.4;
-  rc->omega_min = 0;
-  rc->omega_max = 350;
 }
 
 /* a rotor-speed table, held and then interpolated */
