@@ -65,13 +65,7 @@ static int cascade_law(svc_ctl *shell, const hx_vehicle_msg *st, hx_cmd_msg *cmd
     hx_armsim_massprops(&shell->peer.sc, st->step, &mp);
   hx_cascade_update(&c->cfg, &c->st, &meas, &ref, c->cfg.use_massprops ? &mp : NULL,
                     c->hold * shell->peer.dt, &out);
-  cmd->step = st->step;
-  cmd->t = st->t;
-  cmd->hold_steps = c->hold;
-  cmd->n_rotors = out.n;
-  memcpy(cmd->omega, out.omega, sizeof(cmd->omega));
-  memcpy(cmd->u, out.u, sizeof(cmd->u));
-  cmd->clamped = out.clamped;
+  svc_ctl_command(st, c->hold, out.n, out.omega, out.u, out.clamped, cmd);
   return 0;
 }
 

@@ -116,13 +116,7 @@ static int openloop_law(svc_ctl *shell, const hx_vehicle_msg *st, hx_cmd_msg *cm
   (void)err;
   (void)errlen;
   hx_openloop_eval(&c->cfg, st->t, &out);
-  cmd->step = st->step;
-  cmd->t = st->t;
-  cmd->hold_steps = c->hold;
-  cmd->n_rotors = out.n;
-  memcpy(cmd->omega, out.omega, sizeof(cmd->omega));
-  memcpy(cmd->u, out.u, sizeof(cmd->u));
-  cmd->clamped = out.clamped;
+  svc_ctl_command(st, c->hold, out.n, out.omega, out.u, out.clamped, cmd);
   return 0;
 }
 

@@ -2,6 +2,7 @@
 #include "svc_ctl.h"
 
 #include <stdio.h>
+#include <string.h>
 
 /* answer state st with the law's command and write it (lock held); 0 or -1 */
 static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
@@ -87,4 +88,16 @@ static int svc_ctl_endpoints(svc_ctl *c)
 int svc_ctl_run(svc_ctl *c)
 {
   return svc_ctl_endpoints(c) < 0 ? svc_peer_exit_setup(&c->peer) : svc_peer_run(&c->peer);
+}
+
+void svc_ctl_command(const hx_vehicle_msg *st, int hold, int n, const double *omega,
+                     const double u[4], int clamped, hx_cmd_msg *cmd)
+{
+  cmd->step = st->step;
+  cmd->t = st->t;
+  cmd->hold_steps = hold;
+  cmd->n_rotors = n;
+  memcpy(cmd->omega, omega, sizeof(cmd->omega));
+  memcpy(cmd->u, u, sizeof(cmd->u));
+  cmd->clamped = clamped;
 }

@@ -34,4 +34,9 @@ void svc_ctl_init(svc_ctl *c, const svc_args *a, svc_ctl_law law, void *law_stat
 /* the data endpoints, matched with the plant, then the run; returns the exit code */
 int svc_ctl_run(svc_ctl *c);
 
+/* the command a law answers state st with: n rotor speeds omega (rad/s, HX_MAX_ROTORS
+ * entries) and the virtual inputs u (rad/s), clamped rotors counted, held for hold base steps */
+void svc_ctl_command(const hx_vehicle_msg *st, int hold, int n, const double *omega,
+                     const double u[4], int clamped, hx_cmd_msg *cmd);
+
 #endif
