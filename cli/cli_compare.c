@@ -3,7 +3,7 @@
  * Each run is a whole `hexsim run` (this very executable, as a child process, so the runs go
  * through the launcher, the real service processes and Cyclone DDS on the same configuration
  * as `hexsim run`: --dds-config, else $CYCLONEDDS_URI, else the shipped loopback config). The
- * figures come from each run's CSV files (common/hx_compare) over the arm's motion window; the
+ * figures come from each run's CSV files (common/study/hx_compare) over the arm's motion window; the
  * table goes to DIR/comparison.md, DIR/comparison.csv and DIR/comparison.html (with the plot),
  * the error plot (gnuplot) to DIR/comparison.png and .svg.
  */
@@ -396,7 +396,7 @@ static void table_md(FILE *f, const cmp_opts *o, const cmp_result *r)
 /* what the figures are, one paragraph of plain text (for the Markdown and the HTML page), to f */
 static void definitions(FILE *f, const hx_compare_cfg *cfg)
 {
-  fprintf(f, "Figures over the window (common/hx_compare.h): position RMSE = sqrt(mean "
+  fprintf(f, "Figures over the window (common/study/hx_compare.h): position RMSE = sqrt(mean "
              "|p_O − p_ref|²) over the logged states, 3-D, p_ref = (north, east, −altitude) "
              "references; max attitude error = the largest rotation angle between the attitude "
              "and the reference attitude (the roll, pitch and yaw references), so it includes the "

@@ -4,7 +4,7 @@
  *
  * The tables and the parameter vector are data (scenarios/paper-tables.yaml says how): each
  * parameter sets scenario keys, so the model of one evaluation is "load the scenario with those
- * --set items, sweep the joint grid, take the extremes" (common/hx_fit.c), and the fitted
+ * --set items, sweep the joint grid, take the extremes" (common/ident/hx_fit.c), and the fitted
  * scenario is the same settings laid over the input. Levenberg-Marquardt on a coarse grid
  * first, then on the grid `hexsim massprops --sweep` uses, so the reported residuals are what
  * that command shows for the overlay.

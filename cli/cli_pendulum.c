@@ -1,5 +1,5 @@
 /* cli_pendulum: `hexsim pendulum`, a moment of inertia identified from the period of a
- * compound-pendulum swing (MODEL.md section 6; the formula is common/hx_pendulum.c).
+ * compound-pendulum swing (MODEL.md section 6; the formula is common/ident/hx_pendulum.c).
  */
 #include "cli.h"
 #include "hx_math.h"

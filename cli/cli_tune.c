@@ -1,5 +1,5 @@
 /* cli_tune: `hexsim tune`, Ziegler-Nichols closed-loop tuning of one loop of a scenario
- * (MODEL.md section 6; the search is common/hx_tune.c).
+ * (MODEL.md section 6; the search is common/study/hx_tune.c).
  */
 #include "cli.h"
 #include "hx_ctlsim.h"
@@ -152,7 +152,7 @@ static void progress(void *ctx, double k, const hx_tune_verdict *v, int bisectin
 /* s, the controller's sample period */
 static double hold_period(const hx_scenario *sc)
 {
-  return hx_ctlsim_hold(sc) * sc->dt;
+  return hx_scenario_hold(sc) * sc->dt;
 }
 
 /* say which lags gave the -180 deg phase, at w_u = 2 pi / T_u */
@@ -264,7 +264,7 @@ int cli_tune_main(int argc, char **argv)
   hx_tune_result res;
   tune_setup(&sc, &o, &cfg, &ts);
   hx_tune_trace tr = {0};
-  tr.cap = (int)(sc.steps / hx_ctlsim_hold(&sc)) + 2;
+  tr.cap = (int)(sc.steps / hx_scenario_hold(&sc)) + 2;
   if (!(tr.e = malloc(sizeof(double) * (size_t)tr.cap))) {
     cli_error(CMD, "out of memory");
     return 1;

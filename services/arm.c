@@ -1,6 +1,6 @@
 /* hexsim-arm: the arm as a disturbance generator over DDS.
  *
- * A thin adapter over common/hx_armsim (docs/protocol.md). The arm's motion
+ * A thin adapter over common/sim/hx_armsim (docs/protocol.md). The arm's motion
  * is prescribed, so it computes the mass properties of every granted step
  * ahead of the plant and sends them in batches (ArmMassProps: one sample for
  * all the steps a grant opens, at most MAX_BATCH). For each batch of the

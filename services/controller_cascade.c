@@ -1,8 +1,8 @@
-/* hexsim-controller-cascade: the cascade controller (common/hx_cascade) over DDS.
+/* hexsim-controller-cascade: the cascade controller (common/laws/hx_cascade) over DDS.
  *
  * Same contract as hexsim-controller-pid (docs/controllers.md): it answers each VehicleState k
  * (k = 0, P, 2P, ...; P = controller.period) with ActuatorCommand k held for P steps, and reads
- * no StepGrant. Gains: hx_cascade_defaults from the scenario, then the scenario's `cascade:`
+ * no StepGrant. Gains: hx_cascade_from_scenario from the scenario, then the scenario's `cascade:`
  * section laid over them (hx_cascade_apply_scenario). Reference: O follows the scenario's
  * north, east (default: the initial position) and altitude references, each with its rate and
  * acceleration as feed-forward; heading from the yaw reference.
@@ -19,7 +19,7 @@
 
 #include "hx_armsim.h"
 #include "hx_cascade.h"
-#include "hx_cascade_keys.h"
+#include "hx_cascade_scen.h"
 #include "hx_ctlsim.h"
 
 typedef struct {
@@ -102,7 +102,7 @@ int main(int argc, char **argv)
   svc_peer *peer = &c->shell.peer;
   if (svc_peer_params(peer) < 0) {
     r = svc_peer_exit_setup(peer);
-  } else if (hx_cascade_defaults(&peer->sc, &c->cfg) < 0) {
+  } else if (hx_cascade_from_scenario(&peer->sc, &c->cfg) < 0) {
     svc_peer_lock(peer);
     svc_peer_fail(peer, "the cascade cannot hover this vehicle (hx_cascade_defaults)");
     svc_peer_unlock(peer);
@@ -115,7 +115,7 @@ int main(int argc, char **argv)
   } else {
     if (massprops)
       c->cfg.use_massprops = 1;
-    c->hold = hx_ctlsim_hold(&peer->sc);
+    c->hold = hx_scenario_hold(&peer->sc);
     hx_cascade_reset(&c->cfg, &c->st);
     r = svc_ctl_run(&c->shell);
   }

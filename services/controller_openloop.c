@@ -1,4 +1,4 @@
-/* hexsim-controller-openloop: scripted rotor speeds (common/hx_openloop) over DDS.
+/* hexsim-controller-openloop: scripted rotor speeds (common/laws/hx_openloop) over DDS.
  *
  * A controller with no inputs, for validation and system identification: it answers each
  * VehicleState k (k = 0, P, 2P, ...; P = controller.period) with ActuatorCommand k, the script's
@@ -180,7 +180,7 @@ int main(int argc, char **argv)
   } else if (ctl_setup(c, kind, table) < 0) {
     r = svc_peer_exit_setup(&c->shell.peer);
   } else {
-    c->hold = hx_ctlsim_hold(&c->shell.peer.sc);
+    c->hold = hx_scenario_hold(&c->shell.peer.sc);
     r = svc_ctl_run(&c->shell);
   }
   svc_peer_fini(&c->shell.peer);

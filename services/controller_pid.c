@@ -1,6 +1,6 @@
 /* hexsim-controller-pid: the paper's four PIDs over DDS.
  *
- * A thin adapter over common/hx_ctlsim (docs/protocol.md). The plant sends
+ * A thin adapter over common/ctl/hx_ctlsim (docs/protocol.md). The plant sends
  * VehicleState only at the steps a command starts, and only once they are
  * granted, so every state this service gets is one it answers at once: it
  * writes the ActuatorCommand k that holds for its period P (the scenario's

@@ -139,7 +139,7 @@ int main(int argc, char **argv)
     svc_peer_unlock(&c->peer);
     r = svc_peer_exit_setup(&c->peer);
   } else {
-    c->hold = hx_ctlsim_hold(&c->peer.sc);
+    c->hold = hx_scenario_hold(&c->peer.sc);
     r = ctl_endpoints(c) < 0 ? svc_peer_exit_setup(&c->peer) : svc_peer_run(&c->peer);
   }
   svc_peer_fini(&c->peer);

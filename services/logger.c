@@ -1,6 +1,6 @@
 /* hexsim-logger: a run's records to files.
  *
- * A thin adapter over common/hx_records (docs/protocol.md): state.csv and
+ * A thin adapter over common/sim/hx_records (docs/protocol.md): state.csv and
  * command.csv from the plant's records (PlantRecords: the logged steps and the
  * final state), arm.csv from the arm's (ArmStates: the logged steps), one row
  * every log_every steps, each header naming the column and its unit; rows

@@ -1,6 +1,6 @@
 /* hexsim-plant: the vehicle's equations of motion over DDS.
  *
- * A thin adapter over common/hx_plantsim (docs/protocol.md). Step k needs
+ * A thin adapter over common/sim/hx_plantsim (docs/protocol.md). Step k needs
  * the grant, the arm's mass properties of step k (ArmMassProps, batched) and,
  * where the held command runs out, the ActuatorCommand that starts at k; it
  * integrates [t_k, t_k+1] and writes what hx_plantsim says is due: the state

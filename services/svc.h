@@ -7,8 +7,8 @@
  *   (docs/protocol.md): run parameters, grants, batched acknowledgements,
  *   run status, the start-up match barrier and a bounded main loop.
  * - svc_msg: copies between the IDL samples and the plain C payloads of
- *   common/hx_msg.h, which the participants' step logic in common/ works on.
- * - svc_val: every sample taken checked (common/hx_validate), its writer
+ *   common/sim/hx_msg.h, which the participants' step logic in common/ works on.
+ * - svc_val: every sample taken checked (common/sim/hx_validate), its writer
  *   pinned, rejections counted and logged (docs/protocol.md, Validation).
  *
  * A service is a thin adapter: it takes samples, validates them (svc_val),

@@ -1,5 +1,5 @@
 /* svc_msg: copies between the IDL samples (hexsim_*) and the plain C payloads of
- * common/hx_msg.h, field by field. Arrays are copied through SVC_COPY, which
+ * common/sim/hx_msg.h, field by field. Arrays are copied through SVC_COPY, which
  * refuses to compile if the two sides ever differ in size. A count that comes
  * from the network (n_rotors, n_joints) outside the arrays' bounds becomes -1,
  * which no scenario has, so that validation (svc_val) rejects the sample. */

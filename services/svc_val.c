@@ -1,4 +1,4 @@
-/* svc_val: every sample a service takes goes through common/hx_validate here (docs/protocol.md,
+/* svc_val: every sample a service takes goes through common/sim/hx_validate here (docs/protocol.md,
  * "Validation"). A sample is checked in a fixed order (run id, its numbers, its step, its
  * writer), so that the reason counted is always the same for the same sample; a rejected one is
  * counted, logged (the first SVC_REJECT_LOG of each reason in full) and dropped before anything

@@ -36,7 +36,7 @@ int main(int argc, char **argv)
     return 1;
   }
   memset(&c, 0, sizeof(c));
-  c.hold_steps = hx_ctlsim_hold(&sc);
+  c.hold_steps = hx_scenario_hold(&sc);
   c.n_rotors = sc.plant.rotor.n;
   for (int i = 0; i < c.n_rotors; i++)
     c.omega[i] = 0.5 * sc.plant.rotor.omega_max;

@@ -1,4 +1,4 @@
-/* fuzz_sample: libFuzzer target of sample validation (common/hx_validate.c).
+/* fuzz_sample: libFuzzer target of sample validation (common/sim/hx_validate.c).
  *
  * Input: a kind byte and one sample's bytes (fuzz_sample.h), validated against FZ_SCENARIO the
  * way a service would. Checked on every input (an abort is a crash libFuzzer reports):
@@ -120,7 +120,7 @@ static void fz_command(const fz_world *w, const hx_cmd_msg *cmd)
     return;
   }
   const hx_rotor_cfg *rc = &w->sc.plant.rotor;
-  if (cmd->n_rotors != rc->n || cmd->hold_steps != hx_ctlsim_hold(&w->sc) ||
+  if (cmd->n_rotors != rc->n || cmd->hold_steps != hx_scenario_hold(&w->sc) ||
       !fz_finite(cmd->omega, HX_MAX_ROTORS) || !fz_finite(cmd->u, 4) || !isfinite(cmd->t)) {
     fz_fail("an accepted command with wrong counts or a non-finite number", NULL);
   }

@@ -1,4 +1,4 @@
-/* fuzz_scenario: libFuzzer target of the scenario loader (common/hx_scenario.c).
+/* fuzz_scenario: libFuzzer target of the scenario loader (common/scenario/hx_scenario.c).
  *
  * Input: YAML text, then optionally up to FZ_MAX_SETS `KEY=VALUE` settings, each after a NUL
  * byte ("<yaml>\0run.dt=0.01\0pid.alt.kp=3"). Plain YAML files are valid inputs as they are, so
@@ -67,7 +67,7 @@ static int fz_split(const uint8_t *data, size_t size, fz_input *in)
 }
 
 /* a scenario's bytes equal another's, `path` aside (it names the source by design); sound
- * because the loader zeroes the struct before filling it (see tests/common/test_scenario.c) */
+ * because the loader zeroes the struct before filling it (see tests/common/scenario/test_scenario.c) */
 static int fz_same(const hx_scenario *a, const hx_scenario *b)
 {
   size_t off = offsetof(hx_scenario, path), end = off + sizeof(a->path);

@@ -21,7 +21,7 @@ int fz_world_load(fz_world *w, char *err, size_t errlen)
     snprintf(err, errlen, "%s: no hover trim", FZ_SCENARIO);
     return -1;
   }
-  w->trim.hold_steps = hx_ctlsim_hold(&w->sc);
+  w->trim.hold_steps = hx_scenario_hold(&w->sc);
   w->trim.n_rotors = w->sc.plant.rotor.n;
   if (hx_validate_command(&w->sc, &w->trim) != HX_VAL_OK) {
     snprintf(err, errlen, "%s: the hover command does not validate", FZ_SCENARIO);

@@ -24,9 +24,9 @@ test('fuzz_scenario', fuzz_run, suite : 'fuzz', is_parallel : false, timeout : 3
 # Sample validation, and the plant and controller behind it. Seeds: one valid sample of each
 # kind, written at each run (they are in the host's struct layout), and the regression inputs.
 fuzz_sample = executable('fuzz_sample', 'fuzz_sample.c', 'fuzz_world.c',
-  dependencies : hx_sim_dep, link_args : fuzz_link)
+  dependencies : hx_ctl_dep, link_args : fuzz_link)
 fuzz_sample_seeds = executable('fuzz_sample_seeds', 'fuzz_sample_seeds.c', 'fuzz_world.c',
-  dependencies : hx_sim_dep)
+  dependencies : hx_ctl_dep)
 test('fuzz_sample', fuzz_run, suite : 'fuzz', is_parallel : false, timeout : 300,
   args : [fuzz_sample.full_path(), fuzz_seconds, meson.current_build_dir() / 'crashes-sample',
           '--seed', fuzz_sample_seeds.full_path(), '--', fuzz_corpus / 'sample'],

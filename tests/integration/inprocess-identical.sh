@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `hexsim run --inprocess` (common/hx_cosim: the services' own step functions,
+# `hexsim run --inprocess` (common/cosim/hx_cosim: the services' own step functions,
 # called in the protocol's order in one process) writes byte-identical CSVs to
 # a distributed run of the same scenario: the default scenario (controller at
 # 20 Hz), the controller at every step, and a run whose controller period does

@@ -10,7 +10,7 @@ foreach name : integration_tests
     depends : [hexsim] + service_targets)
 endforeach
 
-# `hexsim run --inprocess` (common/hx_cosim) against the distributed services, byte for byte.
+# `hexsim run --inprocess` (common/cosim/hx_cosim) against the distributed services, byte for byte.
 test('inprocess-identical', find_program('inprocess-identical.sh'), suite : 'integration',
   is_parallel : false, timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
   depends : [hexsim] + service_targets)

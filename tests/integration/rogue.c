@@ -74,7 +74,7 @@ static void rogue_base(const svc_args *a, const hx_scenario *sc, int64_t k, hexs
   snprintf(c->run_id, sizeof(c->run_id), "%s", a->run_id);
   c->step = k;
   c->t = (double)k * sc->dt;
-  c->hold_steps = hx_ctlsim_hold(sc);
+  c->hold_steps = hx_scenario_hold(sc);
   c->n_rotors = sc->plant.rotor.n;
   for (int i = 0; i < sc->plant.rotor.n; i++)
     c->omega[i] = sc->plant.rotor.omega_max;
@@ -92,7 +92,7 @@ static void rogue_round(const svc_args *a, const hx_scenario *sc, dds_entity_t w
                         rogue_sent *s)
 {
   const hx_rotor_cfg *rc = &sc->plant.rotor;
-  int P = hx_ctlsim_hold(sc);
+  int P = hx_scenario_hold(sc);
   hexsim_ActuatorCommand c;
   rogue_base(a, sc, k, &c);
   rogue_write(a, wr, &c, &s->source);
@@ -177,7 +177,7 @@ static int rogue_stranger(const svc_args *a, const rogue_opts *o)
     dds_sleepfor(DDS_MSECS(5));
   }
   for (int r = 0; r < o->rounds; r++) {
-    if ((k = rogue_state_from(rd, k)) < 0 || k + 101 * (int64_t)hx_ctlsim_hold(sc) >= sc->steps) {
+    if ((k = rogue_state_from(rd, k)) < 0 || k + 101 * (int64_t)hx_scenario_hold(sc) >= sc->steps) {
       svc_log(a->prog, "fatal: the run ended (or is too near its end) before round %d", r + 1);
       return 1;
     }

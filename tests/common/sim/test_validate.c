@@ -22,7 +22,7 @@ static hx_cmd_msg good_cmd(const hx_scenario *sc)
   memset(&c, 0, sizeof(c));
   c.step = 100;
   c.t = 0.1;
-  c.hold_steps = hx_ctlsim_hold(sc);
+  c.hold_steps = hx_scenario_hold(sc);
   c.n_rotors = sc->plant.rotor.n;
   for (int i = 0; i < c.n_rotors; i++)
     c.omega[i] = 0.5 * (sc->plant.rotor.omega_min + sc->plant.rotor.omega_max);
@@ -151,7 +151,7 @@ static void test_command_counts(const hx_scenario *sc)
   c = good_cmd(sc);
   c.hold_steps = 0;
   CHECK(hx_validate_command(sc, &c) == HX_VAL_RANGE);
-  c.hold_steps = hx_ctlsim_hold(sc) + 1;
+  c.hold_steps = hx_scenario_hold(sc) + 1;
   CHECK(hx_validate_command(sc, &c) == HX_VAL_RANGE);
   c = good_cmd(sc);
   c.clamped = n;

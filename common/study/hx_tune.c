@@ -328,7 +328,7 @@ int hx_tune_scenario_plant(void *ctx, double k, hx_tune_trace *tr, char *err, si
     snprintf(err, errlen, "out of memory");
   } else {
     tune_prepare(ts, k, sc);
-    tr->dt = hx_ctlsim_hold(sc) * sc->dt;
+    tr->dt = hx_scenario_hold(sc) * sc->dt;
     tr->step = ts->step;
     if (hx_plantsim_init(sc, p, err, errlen) == 0)
       r = tune_steps(ts, sc, p, tr, err, errlen);

@@ -7,15 +7,10 @@
 #include "hx_armsim.h"
 #include "hx_dyn.h"
 
-int hx_ctlsim_hold(const hx_scenario *sc)
-{
-  return sc->ctrl_period > 0 ? sc->ctrl_period : 1;
-}
-
 void hx_ctlsim_init(const hx_scenario *sc, hx_ctlsim *c)
 {
   memset(c, 0, sizeof(*c));
-  c->period = hx_ctlsim_hold(sc);
+  c->period = hx_scenario_hold(sc);
   for (int i = 0; i < HX_NLOOPS; i++)
     hx_pid_reset(&c->pid.loop[i]);
 }

@@ -2,7 +2,7 @@
  * the signs of the rotor moments (MODEL.md section 2). */
 #include <math.h>
 
-#include "../hx_check.h"
+#include "hx_check.h"
 #include "hx_testcfg.h"
 #include "hx_math.h"
 #include "hx_rotor.h"

@@ -10,7 +10,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "../hx_check.h"
+#include "hx_check.h"
 #include "hx_testcfg.h"
 #include "hx_arm.h"
 #include "hx_dyn.h"

@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 #include "hx_arm.h"
+#include "hx_cascade_keys.h"
 #include "hx_dyn.h"
 #include "hx_integ.h"
 #include "hx_pid.h"
@@ -22,17 +23,6 @@
 
 #define HX_PATH_MAX 512
 #define HX_TEXT_MAX 256
-#define HX_CASC_MAX_SETTINGS 32   /* keys of a scenario's `cascade:` section */
-#define HX_CASC_KEY_MAX 32        /* bytes of one such key's name */
-
-/* One key of a scenario's `cascade:` section as given, already checked (hx_cascade_keys). */
-typedef struct {
-  char key[HX_CASC_KEY_MAX];      /* key name */
-  double v[9];                    /* its numbers in file units (degrees where the key says; bools 0/1) */
-  int nv;                         /* how many of them */
-  int line;                       /* line of the key in its file, for messages */
-} hx_cascade_setting;
-
 typedef struct {
   char path[HX_PATH_MAX];           /* file it was loaded from ("<string>" for text) */
   char name[HX_NAME_MAX * 2];       /* short name */
@@ -65,6 +55,9 @@ typedef struct {
   int n_cascade;                    /* keys in the `cascade:` section (0: none) */
   hx_cascade_setting cascade[HX_CASC_MAX_SETTINGS]; /* the cascade controller's settings, in file order */
 } hx_scenario;
+
+/* base steps each controller command holds for: the scenario's controller period, at least 1 */
+int hx_scenario_hold(const hx_scenario *sc);
 
 /* load, merge and validate a scenario file with KEY=VALUE settings laid over it; returns 0,
  * or -1 with "file:line: key: message" in err */

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "../hx_check.h"
+#include "hx_check.h"
 #include "hx_testcfg.h"
 #include "hx_dyn.h"
 #include "hx_integ.h"

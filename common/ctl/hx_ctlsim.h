@@ -24,9 +24,6 @@ typedef struct {
   int64_t next;                 /* step of the next update (a multiple of P) */
 } hx_ctlsim;
 
-/* base steps each command holds for: the scenario's controller period, at least 1 */
-int hx_ctlsim_hold(const hx_scenario *sc);
-
 /* reset for the scenario: loops zeroed, first update at step 0 */
 void hx_ctlsim_init(const hx_scenario *sc, hx_ctlsim *c);
 

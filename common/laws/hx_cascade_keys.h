@@ -14,7 +14,17 @@
 
 #include "hx_cascade.h"
 
-#define HX_CASC_MAX_VALUES 9   /* most numbers one key takes (an inertia as three rows) */
+#define HX_CASC_MAX_VALUES 9      /* most numbers one key takes (an inertia as three rows) */
+#define HX_CASC_MAX_SETTINGS 32   /* keys of one `cascade:` section */
+#define HX_CASC_KEY_MAX 32        /* bytes of one such key's name */
+
+/* One key of a `cascade:` section as given, already checked. */
+typedef struct {
+  char key[HX_CASC_KEY_MAX];      /* key name */
+  double v[HX_CASC_MAX_VALUES];   /* its numbers in file units (degrees where the key says; bools 0/1) */
+  int nv;                         /* how many of them */
+  int line;                       /* line of the key in its file, for messages */
+} hx_cascade_setting;
 
 typedef enum { HX_CKEY_BOOL, HX_CKEY_SCALAR, HX_CKEY_VEC3, HX_CKEY_INERTIA } hx_cascade_key_kind;
 /* when a key is applied and what it re-derives: timing (bandwidths, gains), vehicle and
@@ -45,9 +55,14 @@ int hx_cascade_key_check(const hx_cascade_key *k, const double *v, int nv, char 
 /* store checked numbers into their field of cfg (scaled to config units; nothing re-derived) */
 void hx_cascade_key_store(hx_cascade_cfg *cfg, const hx_cascade_key *k, const double *v, int nv);
 
-/* lay a scenario's `cascade:` section (sc->cascade, checked on loading) over cfg, in the order
- * of hx_cascade_load_section; returns 0, or -1 with "file:line: cascade.key: message" in err
+/* "KEY: unknown key (valid keys: ...)" into msg; returns -1 */
+int hx_cascade_key_unknown(const char *key, char *msg, size_t len);
+
+/* lay settings (a `cascade:` section as given, n of them, from file `name`) over cfg in classes:
+ * timing (then bandwidths follow), vehicle and bandwidths (then the gains follow), then explicit
+ * gains; returns 0, or -1 with "name:line: cascade.key: message" in err and cfg unchanged
  * (defined in hx_cascade_cfg.c, with the other functions that re-derive gains) */
-int hx_cascade_apply_scenario(const hx_scenario *sc, hx_cascade_cfg *cfg, char *err, size_t errlen);
+int hx_cascade_apply_settings(const hx_cascade_setting *set, int n, hx_cascade_cfg *cfg,
+                              const char *name, char *err, size_t errlen);
 
 #endif

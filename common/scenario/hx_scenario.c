@@ -2241,3 +2241,8 @@ char *hx_scenario_flatten(const char *path, const char *const *sets, int nsets, 
   ld_free(&ld);
   return text;
 }
+
+int hx_scenario_hold(const hx_scenario *sc)
+{
+  return sc->ctrl_period > 0 ? sc->ctrl_period : 1;
+}

@@ -53,7 +53,6 @@
 #include "hx_alloc.h"
 #include "hx_arm.h"
 #include "hx_rotor.h"
-#include "hx_scenario.h"
 
 typedef struct {
   /* vehicle the controller believes in */
@@ -158,9 +157,11 @@ typedef struct {
   int clamped;                    /* rotors clamped by the allocation's last resort */
 } hx_cascade_out;
 
-/* fill cfg from a scenario: the vehicle at its initial arm pose, its rotors, the controller
- * period; then the gains by hx_cascade_derive. Returns 0, or -1 if it cannot hover */
-int hx_cascade_defaults(const hx_scenario *sc, hx_cascade_cfg *cfg);
+/* fill cfg for a vehicle: its rotors, gravity (m/s^2), mass properties mp0 at the arm's start
+ * pose, the controller period (s); then the gains by hx_cascade_derive. Returns 0, or -1 if it
+ * cannot hover */
+int hx_cascade_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
+                        double period, hx_cascade_cfg *cfg);
 
 /* gains from the design inputs (period, tau_act, bandwidths) and the nominal vehicle */
 void hx_cascade_derive(hx_cascade_cfg *cfg);
@@ -169,11 +170,6 @@ void hx_cascade_derive(hx_cascade_cfg *cfg);
  * design keys re-derive the gains. Returns 0, or -1 with a message in err */
 int hx_cascade_set(hx_cascade_cfg *cfg, const char *key, const double *v, int nv, char *err,
                    size_t errlen);
-
-/* lay the `cascade:` mapping of a YAML text over cfg (design keys first, then gains; absent
- * section: no change). Returns 0, or -1 with "name:line: cascade.key: message" in err */
-int hx_cascade_load_section(const char *text, size_t len, const char *name, hx_cascade_cfg *cfg,
-                            char *err, size_t errlen);
 
 /* zero the state; the held command is the nominal hover speed */
 void hx_cascade_reset(const hx_cascade_cfg *cfg, hx_cascade_state *st);

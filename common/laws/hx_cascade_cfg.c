@@ -26,7 +26,6 @@
  * w_a x 30 deg, the position integrators by g tan(tilt_max) / 2 (horizontal)
  * and 0.3 g (vertical). ff_lead defaults to tau_a.
  */
-#include <libfyaml.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -36,7 +35,6 @@
 #include "hx_cascade.h"
 #include "hx_cascade_keys.h"
 #include "hx_math.h"
-#include "hx_traj.h"
 
 #define RATE_BW_MAX 30.0         /* rad/s, cap of the rate-loop crossover */
 #define TILT_MAX_DEG 35.0        /* deg, cap of the thrust tilt */
@@ -101,24 +99,19 @@ void hx_cascade_derive(hx_cascade_cfg *cfg)
   rate_int_limits(cfg);
 }
 
-/* fill cfg from a scenario */
-int hx_cascade_defaults(const hx_scenario *sc, hx_cascade_cfg *cfg)
+/* fill cfg for a vehicle */
+int hx_cascade_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
+                        double period, hx_cascade_cfg *cfg)
 {
-  double q0[HX_MAX_JOINTS] = {0};
-  hx_massprops mp;
-
   memset(cfg, 0, sizeof(*cfg));
-  cfg->rotor = sc->plant.rotor;
-  cfg->gravity = sc->plant.gravity;
-  for (int j = 0; j < sc->arm.n_joints; j++)
-    hx_traj_eval(&sc->joint[j], 0.0, &q0[j], NULL, NULL);
-  hx_arm_massprops(&sc->arm, q0, NULL, NULL, &mp);
-  cfg->mass = mp.mass;
-  hx_m3_copy(cfg->inertia, mp.J_c);
+  cfg->rotor = *rotor;
+  cfg->gravity = gravity;
+  cfg->mass = mp0->mass;
+  hx_m3_copy(cfg->inertia, mp0->J_c);
   cfg->use_massprops = 0;
   cfg->alloc_about_cg = 1;
-  cfg->period = sc->dt * sc->ctrl_period;
-  cfg->tau_act = sc->plant.rotor.tau_m;
+  cfg->period = period;
+  cfg->tau_act = rotor->tau_m;
   cascade_bandwidths(cfg);
   hx_cascade_derive(cfg);
 
@@ -142,22 +135,13 @@ static int set_raw(hx_cascade_cfg *cfg, const hx_cascade_key *k, const double *v
   return 0;
 }
 
-/* "KEY: unknown key (valid keys: ...)" into err */
-static int unknown_key(const char *key, char *err, size_t errlen)
-{
-  char keys[512];
-  hx_cascade_key_list(keys, sizeof(keys));
-  snprintf(err, errlen, "%s: unknown key (valid keys: %s)", key ? key : "?", keys);
-  return -1;
-}
-
 /* set one key; design keys re-derive the gains */
 int hx_cascade_set(hx_cascade_cfg *cfg, const char *key, const double *v, int nv, char *err,
                    size_t errlen)
 {
   const hx_cascade_key *k = hx_cascade_key_find(key);
   if (!k)
-    return unknown_key(key, err, errlen);
+    return hx_cascade_key_unknown(key, err, errlen);
   if (set_raw(cfg, k, v, nv, err, errlen) != 0)
     return -1;
   if (k->cls == HX_CKEY_TIMING)
@@ -182,7 +166,7 @@ static int apply_class(const hx_cascade_setting *set, int n, hx_cascade_key_clas
     const hx_cascade_key *k = hx_cascade_key_find(set[i].key);
     char msg[640];
     if (!k) {
-      unknown_key(set[i].key, msg, sizeof(msg));
+      hx_cascade_key_unknown(set[i].key, msg, sizeof(msg));
       return section_error(err, errlen, name, set[i].line, msg);
     }
     if (k->cls == cls && set_raw(cfg, k, set[i].v, set[i].nv, msg, sizeof(msg)) != 0)
@@ -193,7 +177,7 @@ static int apply_class(const hx_cascade_setting *set, int n, hx_cascade_key_clas
 
 /* lay settings over cfg: timing (then bandwidths follow), vehicle and bandwidths (then the
  * gains follow), then explicit gains; nothing is changed on an error */
-static int apply_settings(const hx_cascade_setting *set, int n, hx_cascade_cfg *cfg,
+int hx_cascade_apply_settings(const hx_cascade_setting *set, int n, hx_cascade_cfg *cfg,
                           const char *name, char *err, size_t errlen)
 {
   hx_cascade_cfg tmp = *cfg;
@@ -211,129 +195,4 @@ static int apply_settings(const hx_cascade_setting *set, int n, hx_cascade_cfg *
     return -1;
   *cfg = tmp;
   return 0;
-}
-
-/* lay a scenario's `cascade:` section over cfg */
-int hx_cascade_apply_scenario(const hx_scenario *sc, hx_cascade_cfg *cfg, char *err, size_t errlen)
-{
-  return apply_settings(sc->cascade, sc->n_cascade, cfg, sc->path, err, errlen);
-}
-
-/* ---------------------------------------------------------------- YAML section */
-
-/* line (1-based) of a node's scalar token, or of the first scalar inside it; 0 if none */
-static int node_line(struct fy_node *n)
-{
-  if (!n)
-    return 0;
-  if (fy_node_is_scalar(n)) {
-    struct fy_token *t = fy_node_get_scalar_token(n);
-    const struct fy_mark *m = t ? fy_token_start_mark(t) : NULL;
-    return m ? m->line + 1 : 0;
-  }
-  void *it = NULL;
-  if (fy_node_is_sequence(n))
-    return node_line(fy_node_sequence_iterate(n, &it));
-  struct fy_node_pair *p = fy_node_is_mapping(n) ? fy_node_mapping_iterate(n, &it) : NULL;
-  return p ? node_line(fy_node_pair_key(p)) : 0;
-}
-
-/* one plain scalar as a number (true / false as 1 / 0); returns 0, or -1 */
-static int scalar_number(struct fy_node *n, double *v)
-{
-  size_t len;
-  const char *s = fy_node_get_scalar(n, &len);
-  char buf[64];
-  if (!s || len == 0 || len >= sizeof(buf))
-    return -1;
-  memcpy(buf, s, len);
-  buf[len] = 0;
-  if (strcmp(buf, "true") == 0 || strcmp(buf, "false") == 0) {
-    *v = buf[0] == 't';
-    return 0;
-  }
-  if (fy_node_get_style(n) != FYNS_PLAIN)
-    return -1;
-  char *end;
-  *v = strtod(buf, &end);
-  return (*end == 0 && end != buf) ? 0 : -1;
-}
-
-/* flatten a scalar or a (nested) sequence of scalars into numbers; returns the count, or -1 */
-static int node_numbers(struct fy_node *n, double *v, int max)
-{
-  if (fy_node_is_scalar(n))
-    return (max >= 1 && scalar_number(n, v) == 0) ? 1 : -1;
-  if (!fy_node_is_sequence(n))
-    return -1;
-  int count = 0;
-  void *it = NULL;
-  struct fy_node *item;
-  while ((item = fy_node_sequence_iterate(n, &it)) != NULL) {
-    int got = node_numbers(item, v + count, max - count);
-    if (got < 0)
-      return -1;
-    count += got;
-  }
-  return count;
-}
-
-/* the mapping's keys as settings (numbers in file units, with their lines); returns the count,
- * or -1 with a message */
-static int collect_section(struct fy_node *map, hx_cascade_setting *set, const char *name,
-                           char *err, size_t errlen)
-{
-  void *it = NULL;
-  struct fy_node_pair *p;
-  int n = 0;
-  while ((p = fy_node_mapping_iterate(map, &it)) != NULL) {
-    struct fy_node *kn = fy_node_pair_key(p), *vn = fy_node_pair_value(p);
-    const char *key = kn ? fy_node_get_scalar0(kn) : NULL;
-    char msg[640];
-    if (!hx_cascade_key_find(key)) {
-      unknown_key(key, msg, sizeof(msg));
-      return section_error(err, errlen, name, node_line(kn), msg);
-    }
-    if (n >= HX_CASC_MAX_SETTINGS) {
-      snprintf(msg, sizeof(msg), "%s: more than %d keys", key, HX_CASC_MAX_SETTINGS);
-      return section_error(err, errlen, name, node_line(kn), msg);
-    }
-    int nv = vn ? node_numbers(vn, set[n].v, HX_CASC_MAX_VALUES) : -1;
-    if (nv < 0) {
-      snprintf(msg, sizeof(msg), "%s: expected plain numbers", key);
-      return section_error(err, errlen, name, node_line(vn ? vn : kn), msg);
-    }
-    snprintf(set[n].key, sizeof(set[n].key), "%s", key);
-    set[n].nv = nv;
-    set[n].line = node_line(vn ? vn : kn);
-    n++;
-  }
-  return n;
-}
-
-/* lay the `cascade:` mapping of a YAML text over cfg */
-int hx_cascade_load_section(const char *text, size_t len, const char *name, hx_cascade_cfg *cfg,
-                            char *err, size_t errlen)
-{
-  struct fy_parse_cfg pcfg = {.flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2};
-  struct fy_document *doc = fy_document_build_from_string(&pcfg, text, len);
-  if (!doc) {
-    snprintf(err, errlen, "%s:0: (syntax): not valid YAML", name);
-    return -1;
-  }
-  struct fy_node *root = fy_document_root(doc);
-  struct fy_node *map = NULL;
-  if (root && fy_node_is_mapping(root))
-    map = fy_node_mapping_lookup_by_string(root, "cascade", 7);
-  int rc = 0;
-  if (map && !fy_node_is_mapping(map)) {
-    snprintf(err, errlen, "%s:%d: cascade: expected a mapping", name, node_line(map));
-    rc = -1;
-  } else if (map) {
-    hx_cascade_setting set[HX_CASC_MAX_SETTINGS];
-    int n = collect_section(map, set, name, err, errlen);
-    rc = n < 0 ? -1 : apply_settings(set, n, cfg, name, err, errlen);
-  }
-  fy_document_destroy(doc);
-  return rc;
 }

@@ -117,3 +117,11 @@ void hx_cascade_key_store(hx_cascade_cfg *cfg, const hx_cascade_key *k, const do
   else
     inertia_matrix(v, nv, d);
 }
+
+int hx_cascade_key_unknown(const char *key, char *msg, size_t len)
+{
+  char keys[512];
+  hx_cascade_key_list(keys, sizeof(keys));
+  snprintf(msg, len, "%s: unknown key (valid keys: %s)", key ? key : "?", keys);
+  return -1;
+}

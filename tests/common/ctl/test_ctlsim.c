@@ -61,7 +61,7 @@ static void test_schedule(const hx_scenario *sc)
   hx_ctlsim c, before;
   hx_cmd_msg cmd;
   char err[256] = "";
-  int p = hx_ctlsim_hold(sc);
+  int p = hx_scenario_hold(sc);
   hx_ctlsim_init(sc, &c);
   for (int64_t k = 0; k < 3 * p; k += p) {
     hx_vehicle_msg s = state_at(sc, k, 10.0 - 0.01 * (double)k);
@@ -84,7 +84,7 @@ static void test_direction(const hx_scenario *sc)
   hx_ctlsim a, b;
   hx_cmd_msg ca, cb;
   char err[256];
-  int p = hx_ctlsim_hold(sc);
+  int p = hx_scenario_hold(sc);
   hx_vehicle_msg s0 = state_at(sc, 0, 10.0), on = state_at(sc, p, 10.0), below = state_at(sc, p, 9.0);
   hx_ctlsim_init(sc, &a);
   hx_ctlsim_init(sc, &b);

@@ -22,7 +22,7 @@
 
 #include "hx_alloc.h"
 #include "hx_arm.h"
-#include "hx_cascade.h"
+#include "hx_cascade_scen.h"
 #include "hx_check.h"
 #include "hx_dyn.h"
 #include "hx_integ.h"
@@ -271,7 +271,7 @@ static void test_hover_offset_cg(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   hx_massprops mp;
   double q[3] = {HX_PI / 2, hx_deg2rad(-20), 0};
   hx_arm_massprops(&sc.arm, q, NULL, NULL, &mp);
@@ -305,7 +305,7 @@ static void test_step(void)
       return;
     }
     hx_cascade_cfg cc;
-    CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+    CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
     loop_opts o = {.step = {1.0, -0.5, -1.0, hx_deg2rad(20)}};
     for (int on = 0; on < 2; on++) {
       cc.use_massprops = on;
@@ -332,7 +332,7 @@ static void test_hover_arm(void)
       return;
     }
     hx_cascade_cfg cc;
-    CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+    CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
     printf("hover-arm, controller at %.0f Hz (bw rate %.2f, attitude %.2f, position %.3f rad/s), "
            "5 s settling then %.0f s of arm motion, RK4 at %.0f ms:\n", 1.0 / cc.period, cc.bw_rate,
            cc.bw_att, cc.bw_pos, sc.duration, 1e3 * sc.dt);
@@ -372,7 +372,7 @@ static void test_antiwindup(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   /* the rotors' top speed 2 % above hover: little room for any moment */
   double w_hover = sqrt(cc.mass * cc.gravity / (cc.rotor.n * hx_rotor_kt(&cc.rotor)));
   cc.rotor.omega_max = 1.02 * w_hover;
@@ -468,7 +468,7 @@ static void test_nonfinite(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   cc.use_massprops = 1;
   hx_cascade_state st, before;
   hx_cascade_out out, good;
@@ -546,7 +546,7 @@ static void test_cascade_wrench(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   hx_cascade_state st;
   hx_cascade_out out;
   hx_cascade_meas m;
@@ -597,7 +597,7 @@ static void test_inversion(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   cc.ff_lead = 0;
   hx_plant_cfg pc = sc.plant;
   pc.rotor.tau_m = 0;
@@ -655,7 +655,7 @@ static void test_att_ff(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   for (int on = 0; on < 2; on++) {
     hx_cascade_state st;
     hx_cascade_out out;
@@ -684,7 +684,7 @@ static void test_defaults(void)
     return;
   }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_defaults(&sc, &cc) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
   double tau_a = 0.05 + 0.025, wr = 1 / (2 * tau_a), wa = wr / 3, wp = wa / 3;
   CHECK_NEAR(cc.period, 0.05, 1e-12);
   CHECK_NEAR(cc.bw_rate, wr, 1e-12);
@@ -705,7 +705,7 @@ static void test_defaults(void)
 
   /* a vehicle too heavy to hover */
   sc.arm.airframe_mass = 1e4;
-  CHECK(hx_cascade_defaults(&sc, &cc) == -1);
+  CHECK(hx_cascade_from_scenario(&sc, &cc) == -1);
 }
 
 /* a `cascade:` section over the defaults, and its messages */
@@ -718,7 +718,7 @@ static void test_section(void)
     return;
   }
   hx_cascade_cfg cc, base;
-  CHECK(hx_cascade_defaults(&sc, &base) == 0);
+  CHECK(hx_cascade_from_scenario(&sc, &base) == 0);
   const char *text =
     "name: x\n"
     "cascade:\n"

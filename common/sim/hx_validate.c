@@ -9,7 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hx_ctlsim.h"
+#include "hx_scenario.h"
 #include "hx_math.h"
 
 #define HX_VAL_QUAT_TOL 1e-6   /* |norm - 1| of a unit quaternion */
@@ -55,7 +55,7 @@ hx_val_reason hx_validate_command(const hx_scenario *sc, const hx_cmd_msg *cmd)
   const hx_rotor_cfg *rc = &sc->plant.rotor;
   if (!isfinite(cmd->t) || !HX_VAL_FINITE(cmd->omega) || !HX_VAL_FINITE(cmd->u))
     return HX_VAL_NONFINITE;
-  if (cmd->n_rotors != rc->n || cmd->hold_steps != hx_ctlsim_hold(sc) || cmd->clamped < 0 ||
+  if (cmd->n_rotors != rc->n || cmd->hold_steps != hx_scenario_hold(sc) || cmd->clamped < 0 ||
       cmd->clamped > rc->n)
     return HX_VAL_RANGE;
   for (int i = 0; i < rc->n; i++)
