@@ -7,9 +7,10 @@
  */
 #include "cli.h"
 #include "cli_proc.h"
+#include "hexsim.h"
 #include "hx_cosim.h"
 #include "hx_scenario.h"
-#include "svc.h"
+#include "svc_dds.h"
 
 #include <errno.h>
 #include <getopt.h>

@@ -8,7 +8,9 @@
  * steps) it answers with one batch of its own records (ArmStates): joints,
  * mass properties and the disturbance wrench at each logged step, which only
  * the logger reads. */
-#include "svc.h"
+#include "svc_msg.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
 #include <stdio.h>
 #include <stdlib.h>

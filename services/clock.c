@@ -4,8 +4,12 @@
  * acknowledgement, and ends the run: completed when everyone acknowledged the
  * last step; aborted when a participant fails, leaves or loses liveliness, or
  * when nobody advances within the step deadline. docs/protocol.md. */
-#include "svc.h"
+#include "svc_dds.h"
+#include "svc_mem.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -7,7 +7,9 @@
  * the states it gets. This one holds the hover trim speeds of the vehicle at t = 0 and adds
  * a tiny altitude PD loop on the collective, towards the scenario's altitude reference.
  * Replace ctl_law with your own law; keep the rest. */
-#include "svc.h"
+#include "svc_msg.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
 #include <stdlib.h>
 

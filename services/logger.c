@@ -8,7 +8,8 @@
  * partial line, whatever happens to any process. Each file has one source
  * topic, read in step order, so no join is needed. At the end, summary.json:
  * status, abort reason, steps, times and the step-response figures. */
-#include "svc.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -147,29 +148,17 @@ static int lg_setup(logger *lg)
 }
 
 /* counts as RunStatus carries them ([0] accepted) */
-static void lg_counts(const uint64_t *v, hx_val_counts *c)
-{
-  c->accepted = v[HX_VAL_OK];
-  memcpy(c->rejected, v, sizeof(c->rejected));
-  c->rejected[HX_VAL_OK] = 0;
-}
-
 /* every service's rejections for the summary: the others' as the clock last reported them
  * (each from its last StepAck), the logger's own as they are now (lock held) */
 static void lg_rejected(const logger *lg, hx_run_summary *sum)
 {
-  const svc_peer *p = &lg->peer;
-  sum->n_services = 0;
-  for (int i = 0; i < p->n_peers && sum->n_services < HX_SUM_SERVICES - 1; i++) {
-    hx_sum_service *s = &sum->rejected[sum->n_services++];
-    s->name = p->peers[i];
-    if (strcmp(p->peers[i], p->name) == 0)
-      s->counts = p->val;
-    else
-      lg_counts(p->run_rejected[i], &s->counts);
+  const char *names[HX_SUM_SERVICES];
+  hx_val_counts counts[HX_SUM_SERVICES];
+  sum->n_services = svc_peer_verdicts(&lg->peer, names, counts, HX_SUM_SERVICES);
+  for (int i = 0; i < sum->n_services; i++) {
+    sum->rejected[i].name = names[i];
+    sum->rejected[i].counts = counts[i];
   }
-  sum->rejected[sum->n_services].name = "clock";
-  lg_counts(p->clock_rejected, &sum->rejected[sum->n_services++].counts);
 }
 
 /* after an early end (abort, signal): take the last batches the plant and the arm write as they
@@ -208,9 +197,9 @@ static int lg_finish(logger *lg, int code)
   memset(&sum, 0, sizeof(sum));
   sum.run_id = p->args->run_id;
   sum.completed = completed;
-  sum.reason = p->reason[0] ? p->reason : "the logger stopped";
+  sum.reason = svc_peer_reason(p)[0] ? svc_peer_reason(p) : "the logger stopped";
   sum.steps = completed ? p->steps : p->done + 1;
-  sum.wall_time = p->wall_time > 0 ? p->wall_time : (p->t_first > 0 ? svc_now() - p->t_first : 0);
+  sum.wall_time = svc_peer_run_time(p);
   sum.window = p->window;
   lg_rejected(lg, &sum);
   if (hx_records_summary(&p->sc, &lg->rec, &sum) < 0) {

@@ -9,7 +9,9 @@
  * with the next state the controller needs), and the log records of the
  * logged steps and of the final state (PlantRecords, in batches). The start
  * (initial state, hover trim) waits for step 0's grant and mass properties. */
-#include "svc.h"
+#include "svc_msg.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "svc_msg.h"
+
 /* answer state st with the law's command and write it (lock held); 0 or -1 */
 static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
 {
@@ -34,7 +36,7 @@ static void svc_ctl_pump(void *arg)
   int64_t d = c->next - 1 < c->peer.steps - 1 ? c->next - 1 : c->peer.steps - 1;
   if (d > c->peer.done)
     svc_peer_done(&c->peer, d);
-  if (hx_val_rejected_total(&c->peer.val_wait) > 0 && c->next < c->peer.steps)
+  if (svc_peer_rejected_since_done(&c->peer) && c->next < c->peer.steps)
     svc_peer_wait_for(&c->peer, "plant", "VehicleState", c->next);
 }
 

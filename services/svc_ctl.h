@@ -9,7 +9,8 @@
 #ifndef SVC_CTL_H
 #define SVC_CTL_H
 
-#include "svc.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 #include "hx_msg.h"
 
 typedef struct svc_ctl svc_ctl;

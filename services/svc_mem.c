@@ -7,7 +7,7 @@
  * although the memory in use stays flat (docs/decisions.md, "Resident memory over long runs").
  * malloc_trim(0) releases the free pages of every arena (madvise), whatever their position.
  */
-#include "svc.h"
+#include "svc_mem.h"
 
 #include <malloc.h>
 

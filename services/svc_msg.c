@@ -3,7 +3,7 @@
  * refuses to compile if the two sides ever differ in size. A count that comes
  * from the network (n_rotors, n_joints) outside the arrays' bounds becomes -1,
  * which no scenario has, so that validation (svc_val) rejects the sample. */
-#include "svc.h"
+#include "svc_msg.h"
 
 #include <stdio.h>
 #include <string.h>

@@ -1,73 +1,132 @@
 /* svc_peer: a gating participant's side of the step protocol (docs/protocol.md). */
-#include "svc.h"
+#include "svc_peer.h"
 
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "hexsim.h"
+#include "svc_mem.h"
+#include "svc_val.h"
+
+#define SVC_LINGER 2           /* s, how long a failed service waits for the clock to get its reason */
+#define SVC_LEAVE_MS 500       /* ms, how long a leaving service waits for the clock to see it go */
+#define SVC_NOTE_AGE 0.25      /* s, stuck this long, a service tells the clock what it waits for */
+
+/* the protocol's bookkeeping of a peer: endpoints, the lock, what was acknowledged and seen */
+struct svc_peer_books {
+  dds_entity_t rd_params;     /* RunParams reader */
+  dds_entity_t rd_status;     /* RunStatus reader */
+  dds_entity_t rd_grant;      /* StepGrant reader (0 unless SVC_PEER_GRANTS) */
+  dds_entity_t wr_ack;        /* StepAck writer */
+  dds_entity_t ws;            /* waitset of the main loop */
+  dds_entity_t guard;         /* wakes the main loop */
+  pthread_mutex_t lock;       /* guards the peer, these books and the service's own state */
+  svc_pump_fn pump;           /* the service's step function */
+  void *svc;                  /* its context */
+
+  double timeout;             /* s, without progress before giving up */
+  int n_peers;                /* gating participants in the run */
+  char peers[SVC_MAX_PEERS][32]; /* their names */
+
+  int reads_grants;           /* 1: SVC_PEER_GRANTS */
+  int64_t acked;              /* last step acknowledged (-2 before "ready") */
+  int state;                  /* hexsim_RunState as last seen */
+  char reason[256];           /* abort reason seen or made */
+  int failed;                 /* 1: this service gave up (reason says why) */
+  int clock_gone;             /* 1: the clock's writers left or lost liveliness */
+  int was_ready;              /* 1 once this service acknowledged "ready" */
+  int finished;               /* 1: this service has done every step */
+  double last_progress;       /* monotonic s of the last step done or grant seen */
+  double t_first;             /* monotonic s of the first step done, 0 before */
+  double wall_time;           /* s, run time as the clock last reported it */
+  int64_t run_step;           /* steps every participant has acknowledged, as RunStatus last said */
+  char note[32];              /* whom this service waits for now ("" = nobody): svc_peer_wait */
+  char note_sent[32];         /* the waiting_on of the last StepAck written */
+  double t_step;              /* monotonic s of the last step done (or "ready") */
+
+  hx_val_counts val;          /* verdicts on every sample this service took */
+  hx_val_counts val_wait;     /* the rejections among them since the last step done */
+  char wait_topic[32];        /* topic of the sample it waits for ("" = none): svc_peer_wait_for */
+  int64_t wait_step;          /* the step of that sample */
+  char detail_sent[128];      /* the detail of the last StepAck written */
+  svc_pin pin_grant;          /* the clock's StepGrant writer, once heard */
+  svc_pin pin_status;         /* the clock's RunStatus writer, once heard */
+  uint64_t run_rejected[SVC_MAX_PEERS][HX_VAL_N]; /* each participant's counts (peers[] order), as
+                                                    * RunStatus last said */
+  uint64_t clock_rejected[HX_VAL_N]; /* the clock's counts, as RunStatus last said */
+};
+
 /* wake the main loop */
 static void svc_peer_wake(svc_peer *p)
 {
-  dds_set_guardcondition(p->guard, true);
+  svc_peer_books *b = p->books;
+  dds_set_guardcondition(b->guard, true);
 }
 
 /* why the service is stuck, if samples it took since its last step were rejected: "step K: no
  * valid TOPIC (2 rejected: 1 nonfinite, 1 range)", else "" (lock held) */
 static void svc_peer_detail(const svc_peer *p, char *buf, size_t len)
 {
+  const svc_peer_books *b = p->books;
   char counts[64];
   buf[0] = 0;
-  if (!p->wait_topic[0] || hx_val_rejected_total(&p->val_wait) == 0)
+  if (!b->wait_topic[0] || hx_val_rejected_total(&b->val_wait) == 0)
     return;
-  hx_val_format(&p->val_wait, counts, sizeof(counts));
-  snprintf(buf, len, "step %lld: no valid %.20s (%s)", (long long)p->wait_step, p->wait_topic, counts);
+  hx_val_format(&b->val_wait, counts, sizeof(counts));
+  snprintf(buf, len, "step %lld: no valid %.20s (%s)", (long long)b->wait_step, b->wait_topic, counts);
 }
 
 /* write one acknowledgement; the error text may be empty (lock held) */
 static void svc_peer_ack(svc_peer *p, int64_t step, const char *error)
 {
+  svc_peer_books *b = p->books;
   hexsim_StepAck ack;
   dds_return_t rc;
   memset(&ack, 0, sizeof(ack));
-  _Static_assert(sizeof(ack.rejected) == sizeof(p->val.rejected), "ValCounts = hx_val_counts");
-  memcpy(ack.rejected, p->val.rejected, sizeof(ack.rejected));
-  ack.rejected[HX_VAL_OK] = p->val.accepted;
+  _Static_assert(sizeof(ack.rejected) == sizeof(b->val.rejected), "ValCounts = hx_val_counts");
+  memcpy(ack.rejected, b->val.rejected, sizeof(ack.rejected));
+  ack.rejected[HX_VAL_OK] = b->val.accepted;
   strcpy(ack.run_id, p->args->run_id);
   snprintf(ack.participant, sizeof(ack.participant), "%s", p->name);
   ack.step = step;
   snprintf(ack.error, sizeof(ack.error), "%s", error);
   /* a step acknowledged means progress: the note goes out only once the service is stuck */
-  snprintf(ack.waiting_on, sizeof(ack.waiting_on), "%s", step == p->acked ? p->note : "");
-  snprintf(p->note_sent, sizeof(p->note_sent), "%s", ack.waiting_on);
-  if (step == p->acked)
+  snprintf(ack.waiting_on, sizeof(ack.waiting_on), "%s", step == b->acked ? b->note : "");
+  snprintf(b->note_sent, sizeof(b->note_sent), "%s", ack.waiting_on);
+  if (step == b->acked)
     svc_peer_detail(p, ack.detail, sizeof(ack.detail));
-  snprintf(p->detail_sent, sizeof(p->detail_sent), "%s", ack.detail);
-  if ((rc = dds_write(p->wr_ack, &ack)) < 0 && !p->failed) {
-    p->failed = 1;
-    snprintf(p->reason, sizeof(p->reason), "writing StepAck: %s", dds_strretcode(-rc));
+  snprintf(b->detail_sent, sizeof(b->detail_sent), "%s", ack.detail);
+  if ((rc = dds_write(b->wr_ack, &ack)) < 0 && !b->failed) {
+    b->failed = 1;
+    snprintf(b->reason, sizeof(b->reason), "writing StepAck: %s", dds_strretcode(-rc));
   }
-  p->acked = step;
+  b->acked = step;
 }
 
 void svc_peer_lock(svc_peer *p)
 {
-  pthread_mutex_lock(&p->lock);
+  svc_peer_books *b = p->books;
+  pthread_mutex_lock(&b->lock);
 }
 
 void svc_peer_unlock(svc_peer *p)
 {
-  pthread_mutex_unlock(&p->lock);
+  svc_peer_books *b = p->books;
+  pthread_mutex_unlock(&b->lock);
 }
 
 /* 1 once the run is over for this service before it even started: the clock aborted it or
  * went away (takes the lock) */
 static int svc_peer_ended(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   int ended;
   svc_peer_lock(p);
-  ended = p->state == hexsim_RUN_ABORTED || p->clock_gone;
+  ended = b->state == hexsim_RUN_ABORTED || b->clock_gone;
   svc_peer_unlock(p);
   return ended;
 }
@@ -81,20 +140,70 @@ int svc_peer_exit_setup(svc_peer *p)
 
 int svc_peer_live(const svc_peer *p)
 {
-  return !p->failed && p->state != hexsim_RUN_COMPLETED && p->state != hexsim_RUN_ABORTED;
+  const svc_peer_books *b = p->books;
+  return !b->failed && b->state != hexsim_RUN_COMPLETED && b->state != hexsim_RUN_ABORTED;
+}
+
+int svc_peer_count(svc_peer *p, const char *topic, int64_t step, hx_val_reason r, int waited)
+{
+  svc_peer_books *b = p->books;
+  return svc_val_verdict(p->args->prog, &b->val, waited ? &b->val_wait : NULL, topic, step, r);
+}
+
+int svc_peer_rejected_since_done(const svc_peer *p)
+{
+  return hx_val_rejected_total(&p->books->val_wait) > 0;
+}
+
+const char *svc_peer_reason(const svc_peer *p)
+{
+  return p->books->reason;
+}
+
+double svc_peer_run_time(const svc_peer *p)
+{
+  const svc_peer_books *b = p->books;
+  return b->wall_time > 0 ? b->wall_time : (b->t_first > 0 ? svc_now() - b->t_first : 0);
+}
+
+/* counts as a StepAck or RunStatus carries them (accepted in slot HX_VAL_OK) into c */
+static void svc_peer_counts_of(const uint64_t *v, hx_val_counts *c)
+{
+  c->accepted = v[HX_VAL_OK];
+  memcpy(c->rejected, v, sizeof(c->rejected));
+  c->rejected[HX_VAL_OK] = 0;
+}
+
+int svc_peer_verdicts(const svc_peer *p, const char **names, hx_val_counts *counts, int max)
+{
+  const svc_peer_books *b = p->books;
+  int n = 0;
+  for (int i = 0; i < b->n_peers && n < max - 1; i++, n++) {
+    names[n] = b->peers[i];
+    if (strcmp(b->peers[i], p->name) == 0)
+      counts[n] = b->val;
+    else
+      svc_peer_counts_of(b->run_rejected[i], &counts[n]);
+  }
+  if (n < max) {
+    names[n] = "clock";
+    svc_peer_counts_of(b->clock_rejected, &counts[n++]);
+  }
+  return n;
 }
 
 void svc_peer_fail(svc_peer *p, const char *fmt, ...)
 {
+  svc_peer_books *b = p->books;
   va_list ap;
-  if (p->failed)
+  if (b->failed)
     return;
   va_start(ap, fmt);
-  vsnprintf(p->reason, sizeof(p->reason), fmt, ap);
+  vsnprintf(b->reason, sizeof(b->reason), fmt, ap);
   va_end(ap);
-  svc_log(p->args->prog, "error: %s", p->reason);
-  svc_peer_ack(p, p->done, p->reason);
-  p->failed = 1;
+  svc_log(p->args->prog, "error: %s", b->reason);
+  svc_peer_ack(p, p->done, b->reason);
+  b->failed = 1;
   svc_peer_wake(p);
 }
 
@@ -105,27 +214,29 @@ void svc_peer_wait(svc_peer *p, const char *role)
 
 void svc_peer_wait_for(svc_peer *p, const char *role, const char *topic, int64_t step)
 {
-  snprintf(p->note, sizeof(p->note), "%s", role ? role : "");
-  snprintf(p->wait_topic, sizeof(p->wait_topic), "%s", topic ? topic : "");
-  p->wait_step = step;
+  svc_peer_books *b = p->books;
+  snprintf(b->note, sizeof(b->note), "%s", role ? role : "");
+  snprintf(b->wait_topic, sizeof(b->wait_topic), "%s", topic ? topic : "");
+  b->wait_step = step;
 }
 
 void svc_peer_done(svc_peer *p, int64_t k)
 {
+  svc_peer_books *b = p->books;
   double now = svc_now();
   p->done = k;
-  p->last_progress = now;
-  p->t_step = now;
-  p->note[0] = 0;
-  p->wait_topic[0] = 0;
-  memset(&p->val_wait, 0, sizeof(p->val_wait));
-  if (p->t_first == 0)
-    p->t_first = now;
+  b->last_progress = now;
+  b->t_step = now;
+  b->note[0] = 0;
+  b->wait_topic[0] = 0;
+  memset(&b->val_wait, 0, sizeof(b->val_wait));
+  if (b->t_first == 0)
+    b->t_first = now;
   if (k >= p->steps - 1)
-    p->finished = 1;
+    b->finished = 1;
   /* after the clock was told whom this service waits for, the first progress clears it at once */
-  if (k - p->acked >= p->ack_every || (p->reads_grants && k >= p->grant) || p->finished ||
-      p->note_sent[0])
+  if (k - b->acked >= p->ack_every || (b->reads_grants && k >= p->grant) || b->finished ||
+      b->note_sent[0])
     svc_peer_ack(p, k, "");
 }
 
@@ -134,13 +245,14 @@ void svc_peer_done(svc_peer *p, int64_t k)
  * deadline names the right one (lock held) */
 static void svc_peer_note(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   char detail[128];
   svc_peer_detail(p, detail, sizeof(detail));
-  if (p->acked < -1 || !svc_peer_live(p) || p->finished ||
-      (strcmp(p->note, p->note_sent) == 0 && strcmp(detail, p->detail_sent) == 0) ||
-      svc_now() - p->t_step < SVC_NOTE_AGE)
+  if (b->acked < -1 || !svc_peer_live(p) || b->finished ||
+      (strcmp(b->note, b->note_sent) == 0 && strcmp(detail, b->detail_sent) == 0) ||
+      svc_now() - b->t_step < SVC_NOTE_AGE)
     return;
-  svc_peer_ack(p, p->acked, "");
+  svc_peer_ack(p, b->acked, "");
 }
 
 /* a sample that is not valid data on one of the clock's topics: the run fails as "the clock is
@@ -149,11 +261,12 @@ static void svc_peer_note(svc_peer *p)
 static void svc_peer_clock_left(svc_peer *p, const char *run_id, size_t cap, const svc_pin *pin,
                                 const dds_sample_info_t *info, const char *topic)
 {
+  svc_peer_books *b = p->books;
   if (info->instance_state == DDS_IST_ALIVE || !svc_peer_live(p) ||
       hx_validate_run_id(run_id, cap, p->args->run_id) != HX_VAL_OK)
     return;
   if (info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info)) {
-    p->clock_gone = 1;
+    b->clock_gone = 1;
     svc_peer_fail(p, "the clock is gone (its %s writer left or lost liveliness)", topic);
   }
 }
@@ -161,14 +274,16 @@ static void svc_peer_clock_left(svc_peer *p, const char *run_id, size_t cap, con
 /* call the service's pump once it is running (lock held) */
 static void svc_peer_pump(svc_peer *p)
 {
-  if (p->acked >= -1 && svc_peer_live(p))
-    p->pump(p->svc);
+  svc_peer_books *b = p->books;
+  if (b->acked >= -1 && svc_peer_live(p))
+    b->pump(b->svc);
 }
 
 /* listener: the clock granted more steps */
 static void svc_peer_on_grant(dds_entity_t rd, void *arg)
 {
   svc_peer *p = arg;
+  svc_peer_books *b = p->books;
   hexsim_StepGrant buf[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
   int n;
@@ -177,7 +292,7 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
     for (int i = 0; i < n; i++) {
       hx_val_reason r;
       if (!info[i].valid_data) {
-        svc_peer_clock_left(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_grant, &info[i], "StepGrant");
+        svc_peer_clock_left(p, buf[i].run_id, sizeof(buf[i].run_id), &b->pin_grant, &info[i], "StepGrant");
         continue;
       }
       if (!svc_peer_live(p))
@@ -187,11 +302,11 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
         r = HX_VAL_RANGE;
       if (r == HX_VAL_OK && buf[i].step < p->grant)
         r = HX_VAL_STALE;   /* grants only grow */
-      if (!svc_peer_verdict(p, &p->pin_grant, &info[i], "StepGrant", buf[i].step, r, 0))
+      if (!svc_peer_verdict(p, &b->pin_grant, &info[i], "StepGrant", buf[i].step, r, 0))
         continue;
       if (buf[i].step > p->grant) {
         p->grant = buf[i].step;
-        p->last_progress = svc_now();
+        b->last_progress = svc_now();
       }
     }
   }
@@ -203,6 +318,7 @@ static void svc_peer_on_grant(dds_entity_t rd, void *arg)
 static void svc_peer_on_status(dds_entity_t rd, void *arg)
 {
   svc_peer *p = arg;
+  svc_peer_books *b = p->books;
   hexsim_RunStatus buf[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
   int n;
@@ -211,7 +327,7 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
     for (int i = 0; i < n; i++) {
       hx_val_reason r;
       if (!info[i].valid_data) {
-        svc_peer_clock_left(p, buf[i].run_id, sizeof(buf[i].run_id), &p->pin_status, &info[i], "RunStatus");
+        svc_peer_clock_left(p, buf[i].run_id, sizeof(buf[i].run_id), &b->pin_status, &info[i], "RunStatus");
         continue;
       }
       if (!svc_peer_live(p))
@@ -220,22 +336,22 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
       if (r == HX_VAL_OK && (buf[i].state < hexsim_RUN_WAITING || buf[i].state > hexsim_RUN_ABORTED ||
                              !memchr(buf[i].reason, 0, sizeof(buf[i].reason))))
         r = HX_VAL_RANGE;
-      if (!svc_peer_verdict(p, &p->pin_status, &info[i], "RunStatus", buf[i].step, r, 0))
+      if (!svc_peer_verdict(p, &b->pin_status, &info[i], "RunStatus", buf[i].step, r, 0))
         continue;
-      _Static_assert(sizeof(p->run_rejected) == sizeof(buf[i].rejected), "counts of every participant");
-      memcpy(p->run_rejected, buf[i].rejected, sizeof(p->run_rejected));
-      memcpy(p->clock_rejected, buf[i].clock_rejected, sizeof(p->clock_rejected));
-      p->state = (int)buf[i].state;
-      p->wall_time = buf[i].wall_time;
+      _Static_assert(sizeof(b->run_rejected) == sizeof(buf[i].rejected), "counts of every participant");
+      memcpy(b->run_rejected, buf[i].rejected, sizeof(b->run_rejected));
+      memcpy(b->clock_rejected, buf[i].clock_rejected, sizeof(b->clock_rejected));
+      b->state = (int)buf[i].state;
+      b->wall_time = buf[i].wall_time;
       /* the run moving on counts as progress: a service that reads no grants may have nothing
        * of its own to do for longer than the timeout (a long controller or log period) */
-      if (buf[i].step > p->run_step) {
-        p->run_step = buf[i].step;
-        p->last_progress = svc_now();
+      if (buf[i].step > b->run_step) {
+        b->run_step = buf[i].step;
+        b->last_progress = svc_now();
       }
-      if (p->state == hexsim_RUN_ABORTED)
-        snprintf(p->reason, sizeof(p->reason), "%s", buf[i].reason);
-      if (p->state == hexsim_RUN_COMPLETED || p->state == hexsim_RUN_ABORTED)
+      if (b->state == hexsim_RUN_ABORTED)
+        snprintf(b->reason, sizeof(b->reason), "%s", buf[i].reason);
+      if (b->state == hexsim_RUN_COMPLETED || b->state == hexsim_RUN_ABORTED)
         svc_peer_wake(p);
     }
   }
@@ -245,55 +361,63 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
 /* the run-control topics and endpoints */
 static void svc_peer_endpoints(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   const svc_args *a = p->args;
   dds_entity_t t_params = svc_topic(a, p->pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE);
   dds_entity_t t_status = svc_topic(a, p->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
   dds_entity_t t_ack = svc_topic(a, p->pp, &hexsim_StepAck_desc, "hexsim_StepAck", SVC_QOS_STATE);
   dds_listener_t *l;
-  p->rd_params = svc_reader(a, p->pp, t_params, SVC_QOS_STATE, NULL);
+  b->rd_params = svc_reader(a, p->pp, t_params, SVC_QOS_STATE, NULL);
   l = svc_data_listener(svc_peer_on_status, p);
-  p->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);
+  b->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);
   dds_delete_listener(l);
   /* a topic only where it is read or written: under DDS Security a participant may create only
    * the topics its permissions grant (docs/security.md), and the controller and the logger have
    * no grant for StepGrant */
-  if (p->reads_grants) {
+  if (b->reads_grants) {
     dds_entity_t t_grant = svc_topic(a, p->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant", SVC_QOS_STATE);
     l = svc_data_listener(svc_peer_on_grant, p);
-    p->rd_grant = svc_reader(a, p->pp, t_grant, SVC_QOS_STATE, l);
+    b->rd_grant = svc_reader(a, p->pp, t_grant, SVC_QOS_STATE, l);
     dds_delete_listener(l);
   }
-  p->wr_ack = svc_writer(a, p->pp, t_ack, SVC_QOS_STATE, 0);
+  b->wr_ack = svc_writer(a, p->pp, t_ack, SVC_QOS_STATE, 0);
 }
 
 void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned flags,
                    svc_pump_fn pump, void *svc)
 {
+  svc_peer_books *b = calloc(1, sizeof(*b));
+  if (!b) {
+    svc_log(a->prog, "fatal: out of memory");
+    svc_exit_setup();
+  }
   memset(p, 0, sizeof(*p));
+  p->books = b;
   p->args = a;
   p->name = name;
-  p->reads_grants = (flags & SVC_PEER_GRANTS) != 0;
-  p->pump = pump;
-  p->svc = svc;
+  b->reads_grants = (flags & SVC_PEER_GRANTS) != 0;
+  b->pump = pump;
+  b->svc = svc;
   p->grant = -1;
   p->done = -1;
-  p->acked = -2;
+  b->acked = -2;
   p->steps = 1;
   p->ack_every = 1;
-  p->state = hexsim_RUN_WAITING;
-  p->timeout = a->timeout;
-  pthread_mutex_init(&p->lock, NULL);
+  b->state = hexsim_RUN_WAITING;
+  b->timeout = a->timeout;
+  pthread_mutex_init(&b->lock, NULL);
   p->pp = svc_participant(a, name);
-  p->ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
-  p->guard = SVC_CHECK(a->prog, dds_create_guardcondition(p->pp), "dds_create_guardcondition");
-  SVC_CHECK(a->prog, dds_waitset_attach(p->ws, p->guard, 0), "dds_waitset_attach");
+  b->ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
+  b->guard = SVC_CHECK(a->prog, dds_create_guardcondition(p->pp), "dds_create_guardcondition");
+  SVC_CHECK(a->prog, dds_waitset_attach(b->ws, b->guard, 0), "dds_waitset_attach");
   svc_peer_endpoints(p);
 }
 
 int svc_peer_has(const svc_peer *p, const char *role)
 {
-  for (int i = 0; i < p->n_peers; i++)
-    if (strcmp(p->peers[i], role) == 0)
+  const svc_peer_books *b = p->books;
+  for (int i = 0; i < b->n_peers; i++)
+    if (strcmp(b->peers[i], role) == 0)
       return 1;
   return 0;
 }
@@ -301,6 +425,7 @@ int svc_peer_has(const svc_peer *p, const char *role)
 /* copy the run parameters out of a sample; 0, or -1 with the reason in err */
 static int svc_peer_take_params(svc_peer *p, const hexsim_RunParams *rp, char *err, size_t errlen)
 {
+  svc_peer_books *b = p->books;
   char why[512];
   if (rp->protocol != hexsim_PROTOCOL_VERSION) {
     snprintf(err, errlen, "RunParams speak protocol %d, this service %d", (int)rp->protocol,
@@ -326,18 +451,19 @@ static int svc_peer_take_params(svc_peer *p, const hexsim_RunParams *rp, char *e
   p->dt = rp->dt;
   p->window = (int)rp->window;
   p->ack_every = (int)rp->ack_every;
-  p->timeout = rp->timeout;
-  p->n_peers = 0;
+  b->timeout = rp->timeout;
+  b->n_peers = 0;
   for (uint32_t i = 0; i < rp->participants._length && i < SVC_MAX_PEERS; i++)
-    snprintf(p->peers[p->n_peers++], sizeof(p->peers[0]), "%s", rp->participants._buffer[i]);
+    snprintf(b->peers[b->n_peers++], sizeof(b->peers[0]), "%s", rp->participants._buffer[i]);
   return 0;
 }
 
 int svc_peer_params(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   const svc_args *a = p->args;
   dds_entity_t ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
-  dds_entity_t rc = SVC_CHECK(a->prog, dds_create_readcondition(p->rd_params, DDS_ANY_STATE),
+  dds_entity_t rc = SVC_CHECK(a->prog, dds_create_readcondition(b->rd_params, DDS_ANY_STATE),
                               "dds_create_readcondition");
   double t_end = svc_now() + a->startup_timeout;
   int res = -1, got = 0;
@@ -346,7 +472,7 @@ int svc_peer_params(svc_peer *p)
     void *ptr[1] = {NULL};
     dds_sample_info_t info;
     dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
-    if (dds_take(p->rd_params, ptr, &info, 1, 1) > 0) {
+    if (dds_take(b->rd_params, ptr, &info, 1, 1) > 0) {
       const hexsim_RunParams *rp = ptr[0];
       if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0) {
         char err[640];
@@ -363,11 +489,11 @@ int svc_peer_params(svc_peer *p)
                   rp->scenario_name, (long long)rp->steps, rp->dt, (int)rp->window);
         }
       }
-      dds_return_loan(p->rd_params, ptr, 1);
+      dds_return_loan(b->rd_params, ptr, 1);
     }
   }
   if (!got && svc_peer_ended(p))
-    svc_log(a->prog, "run %s aborted before it started: %s", a->run_id, p->reason);
+    svc_log(a->prog, "run %s aborted before it started: %s", a->run_id, b->reason);
   else if (!got)
     svc_log(a->prog, "fatal: %s: no run parameters for run \"%s\" on domain %d within %g s (is the clock running with --run-id %s?)",
             svc_stopping() ? "interrupted" : "start-up", a->run_id, a->domain, a->startup_timeout,
@@ -412,14 +538,15 @@ static void svc_match_roles(const svc_peer *p, const svc_match *m, char *buf, si
  * buf (an endpoint short of a match names all its peers: the count does not say which) */
 static void svc_unmatched(const svc_peer *p, const svc_match *m, int n, char *buf, size_t len)
 {
+  const svc_peer_books *b = p->books;
   buf[0] = 0;
-  for (int r = 0; r < p->n_peers; r++) {
+  for (int r = 0; r < b->n_peers; r++) {
     int short_of = 0;
     for (int i = 0; i < n && !short_of; i++)
       for (int j = 0; j < 4 && m[i].roles[j] && !short_of; j++)
-        short_of = strcmp(m[i].roles[j], p->peers[r]) == 0 && svc_matched(&m[i]) < svc_match_need(p, &m[i]);
+        short_of = strcmp(m[i].roles[j], b->peers[r]) == 0 && svc_matched(&m[i]) < svc_match_need(p, &m[i]);
     if (short_of)
-      snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", buf[0] ? "," : "", p->peers[r]);
+      snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", buf[0] ? "," : "", b->peers[r]);
   }
 }
 
@@ -427,9 +554,10 @@ static void svc_unmatched(const svc_peer *p, const svc_match *m, int n, char *bu
  * (those in waiting); written at once, then when the list changes, at most every SVC_NOTE_AGE */
 static void svc_peer_present(svc_peer *p, const char *waiting, double *t_sent)
 {
+  svc_peer_books *b = p->books;
   double now = svc_now();
   svc_peer_lock(p);
-  if (*t_sent == 0 || (strcmp(waiting, p->note_sent) != 0 && now - *t_sent >= SVC_NOTE_AGE)) {
+  if (*t_sent == 0 || (strcmp(waiting, b->note_sent) != 0 && now - *t_sent >= SVC_NOTE_AGE)) {
     svc_peer_wait(p, waiting);
     svc_peer_ack(p, hexsim_ACK_PRESENT, "");
     *t_sent = now;
@@ -439,6 +567,7 @@ static void svc_peer_present(svc_peer *p, const char *waiting, double *t_sent)
 
 int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
 {
+  svc_peer_books *b = p->books;
   double t_end = svc_now() + p->args->startup_timeout, t_sent = 0;
   int missing = -1;
   while (!svc_stopping() && !svc_peer_ended(p)) {
@@ -454,7 +583,7 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     dds_sleepfor(DDS_MSECS(2));
   }
   if (svc_peer_ended(p)) {
-    svc_log(p->args->prog, "run %s aborted before it started: %s", p->args->run_id, p->reason);
+    svc_log(p->args->prog, "run %s aborted before it started: %s", p->args->run_id, b->reason);
     return -1;
   }
   if (missing >= 0) {
@@ -468,8 +597,8 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     return -1;
   }
   svc_peer_lock(p);
-  p->last_progress = p->t_step = svc_now();
-  p->was_ready = 1;
+  b->last_progress = b->t_step = svc_now();
+  b->was_ready = 1;
   svc_peer_wait(p, NULL);
   svc_peer_ack(p, -1, "");
   svc_peer_pump(p);
@@ -482,33 +611,35 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
  * who never became ready, ends a stuck start-up and names the culprit (lock held) */
 static double svc_peer_progress_limit(const svc_peer *p)
 {
+  const svc_peer_books *b = p->books;
   double startup = p->args->startup_timeout + 1.0;
-  if (p->state == hexsim_RUN_WAITING && startup > p->timeout)
+  if (b->state == hexsim_RUN_WAITING && startup > b->timeout)
     return startup;
-  return p->timeout;
+  return b->timeout;
 }
 
 /* one look at the run from the main loop; returns an exit code, or -1 to go on (lock held) */
 static int svc_peer_check_loop(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   if (svc_stopping()) {
     svc_peer_fail(p, "interrupted by a signal");
     return SVC_EXIT_SIGNAL;
   }
-  if (p->failed)
+  if (b->failed)
     return SVC_EXIT_ABORT;
-  if (p->state == hexsim_RUN_ABORTED) {
-    svc_log(p->args->prog, "run %s aborted: %s", p->args->run_id, p->reason);
+  if (b->state == hexsim_RUN_ABORTED) {
+    svc_log(p->args->prog, "run %s aborted: %s", p->args->run_id, b->reason);
     return SVC_EXIT_ABORT;
   }
-  if (p->state == hexsim_RUN_COMPLETED)
-    return p->finished ? SVC_EXIT_OK : SVC_EXIT_ABORT;
+  if (b->state == hexsim_RUN_COMPLETED)
+    return b->finished ? SVC_EXIT_OK : SVC_EXIT_ABORT;
   double limit = svc_peer_progress_limit(p);
-  if (svc_now() - p->last_progress > limit) {
+  if (svc_now() - b->last_progress > limit) {
     char detail[128];
     svc_peer_detail(p, detail, sizeof(detail));
     svc_peer_fail(p, "no progress for %g s (done through step %lld, waiting for data%s)%s%s",
-                  limit, (long long)p->done, p->reads_grants ? " or a grant" : "",
+                  limit, (long long)p->done, b->reads_grants ? " or a grant" : "",
                   detail[0] ? ": " : "", detail);
     return SVC_EXIT_ABORT;
   }
@@ -517,11 +648,12 @@ static int svc_peer_check_loop(svc_peer *p)
 
 int svc_peer_run(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   int code = -1;
   int64_t trimmed = 0;
   while (code < 0) {
-    dds_waitset_wait(p->ws, NULL, 0, DDS_MSECS(100));
-    dds_set_guardcondition(p->guard, false);
+    dds_waitset_wait(b->ws, NULL, 0, DDS_MSECS(100));
+    dds_set_guardcondition(b->guard, false);
     svc_peer_lock(p);
     code = svc_peer_check_loop(p);
     /* a pump now and then lets a service act on time alone (the plant's waiting records) */
@@ -542,20 +674,21 @@ int svc_peer_run(svc_peer *p)
  * its writer, so only then is the match waited for */
 static void svc_peer_linger(svc_peer *p)
 {
-  svc_match m = {p->wr_ack, 1, {NULL}, "StepAck"};
+  svc_peer_books *b = p->books;
+  svc_match m = {b->wr_ack, 1, {NULL}, "StepAck"};
   double t_end = svc_now() + SVC_LINGER;
   int needed, was_ready;
   svc_peer_lock(p);
-  needed = p->failed && !p->clock_gone && p->wr_ack > 0 && p->state != hexsim_RUN_ABORTED &&
-           p->state != hexsim_RUN_COMPLETED;
-  was_ready = p->was_ready;
+  needed = b->failed && !b->clock_gone && b->wr_ack > 0 && b->state != hexsim_RUN_ABORTED &&
+           b->state != hexsim_RUN_COMPLETED;
+  was_ready = b->was_ready;
   svc_peer_unlock(p);
   if (!needed)
     return;
   while (!was_ready && svc_matched(&m) < 1 && svc_now() < t_end)
     dds_sleepfor(DDS_MSECS(5));
   if (svc_matched(&m) >= 1)
-    dds_wait_for_acks(p->wr_ack, DDS_SECS(SVC_LINGER));
+    dds_wait_for_acks(b->wr_ack, DDS_SECS(SVC_LINGER));
 }
 
 /* say goodbye: unregister this service's StepAck instance and wait (bounded) until the clock
@@ -564,25 +697,29 @@ static void svc_peer_linger(svc_peer *p)
  * leave before it exits */
 static void svc_peer_leave(svc_peer *p)
 {
+  svc_peer_books *b = p->books;
   hexsim_StepAck key;
   int gone;
   svc_peer_lock(p);
-  gone = p->clock_gone;
+  gone = b->clock_gone;
   svc_peer_unlock(p);
-  if (gone || p->wr_ack <= 0 || p->acked < -1)
+  if (gone || b->wr_ack <= 0 || b->acked < -1)
     return;
   memset(&key, 0, sizeof(key));
   snprintf(key.run_id, sizeof(key.run_id), "%s", p->args->run_id);
   snprintf(key.participant, sizeof(key.participant), "%s", p->name);
-  if (dds_unregister_instance(p->wr_ack, &key) == 0)
-    dds_wait_for_acks(p->wr_ack, DDS_MSECS(SVC_LEAVE_MS));
+  if (dds_unregister_instance(b->wr_ack, &key) == 0)
+    dds_wait_for_acks(b->wr_ack, DDS_MSECS(SVC_LEAVE_MS));
 }
 
 void svc_peer_fini(svc_peer *p)
 {
-  svc_val_report(p->args->prog, &p->val);
+  svc_peer_books *b = p->books;
+  svc_val_report(p->args->prog, &b->val);
   svc_peer_linger(p);
   svc_peer_leave(p);
   svc_participant_delete(p->pp);
-  pthread_mutex_destroy(&p->lock);
+  pthread_mutex_destroy(&b->lock);
+  free(b);
+  p->books = NULL;
 }

@@ -3,10 +3,12 @@
  * writer), so that the reason counted is always the same for the same sample; a rejected one is
  * counted, logged (the first SVC_REJECT_LOG of each reason in full) and dropped before anything
  * of it is stored, and the service goes on waiting for a valid one. */
-#include "svc.h"
+#include "svc_val.h"
 
 #include <stdio.h>
 #include <string.h>
+
+#include "svc_msg.h"
 
 /* what each reason means, for the log */
 static const char *svc_val_why(hx_val_reason r)
@@ -63,7 +65,7 @@ int svc_peer_verdict(svc_peer *p, svc_pin *pin, const dds_sample_info_t *info, c
 {
   if (r == HX_VAL_OK && pin)
     r = svc_pin_check(pin, info);
-  if (!svc_val_verdict(p->args->prog, &p->val, waited ? &p->val_wait : NULL, topic, step, r))
+  if (!svc_peer_count(p, topic, step, r, waited))
     return 0;
   if (pin && pin->writer == 0)
     pin->writer = info->publication_handle;

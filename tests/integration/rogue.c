@@ -29,8 +29,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hexsim.h"
 #include "hx_ctlsim.h"
-#include "svc.h"
+#include "svc_dds.h"
+#include "svc_peer.h"
 
 #define ROGUE_WAIT 30.0   /* s, bound of every wait */
 
