@@ -8,6 +8,16 @@
 
 #define CLI_MAX_SETS 64
 
+/* the exit status of every subcommand, one meaning each (docs/running.md, "Exit status") */
+enum {
+  CLI_EXIT_OK = 0,      /* done: the run completed, the files written */
+  CLI_EXIT_INPUT = 1,   /* bad input or a setup failure: a file or value read is wrong, nothing ran */
+  CLI_EXIT_ABORT = 2,   /* a run started and did not complete (the reason is on stderr) */
+  CLI_EXIT_SIGNAL = 3,  /* interrupted by SIGINT or SIGTERM */
+  CLI_EXIT_USAGE = 4    /* the command line is wrong: unknown command or option, a bad option
+                         * value, options that exclude each other; nothing was started */
+};
+
 /* a subcommand: its entry point gets argv from the subcommand's own name on */
 typedef struct {
   const char *name;      /* as typed after `hexsim` */

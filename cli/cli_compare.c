@@ -92,8 +92,9 @@ static void usage(FILE *out)
           "  --run-id ID         prefix of the runs' ids (default cmpPID); run NAME is ID-NAME\n"
           "  --quiet             no progress on stderr\n"
           "\n"
-          "Exit status: 0 if every run completed and the table is written; 1 for bad input or a\n"
-          "failed run (its log is named); 2 for a usage error; 3 if interrupted.\n");
+          "Exit status: 0 if every run completed and the table is written; 1 for bad input; 2 if a\n"
+          "run did not complete (its log is named; a run's own status 1 or 4 is passed on); 3 if\n"
+          "interrupted; 4 for a usage error.\n");
 }
 
 /* 1 if text is a usable controller name (letters, digits, '-', '_') */
@@ -248,7 +249,8 @@ static void run_args(const cmp_opts *o, int i, cli_proc *p, char buf[][PATH_MAX]
   cli_proc_arg(p, "--quiet");
 }
 
-/* run the scenario with controller i and wait for it; 0, 1 if it failed, 3 if interrupted */
+/* run the scenario with controller i and wait for it; its exit status (CLI_EXIT_*), the run's own
+ * when it failed, CLI_EXIT_SIGNAL if interrupted */
 static int run_one(const cmp_opts *o, int i, double *wall)
 {
   static char buf[3][PATH_MAX];
@@ -282,14 +284,15 @@ static int run_one(const cmp_opts *o, int i, double *wall)
   }
   *wall = cli_now() - t0;
   if (compare_stop_flag)
-    return 3;
+    return CLI_EXIT_SIGNAL;
   if (!cli_proc_ok(&p)) {
     char how[128], tail[1024];
     cli_proc_describe(&p, how, sizeof how);
     cli_last_line(p.log, tail, sizeof tail);
     cli_error(CMD, "the run with %s failed (%s)%s%s; see %s", o->names[i], how, tail[0] ? ": " : "",
               tail, p.log);
-    return 1;
+    /* the run's own status says what went wrong (a bad input, an abort); a killed run aborted */
+    return WIFEXITED(p.status) && WEXITSTATUS(p.status) != 0 ? WEXITSTATUS(p.status) : CLI_EXIT_ABORT;
   }
   if (!o->quiet)
     fprintf(stderr, "hexsim compare: [%d/%d] %s: completed in %.1f s\n", i + 1, o->n, o->names[i], *wall);
@@ -574,7 +577,7 @@ int cli_compare_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
   if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)

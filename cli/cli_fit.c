@@ -864,7 +864,7 @@ int cli_fit_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   fit_spec *spec = calloc(1, sizeof *spec);
   fit_ctx *c = calloc(1, sizeof *c);

@@ -394,7 +394,7 @@ int cli_massprops_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
   if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
@@ -403,7 +403,7 @@ int cli_massprops_main(int argc, char **argv)
     return sweep(&sc, &o) == 0 ? 0 : 1;
   double q[HX_MAX_JOINTS] = {0}, zero[HX_MAX_JOINTS] = {0};
   if (pose_from_opts(&sc, &o, q) != 0)
-    return 2;
+    return CLI_EXIT_USAGE;
   hx_massprops mp;
   hx_arm_massprops(&sc.arm, q, zero, zero, &mp);
   hx_quad_props qp;

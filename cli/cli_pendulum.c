@@ -185,7 +185,7 @@ int cli_pendulum_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   double t, se;
   mean_stderr(o.period, o.n_period, &t, &se);

@@ -822,14 +822,14 @@ int cli_report_main(int argc, char **argv)
     }
     if (ch != 'q') {
       usage(stderr);
-      return 2;
+      return CLI_EXIT_USAGE;
     }
     quiet = 1;
   }
   if (optind != argc - 1) {
     cli_error(CMD, "expected one DIR, the output folder of a run");
     usage(stderr);
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   return cli_report_write(argv[optind], quiet) == 0 ? 0 : 1;
 }

@@ -10,6 +10,7 @@
 #include "hexsim.h"
 #include "hx_cosim.h"
 #include "hx_scenario.h"
+#include "svc_args.h"
 #include "svc_dds.h"
 
 #include <errno.h>
@@ -42,6 +43,7 @@ typedef struct {
   const char *only;             /* --only list, or NULL for every service */
   const char *dds_config;       /* --dds-config, or NULL */
   const char *secure;           /* --secure DIR (a `hexsim security init` set), or NULL */
+  const char *run_id_arg;       /* --run-id, as given */
   char run_id[64];              /* --run-id or a generated one */
   const char *domain;           /* --domain, as given */
   const char *window;           /* --window, as given */
@@ -53,6 +55,7 @@ typedef struct {
   int quiet;                    /* --quiet: no progress */
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
+  svc_args svc;                 /* the options the services take, checked as they check them */
 } run_opts;
 
 /* what the launcher knows of the run */
@@ -115,7 +118,8 @@ static void usage(FILE *out)
           "\n"
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
-          "was aborted (the reason names the participant); 3 if interrupted.\n");
+          "was aborted (the reason names the participant); 3 if interrupted; 4 for a usage error\n"
+          "(nothing started).\n");
 }
 
 /* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */
@@ -176,17 +180,13 @@ static int runs_here(const run_opts *o, const char *name)
   return 0;
 }
 
-/* check --secure: not with --dds-config, and DIR/SERVICE.xml readable for the launcher and every
- * service started here (the services check again, naming the file); 0, or -1 with a message */
+/* check --secure: DIR/SERVICE.xml readable for the launcher and every service started here (the
+ * services check again, naming the file); 0, or -1 with a message */
 static int check_secure(const run_opts *o)
 {
   char file[1200];
   if (!o->secure)
     return 0;
-  if (o->dds_config) {
-    cli_error(CMD, "--secure and --dds-config exclude each other (--secure DIR uses DIR/SERVICE.xml)");
-    return -1;
-  }
   for (int i = -1; i < N_SERVICES; i++) {
     const char *name = i < 0 ? "launcher" : service_names[i];
     if (i >= 0 && !runs_here(o, name))
@@ -199,6 +199,31 @@ static int check_secure(const run_opts *o)
     }
   }
   return 0;
+}
+
+/* check the options handed on to the services as the services check them (the clock takes them
+ * all), before anything starts: a bad value is a usage error here rather than five services'
+ * start-up failures; 0, or -1 with a message */
+static int check_service_options(run_opts *o)
+{
+  char *argv[16];
+  int argc = 0;
+  argv[argc++] = "hexsim run";
+  argv[argc++] = "--scenario";
+  argv[argc++] = (char *)o->scenario;
+  const char *pairs[][2] = {{"--run-id", o->run_id_arg}, {"--domain", o->domain},
+                            {"--window", o->window}, {"--startup-timeout", o->startup_timeout},
+                            {"--deadline", o->deadline}};
+  for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++)
+    if (pairs[i][1]) {
+      argv[argc++] = (char *)pairs[i][0];
+      argv[argc++] = (char *)pairs[i][1];
+    }
+  argv[argc] = NULL;
+  optind = 0;   /* getopt starts over on this argv */
+  int rc = svc_args_parse(&o->svc, argc, argv, SVC_OPT_SCENARIO | SVC_OPT_CLOCK, "");
+  optind = 1;
+  return rc == 0 ? 0 : -1;
 }
 
 /* parse the command line; 0, 1 for --help, -1 on a usage error */
@@ -232,7 +257,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
         return -1;
       o->only = optarg;
       break;
-    case O_RUNID: snprintf(o->run_id, sizeof o->run_id, "%s", optarg); break;
+    case O_RUNID: o->run_id_arg = optarg; break;
     case O_DOMAIN: o->domain = optarg; break;
     case O_DDS: o->dds_config = optarg; break;
     case O_SECURE: o->secure = optarg; break;
@@ -257,6 +282,28 @@ static int parse_args(int argc, char **argv, run_opts *o)
     cli_error(CMD, "--controller and --controller-cmd exclude each other");
     return -1;
   }
+  if (o->inprocess && (o->only || o->dds_config || o->secure || o->domain || o->window ||
+                       o->controller_cmd)) {
+    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
+              "--controller-cmd");
+    return -1;
+  }
+  if (o->only && !o->run_id_arg) {
+    cli_error(CMD, "--only needs --run-id: the services on every host of the run must name the "
+              "same run (the default id differs from host to host)");
+    return -1;
+  }
+  if (o->secure && o->dds_config) {
+    cli_error(CMD, "--secure and --dds-config exclude each other (--secure DIR uses DIR/SERVICE.xml)");
+    return -1;
+  }
+  return check_service_options(o);
+}
+
+/* check the files the options name (the DDS configuration, the security set); 0, or -1 with a
+ * message */
+static int check_files(const run_opts *o)
+{
   if (o->dds_config && access(o->dds_config, R_OK) != 0) {
     cli_error(CMD, "--dds-config %s: %s", o->dds_config, strerror(errno));
     return -1;
@@ -614,7 +661,7 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
       if (!o->no_report)
         cli_report_write(o->out, o->quiet);
     }
-    return 0;
+    return CLI_EXIT_OK;
   }
   report_services(procs, n);
   if (w->seen && w->last.state == hexsim_RUN_ABORTED)
@@ -625,12 +672,12 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
     fprintf(stderr, "hexsim run: run %s did not complete (%.1f s)%s\n", o->run_id, wall,
             clock ? "" : "; the clock runs elsewhere");
   if (run_stop_flag)
-    return 3;
+    return CLI_EXIT_SIGNAL;
   /* 1 only when a service failed to set up (its exit status 1) and the run was not aborted;
      a service that aborted (2), was interrupted (3) or was killed makes the run aborted (2) */
   if (w->seen && w->last.state == hexsim_RUN_ABORTED)
-    return 2;
-  return setup_failed ? 1 : 2;
+    return CLI_EXIT_ABORT;
+  return setup_failed ? CLI_EXIT_INPUT : CLI_EXIT_ABORT;
 }
 
 /* launch, watch until every local service has ended, conclude */
@@ -639,12 +686,12 @@ static int launch(run_opts *o, const hx_scenario *sc)
   cli_proc procs[CLI_PROC_MAX];
   int n = plan_services(o, sc, procs);
   if (n < 0)
-    return 1;
+    return CLI_EXIT_INPUT;
   svc_args a;
   memset(&a, 0, sizeof a);
   a.prog = "hexsim run";
   snprintf(a.run_id, sizeof a.run_id, "%s", o->run_id);
-  a.domain = o->domain ? atoi(o->domain) : 0;
+  a.domain = o->svc.domain;
   a.dds_config = o->dds_config;
   a.secure = o->secure;
   dds_entity_t pp, rd = status_reader(&a, &pp);
@@ -684,11 +731,6 @@ static int launch(run_opts *o, const hx_scenario *sc)
 /* the run in this process (hx_cosim): the outcome line, the table and the report as for a distributed run */
 static int run_inprocess(const run_opts *o, const hx_scenario *sc)
 {
-  if (o->only || o->dds_config || o->secure || o->domain || o->window || o->controller_cmd) {
-    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
-              "--controller-cmd");
-    return 2;
-  }
   if (!o->quiet)
     fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s, in process\n", sc->name, o->run_id,
             sc->steps, sc->dt);
@@ -700,7 +742,7 @@ static int run_inprocess(const run_opts *o, const hx_scenario *sc)
     }
     fprintf(stderr, "hexsim run: run %s aborted at step %lld: %s\n", o->run_id, (long long)res.steps,
             res.reason);
-    return 2;
+    return CLI_EXIT_ABORT;
   }
   printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s), in process; "
          "output in %s\n", o->run_id, (long long)res.steps, (double)res.steps * sc->dt, res.wall_time,
@@ -719,12 +761,14 @@ int cli_run_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return 1;
-  if (!o.run_id[0])
+  if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+    return CLI_EXIT_INPUT;
+  if (o.run_id_arg)
+    snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */
+  else
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/%s", o.run_id);

@@ -79,7 +79,7 @@ static void usage(FILE *out)
           "                 configurations then discover those peers on any interface instead\n"
           "                 of staying on 127.0.0.1 (default: loopback only)\n"
           "\n"
-          "exit status: 0 done, 1 failure (openssl, files), 2 usage error\n");
+          "exit status: 0 done, 1 failure (openssl, files), 4 usage error\n");
 }
 
 /* split the --hosts list into opts->hosts; 0, or -1 with a message */
@@ -515,7 +515,7 @@ static int generate(const sec_opts *o)
   return 0;
 }
 
-/* `security init DIR`: exit status 0, 1 or 2 */
+/* `security init DIR`: exit status 0, 1 or 4 (CLI_EXIT_*) */
 static int init_main(int argc, char **argv)
 {
   sec_opts o;
@@ -523,7 +523,7 @@ static int init_main(int argc, char **argv)
   int rc = parse_init(&o, argc, argv);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   umask(077);
   if (prepare_dir(&o) < 0) return 1;
@@ -540,7 +540,7 @@ int cli_security_main(int argc, char **argv)
 {
   if (argc < 2) {
     usage(stderr);
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     usage(stdout);
@@ -549,5 +549,5 @@ int cli_security_main(int argc, char **argv)
   if (strcmp(argv[1], "init") == 0)
     return init_main(argc - 1, argv + 1);
   cli_error(CMD, "unknown action '%s' (only 'init'; see --help)", argv[1]);
-  return 2;
+  return CLI_EXIT_USAGE;
 }

@@ -51,7 +51,7 @@ static void usage(FILE *out)
           "  --range A,B      gain magnitudes searched (default |k_c| / 1e4 .. |k_c| x 1e4)\n"
           "  --set KEY=VALUE  override a scenario key (repeatable), e.g. run.duration=60; each\n"
           "                   run lasts run.duration, which must show a few cycles at K_u\n"
-          "Exit status: 0 tuned, 1 refused or the scenario failed, 2 usage error.\n");
+          "Exit status: 0 tuned, 1 refused or the scenario failed, 4 usage error.\n");
 }
 
 /* the loop named text, or -1 */
@@ -254,7 +254,7 @@ int cli_tune_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
   if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)

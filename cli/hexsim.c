@@ -48,7 +48,7 @@ int main(int argc, char **argv)
 {
   if (argc < 2) {
     usage(stderr);
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
     if (argc > 2 && strcmp(argv[1], "help") == 0) {
@@ -69,7 +69,7 @@ int main(int argc, char **argv)
   if (!c) {
     fprintf(stderr, "hexsim: error: unknown command '%s'\n\n", argv[1]);
     usage(stderr);
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   return c->main(argc - 1, argv + 1);
 }

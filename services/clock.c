@@ -398,7 +398,7 @@ static void clk_startup_expired(clk *c)
   if (absent[0])
     snprintf(absent + strlen(absent), sizeof(absent) - strlen(absent), " never appeared");
   clk_waits(c, stuck, absent, sizeof(absent));
-  snprintf(msg, sizeof(msg), "start-up: not ready within %g s: %s", c->args->startup_timeout,
+  snprintf(msg, sizeof(msg), "start-up: not ready after %.1f s: %s", svc_now() - c->t_open,
            absent[0] ? absent : missing);
   clk_abort(c, j >= 0 ? c->name[j] : "", msg);
 }

@@ -1,7 +1,7 @@
 # One executable per co-simulation service, over the shared svc_ layer.
 svc_lib = static_library('svc', 'svc_args.c', 'svc_dds.c', 'svc_peer.c', 'svc_msg.c', 'svc_ctl.c',
   'svc_mem.c', 'svc_val.c',
-  dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')],
+  dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads'), dependency('libcrypto')],
   c_args : ['-DSVC_DEFAULT_DDS_CONFIG="' + dds_config + '"'])
 svc_dep = declare_dependency(link_with : svc_lib, include_directories : include_directories('.'),
   dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')])

@@ -8,6 +8,11 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <openssl/err.h>
+#include <openssl/pem.h>
+#include <openssl/pkcs7.h>
+#include <openssl/x509.h>
+
 #ifndef SVC_DEFAULT_DDS_CONFIG
 #error "SVC_DEFAULT_DDS_CONFIG must name the shipped Cyclone configuration"
 #endif
@@ -82,6 +87,130 @@ static char *svc_dds_config(const svc_args *a, const char *role)
   return res;
 }
 
+/* the file named by <tag>file:PATH</tag> in a secured configuration's text, into path; 0 or -1 */
+static int svc_secure_file(const char *xml, const char *tag, char *path, size_t len)
+{
+  char open_tag[64];
+  snprintf(open_tag, sizeof(open_tag), "<%s>file:", tag);
+  const char *s = strstr(xml, open_tag), *e;
+  if (!s || !(e = strchr(s += strlen(open_tag), '<')) || (size_t)(e - s) >= len)
+    return -1;
+  memcpy(path, s, (size_t)(e - s));
+  path[e - s] = 0;
+  return 0;
+}
+
+/* the last OpenSSL error as text, "" if none */
+static const char *svc_ssl_reason(char *buf, size_t len)
+{
+  unsigned long e = ERR_get_error(), last = e;
+  while (e) {
+    last = e;
+    e = ERR_get_error();
+  }
+  buf[0] = 0;
+  if (last)
+    ERR_error_string_n(last, buf, len);
+  return buf;
+}
+
+/* a store holding the CA certificate in file ca; NULL after a message into why */
+static X509_STORE *svc_ca_store(const char *ca, char *why, size_t len)
+{
+  X509_STORE *st = X509_STORE_new();
+  if (!st || X509_STORE_load_file(st, ca) != 1) {
+    char r[256];
+    snprintf(why, len, "%s: not a CA certificate (%s)", ca, svc_ssl_reason(r, sizeof(r)));
+    X509_STORE_free(st);
+    return NULL;
+  }
+  return st;
+}
+
+/* check a signed document (governance or permissions) against the CA in file ca; 0, or -1 with
+ * the file named in why */
+static int svc_check_p7s(const char *doc, const char *ca, char *why, size_t len)
+{
+  BIO *in = BIO_new_file(doc, "r"), *content = NULL;
+  PKCS7 *p7 = in ? SMIME_read_PKCS7(in, &content) : NULL;
+  X509_STORE *st = p7 ? svc_ca_store(ca, why, len) : NULL;
+  char r[256];
+  int ok = 0;
+  if (!in)
+    snprintf(why, len, "%s: %s", doc, strerror(errno));
+  else if (!p7)
+    snprintf(why, len, "%s: not an S/MIME signed document (%s)", doc, svc_ssl_reason(r, sizeof(r)));
+  else if (st && PKCS7_verify(p7, NULL, st, content, NULL, 0) != 1)
+    snprintf(why, len, "%s: its signature does not verify against %s (%s): altered or signed by "
+             "another CA", doc, ca, svc_ssl_reason(r, sizeof(r)));
+  else
+    ok = st != NULL;
+  X509_STORE_free(st);
+  PKCS7_free(p7);
+  BIO_free(content);
+  BIO_free(in);
+  return ok ? 0 : -1;
+}
+
+/* check an identity certificate against its CA and its private key; 0, or -1 with why */
+static int svc_check_identity(const char *cert, const char *ca, const char *key, char *why,
+                              size_t len)
+{
+  FILE *f = fopen(cert, "r");
+  X509 *x = f ? PEM_read_X509(f, NULL, NULL, NULL) : NULL;
+  X509_STORE *st = x ? svc_ca_store(ca, why, len) : NULL;
+  X509_STORE_CTX *ctx = st ? X509_STORE_CTX_new() : NULL;
+  FILE *k = NULL;
+  EVP_PKEY *pk = NULL;
+  int ok = 0;
+  char r[256];
+  if (f)
+    fclose(f);
+  if (!x)
+    snprintf(why, len, "%s: %s", cert, f ? "not a PEM certificate" : strerror(errno));
+  else if (ctx && (X509_STORE_CTX_init(ctx, st, x, NULL) != 1 || X509_verify_cert(ctx) != 1))
+    snprintf(why, len, "%s: does not verify against %s (%s)", cert, ca,
+             X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx)));
+  else if (ctx && (!(k = fopen(key, "r")) || !(pk = PEM_read_PrivateKey(k, NULL, NULL, NULL))))
+    snprintf(why, len, "%s: %s", key, k ? "not a PEM private key" : strerror(errno));
+  else if (ctx && X509_check_private_key(x, pk) != 1)
+    snprintf(why, len, "%s: not the key of %s (%s)", key, cert, svc_ssl_reason(r, sizeof(r)));
+  else
+    ok = ctx != NULL;
+  if (k)
+    fclose(k);
+  EVP_PKEY_free(pk);
+  X509_STORE_CTX_free(ctx);
+  X509_STORE_free(st);
+  X509_free(x);
+  return ok ? 0 : -1;
+}
+
+/* after a secured participant failed: which file of the set in configuration cfg (a path) is
+ * wrong, into why ("" if none is found wrong) */
+static void svc_secure_diagnose(const char *cfg, char *why, size_t len)
+{
+  char xml[16384], ca[1024], cert[1024], key[1024], pca[1024], gov[1024], perm[1024];
+  FILE *f = fopen(cfg, "r");
+  size_t n = f ? fread(xml, 1, sizeof(xml) - 1, f) : 0;
+  why[0] = 0;
+  if (f)
+    fclose(f);
+  xml[n] = 0;
+  if (svc_secure_file(xml, "IdentityCA", ca, sizeof(ca)) < 0 ||
+      svc_secure_file(xml, "IdentityCertificate", cert, sizeof(cert)) < 0 ||
+      svc_secure_file(xml, "PrivateKey", key, sizeof(key)) < 0 ||
+      svc_secure_file(xml, "PermissionsCA", pca, sizeof(pca)) < 0 ||
+      svc_secure_file(xml, "Governance", gov, sizeof(gov)) < 0 ||
+      svc_secure_file(xml, "Permissions", perm, sizeof(perm)) < 0) {
+    snprintf(why, len, "%s does not name every file of a DDS Security set (IdentityCA, "
+             "IdentityCertificate, PrivateKey, PermissionsCA, Governance, Permissions)", cfg);
+    return;
+  }
+  if (svc_check_identity(cert, ca, key, why, len) == 0 && svc_check_p7s(gov, pca, why, len) == 0)
+    svc_check_p7s(perm, pca, why, len);
+}
+
 dds_entity_t svc_participant(const svc_args *a, const char *role)
 {
   char *cfg = svc_dds_config(a, role);
@@ -95,7 +224,12 @@ dds_entity_t svc_participant(const svc_args *a, const char *role)
   /* the security plugins load (and check the identity, the CA and the signed documents) only
    * when the participant is made: Cyclone has logged its reason on stderr by then */
   if ((pp = dds_create_participant((dds_domainid_t)a->domain, NULL, NULL)) < 0) {
+    char why[4096];
     if (a->secure)
+      svc_secure_diagnose(cfg + 7, why, sizeof(why));
+    if (a->secure && why[0])
+      svc_log(a->prog, "fatal: DDS Security did not initialise with %s as %s: %s", cfg + 7, role, why);
+    else if (a->secure)
       svc_log(a->prog, "fatal: DDS Security did not initialise with %s as %s: %s (Cyclone's reason, "
               "if any, is above)", cfg + 7, role, dds_strretcode(-pp));
     else

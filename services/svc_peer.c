@@ -465,7 +465,7 @@ int svc_peer_params(svc_peer *p)
   dds_entity_t ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
   dds_entity_t rc = SVC_CHECK(a->prog, dds_create_readcondition(b->rd_params, DDS_ANY_STATE),
                               "dds_create_readcondition");
-  double t_end = svc_now() + a->startup_timeout;
+  double t_begin = svc_now(), t_end = t_begin + a->startup_timeout;
   int res = -1, got = 0;
   SVC_CHECK(a->prog, dds_waitset_attach(ws, rc, 0), "dds_waitset_attach");
   while (!got && !svc_stopping() && !svc_peer_ended(p) && svc_now() < t_end) {
@@ -495,8 +495,8 @@ int svc_peer_params(svc_peer *p)
   if (!got && svc_peer_ended(p))
     svc_log(a->prog, "run %s aborted before it started: %s", a->run_id, b->reason);
   else if (!got)
-    svc_log(a->prog, "fatal: %s: no run parameters for run \"%s\" on domain %d within %g s (is the clock running with --run-id %s?)",
-            svc_stopping() ? "interrupted" : "start-up", a->run_id, a->domain, a->startup_timeout,
+    svc_log(a->prog, "fatal: %s: no run parameters for run \"%s\" on domain %d after %.1f s (is the clock running with --run-id %s?)",
+            svc_stopping() ? "interrupted" : "start-up", a->run_id, a->domain, svc_now() - t_begin,
             a->run_id);
   dds_delete(ws);
   dds_delete(rc);
@@ -568,7 +568,7 @@ static void svc_peer_present(svc_peer *p, const char *waiting, double *t_sent)
 int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
 {
   svc_peer_books *b = p->books;
-  double t_end = svc_now() + p->args->startup_timeout, t_sent = 0;
+  double t_begin = svc_now(), t_end = t_begin + p->args->startup_timeout, t_sent = 0;
   int missing = -1;
   while (!svc_stopping() && !svc_peer_ended(p)) {
     char waiting[128];
@@ -590,9 +590,9 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     char roles[128];
     svc_peer_lock(p);
     svc_match_roles(p, &m[missing], roles, sizeof(roles));
-    svc_peer_fail(p, "start-up: %s %s matched %d of %d peers (%s) within %g s", m[missing].what,
+    svc_peer_fail(p, "start-up: %s %s matched %d of %d peers (%s) after %.1f s", m[missing].what,
                   m[missing].is_writer ? "writer" : "reader", svc_matched(&m[missing]),
-                  svc_match_need(p, &m[missing]), roles, p->args->startup_timeout);
+                  svc_match_need(p, &m[missing]), roles, svc_now() - t_begin);
     svc_peer_unlock(p);
     return -1;
   }

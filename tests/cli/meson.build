@@ -16,3 +16,6 @@ security_probe = executable('security_probe', 'security_probe.c', dependencies :
 test('cli-security', find_program('security.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path(), 'SECURITY_PROBE=' + security_probe.full_path()],
   depends : [hexsim, security_probe])
+# The exit-status table of every subcommand; usage errors refused before anything starts.
+test('cli-exit-status', find_program('exit-status.sh'), suite : 'cli', timeout : 120,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)

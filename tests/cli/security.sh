@@ -65,10 +65,10 @@ grep -q -- "--force" "$TMP/err" || fail "the refusal does not mention --force"
 [ "$(md5sum "$D/ca.pem")" != "$before" ] || fail "init --force kept the old CA"
 openssl verify -CAfile "$D/ca.pem" "$D/plant.pem" > /dev/null 2>&1 || fail "plant.pem after --force"
 
-"$HEXSIM" security init > /dev/null 2>&1; [ $? -eq 2 ] || fail "init without DIR is not a usage error"
+"$HEXSIM" security init > /dev/null 2>&1; [ $? -eq 4 ] || fail "init without DIR is not a usage error"
 "$HEXSIM" security init "$TMP/h" --hosts 10.0.0.1,10.0.0.2 > /dev/null 2>&1 || fail "init --hosts failed"
 grep -q '<Peer address="10.0.0.2"/>' "$TMP/h/arm.xml" || fail "--hosts peers not in arm.xml"
-"$HEXSIM" security init "$TMP/bad" --hosts 'a b' > /dev/null 2>&1; [ $? -eq 2 ] || fail "--hosts 'a b' accepted"
+"$HEXSIM" security init "$TMP/bad" --hosts 'a b' > /dev/null 2>&1; [ $? -eq 4 ] || fail "--hosts 'a b' accepted"
 
 # Cyclone loads the security plugins with a generated configuration and enforces the grants:
 # only the controller may write ActuatorCommand, only the plant VehicleState.

@@ -29,7 +29,7 @@ grep -q "cannot tune the pitch loop: the loop is unstable at every gain down to 
   || { cat "$TMP/err" >&2; fail "the refusal did not say why"; }
 
 "$HEXSIM" tune "$ROOT/scenarios/manipulator.yaml" > /dev/null 2> "$TMP/err"; rc=$?
-[ "$rc" -eq 2 ] && grep -q -- "--loop is required" "$TMP/err" || fail "a missing --loop is not a usage error"
+[ "$rc" -eq 4 ] && grep -q -- "--loop is required" "$TMP/err" || fail "a missing --loop is not a usage error"
 "$HEXSIM" tune --help | grep -q "usage: hexsim tune" || fail "tune --help printed no usage"
 
 [ "$FAILED" -eq 0 ] && echo PASS

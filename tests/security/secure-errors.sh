@@ -13,9 +13,9 @@ expect() {
   grep -q -- "$pattern" "$TMP/$name.err" || { fail "$name: no message matching '$pattern'"; cat "$TMP/$name.err" >&2; }
 }
 
-expect run-both 2 "exclude each other" \
+expect run-both 4 "exclude each other" \
   "$HEXSIM" run "${SCEN[@]}" --secure "$SET" --dds-config config/cyclonedds-loopback.xml --out "$TMP/o1"
-expect run-nodir 2 "$TMP/none/launcher.xml" "$HEXSIM" run "${SCEN[@]}" --secure "$TMP/none" --out "$TMP/o2"
+expect run-nodir 1 "$TMP/none/launcher.xml" "$HEXSIM" run "${SCEN[@]}" --secure "$TMP/none" --out "$TMP/o2"
 expect plant-both 1 "exclude each other" \
   "$svc/hexsim-plant" --secure "$SET" --dds-config config/cyclonedds-loopback.xml --run-id "$(run_id x)"
 mkdir -p "$TMP/partial" && cp "$SET/clock.xml" "$TMP/partial/"
@@ -29,4 +29,15 @@ sed "s|<IdentityCertificate>file:[^<]*<|<IdentityCertificate>file:$TMP/badcert/j
 grep -q "junk.pem" "$TMP/badcert/plant.xml" || fail "could not make the bad-certificate configuration"
 expect plant-badcert 1 "DDS Security did not initialise with $TMP/badcert/plant.xml as plant" \
   "$svc/hexsim-plant" --secure "$TMP/badcert" --run-id "$(run_id x)"
+
+# a signed document altered after signing: the file is named, not only the configuration
+for doc in permissions governance; do
+  mkdir -p "$TMP/tampered-$doc"
+  cp "$SET"/* "$TMP/tampered-$doc/"
+  sed -i "s|file:[^<]*/|file:$TMP/tampered-$doc/|" "$TMP/tampered-$doc"/*.xml
+  sed -i '0,/<\/dds>/s//<!-- altered --><\/dds>/' "$TMP/tampered-$doc/$doc.p7s"
+  cmp -s "$SET/$doc.p7s" "$TMP/tampered-$doc/$doc.p7s" && fail "could not alter $doc.p7s"
+  expect "run-tampered-$doc" 1 "$TMP/tampered-$doc/$doc.p7s: its signature does not verify" \
+    "$HEXSIM" run "${SCEN[@]}" --secure "$TMP/tampered-$doc" --out "$TMP/o-$doc"
+done
 finish
