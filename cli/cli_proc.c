@@ -137,7 +137,34 @@ void cli_proc_signal_all(cli_proc *procs, int n, int sig)
 {
   for (int i = 0; i < n; i++)
     if (procs[i].running)
-      kill(procs[i].pid, sig);
+      kill(-procs[i].pid, sig);   /* its group: what it started goes with it */
+}
+
+/* 1 if any process of the group of a spawned child is left */
+static int group_left(const cli_proc *p)
+{
+  return p->pid > 0 && kill(-p->pid, 0) == 0;
+}
+
+void cli_proc_end_groups(cli_proc *procs, int n)
+{
+  int left = 0;
+  /* a group outlives its leader only while a member lives, so its id names no one else's */
+  for (int i = 0; i < n; i++)
+    if (!procs[i].running && group_left(&procs[i])) {
+      kill(-procs[i].pid, SIGCONT);
+      kill(-procs[i].pid, SIGTERM);
+      left = 1;
+    }
+  for (double t_end = cli_now() + CLI_GROUP_GRACE; left && cli_now() < t_end;) {
+    usleep(20000);
+    left = 0;
+    for (int i = 0; i < n; i++)
+      left |= !procs[i].running && group_left(&procs[i]);
+  }
+  for (int i = 0; i < n; i++)
+    if (!procs[i].running && group_left(&procs[i]))
+      kill(-procs[i].pid, SIGKILL);
 }
 
 int cli_proc_ok(const cli_proc *p)

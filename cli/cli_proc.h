@@ -37,8 +37,14 @@ int cli_proc_reap(cli_proc *procs, int n);
 /* number of processes still running */
 int cli_proc_running(const cli_proc *procs, int n);
 
-/* send sig to every process still running */
+#define CLI_GROUP_GRACE 1.0   /* s between SIGTERM and SIGKILL to what a child left behind */
+
+/* send sig to every process still running, and to what each started (its process group) */
 void cli_proc_signal_all(cli_proc *procs, int n, int sig);
+
+/* once the children have been reaped: end what they left behind (a --controller-cmd's own
+ * children), SIGTERM to each child's process group, SIGKILL CLI_GROUP_GRACE s later */
+void cli_proc_end_groups(cli_proc *procs, int n);
 
 /* 1 if the process ended with exit status 0 */
 int cli_proc_ok(const cli_proc *p);

@@ -721,6 +721,7 @@ static int launch(run_opts *o, const hx_scenario *sc)
     supervise(procs, n, &w);
     usleep(20000);
   }
+  cli_proc_end_groups(procs, n);
   poll_status(rd, &w, o->run_id);
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");

@@ -8,6 +8,7 @@ crash_tests = {
   'kill-logger' : ['kill.sh', 'logger'],
   'sigint' : ['signal.sh', 'INT'],
   'sigterm' : ['signal.sh', 'TERM'],
+  'grandchildren' : ['grandchildren.sh', ''],
 }
 foreach name, cmd : crash_tests
   test('crash-' + name, find_program(cmd[0]), args : [cmd[1]], suite : 'crash',
