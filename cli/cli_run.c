@@ -623,6 +623,16 @@ static void report_services(const cli_proc *procs, int n)
   }
 }
 
+/* the logger's summary.json missing after a run that was not completed: say so here, where it
+ * is seen (the logger's own message may be in a log on the same full disk) */
+static void report_no_summary(const run_opts *o)
+{
+  char path[1200];
+  snprintf(path, sizeof path, "%s/summary.json", o->out);
+  if (runs_here(o, "logger") && access(path, F_OK) != 0)
+    fprintf(stderr, "hexsim run: no %s: the logger could not write it\n", path);
+}
+
 /* the outcome line and exit status */
 static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_watch *w)
 {
@@ -664,6 +674,7 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
     return CLI_EXIT_OK;
   }
   report_services(procs, n);
+  report_no_summary(o);
   if (w->seen && w->last.state == hexsim_RUN_ABORTED)
     fprintf(stderr, "hexsim run: run %s aborted at step %lld%s%s: %s\n", o->run_id,
             (long long)w->last.step, w->last.culprit[0] ? ", culprit: " : "", w->last.culprit,

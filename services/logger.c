@@ -28,6 +28,7 @@ typedef struct {
   hx_plant_record recs[hexsim_MAX_BATCH]; /* one PlantRecords batch as taken */
   hx_arm_msg arms[hexsim_MAX_BATCH];      /* one ArmStates batch as taken */
   int draining;                    /* 1 after an early end: still take records, acknowledge nothing */
+  int write_failed;                /* 1 once a row could not be written: take nothing more */
 } logger;
 
 #define LG_DRAIN_QUIET 0.15  /* s without a new record that ends the drain after an early end */
@@ -57,6 +58,17 @@ static void lg_progress(void *arg)
     svc_peer_wait(&lg->peer, NULL);
 }
 
+/* a row of step k could not be written: the run aborts at once, naming the file and the step;
+ * the file keeps its whole rows (lock held) */
+static void lg_write_failed(logger *lg, int64_t k)
+{
+  char why[128];
+  if (hx_records_error(&lg->rec, why, sizeof(why)) < 0)
+    snprintf(why, sizeof(why), "a write failed");
+  lg->write_failed = 1;
+  svc_peer_fail(&lg->peer, "%s at step %lld", why, (long long)k);
+}
+
 /* one PlantRecords batch, rows only once the whole batch is valid: each record the next one
  * expected (lock held) */
 static void lg_take_records(logger *lg, const void *sample, const dds_sample_info_t *info)
@@ -66,7 +78,10 @@ static void lg_take_records(logger *lg, const void *sample, const dds_sample_inf
   if (!svc_take_records(&lg->peer, &lg->pin_rec, b, info, lg->rec_next, lg->rec_last, lg->recs, &n))
     return;
   for (uint32_t j = 0; j < n; j++) {
-    hx_records_plant(&lg->peer.sc, &lg->rec, &lg->recs[j]);
+    if (hx_records_plant(&lg->peer.sc, &lg->rec, &lg->recs[j]) < 0) {
+      lg_write_failed(lg, lg->recs[j].step);
+      return;
+    }
     lg->rec_last = lg->recs[j].step;
     lg->rec_next = hx_msg_record_next(&lg->peer.sc, lg->rec_last + 1);
   }
@@ -80,7 +95,10 @@ static void lg_take_arm(logger *lg, const void *sample, const dds_sample_info_t 
   if (!svc_take_arm(&lg->peer, &lg->pin_arm, b, info, lg->arm_next, lg->arm_last, lg->arms, &n))
     return;
   for (uint32_t j = 0; j < n; j++) {
-    hx_records_arm(&lg->peer.sc, &lg->rec, &lg->arms[j]);
+    if (hx_records_arm(&lg->peer.sc, &lg->rec, &lg->arms[j]) < 0) {
+      lg_write_failed(lg, lg->arms[j].step);
+      return;
+    }
     lg->arm_last = lg->arms[j].step;
     lg->arm_next = hx_msg_arm_next(&lg->peer.sc, lg->arm_last + 1);
   }
@@ -97,7 +115,7 @@ static void lg_on_batches(dds_entity_t rd, logger *lg,
   svc_peer_lock(&lg->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && (svc_peer_live(&lg->peer) || lg->draining))
+      if (info[i].valid_data && !lg->write_failed && (svc_peer_live(&lg->peer) || lg->draining))
         take(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
@@ -189,15 +207,19 @@ static int lg_finish(logger *lg, int code)
   const svc_peer *p = &lg->peer;
   hx_run_summary sum;
   int completed = code == SVC_EXIT_OK;
+  char why[128] = "the logger stopped";
   svc_peer_lock(&lg->peer);
   if (hx_records_close(&lg->rec) < 0) {
-    svc_log(p->args->prog, "error: writing the CSV files in %s failed", lg->rec.dir);
+    if (hx_records_error(&lg->rec, why, sizeof(why)) < 0)
+      snprintf(why, sizeof(why), "closing a file failed");
+    svc_log(p->args->prog, "error: %s in %s", why, lg->rec.dir);
     code = SVC_EXIT_ABORT;
+    completed = 0;
   }
   memset(&sum, 0, sizeof(sum));
   sum.run_id = p->args->run_id;
   sum.completed = completed;
-  sum.reason = svc_peer_reason(p)[0] ? svc_peer_reason(p) : "the logger stopped";
+  sum.reason = svc_peer_reason(p)[0] ? svc_peer_reason(p) : why;
   sum.steps = completed ? p->steps : p->done + 1;
   sum.wall_time = svc_peer_run_time(p);
   sum.window = p->window;
@@ -234,7 +256,7 @@ int main(int argc, char **argv)
     return SVC_EXIT_SETUP;
   svc_signals_install();
   lg = calloc(1, sizeof(*lg));
-  lg->rec.state.fd = lg->rec.arm.fd = lg->rec.cmd.fd = -1;
+  lg->rec.state.fd = lg->rec.arm.fd = lg->rec.cmd.fd = lg->rec.summary_fd = -1;
   lg->rec_last = lg->arm_last = -1;
   svc_peer_init(&lg->peer, &a, "logger", 0, lg_progress, lg);
   if (svc_peer_params(&lg->peer) < 0 || lg_setup(lg) < 0) {
@@ -248,7 +270,7 @@ int main(int argc, char **argv)
     r = lg_finish(lg, r);
   }
   svc_peer_fini(&lg->peer);
-  hx_records_close(&lg->rec);
+  hx_records_release(&lg->rec);
   free(lg);
   return r;
 }

@@ -204,30 +204,52 @@ void hx_records_row_cmd(const hx_scenario *sc, int64_t k, const hx_cmd_msg *c, h
 
 /* ---- whole-row files ---- */
 
+/* a write failed after off bytes of the buffer went out: cut the file back to its last whole row
+ * (a short write ends mid-row) and write nothing more */
+static void csv_fail(hx_csv *f, size_t off, int err_no)
+{
+  size_t whole = off;
+  while (whole > 0 && f->buf[whole - 1] != '\n')
+    whole--;
+  f->size += (long long)whole;
+  if (ftruncate(f->fd, (off_t)f->size) != 0)
+    (void)0;   /* nothing better to do: the error below is reported either way */
+  f->error = 1;
+  f->err_no = err_no;
+  f->len = 0;
+}
+
 int hx_csv_flush(hx_csv *f)
 {
   size_t off = 0;
+  if (f->error) {
+    f->len = 0;
+    return -1;
+  }
   while (f->fd >= 0 && off < f->len) {
     ssize_t w = write(f->fd, f->buf + off, f->len - off);
     if (w < 0 && errno == EINTR)
       continue;
     if (w <= 0) {
-      f->error = 1;
-      f->len = 0;
+      csv_fail(f, off, w < 0 ? errno : ENOSPC);
       return -1;
     }
     off += (size_t)w;
   }
+  f->size += (long long)f->len;
   f->len = 0;
-  return f->error ? -1 : 0;
+  return 0;
 }
 
-void hx_csv_put(hx_csv *f, const hx_row *r)
+int hx_csv_put(hx_csv *f, const hx_row *r)
 {
-  if (f->len + r->n > HX_CSV_BUF)
-    hx_csv_flush(f);
+  if (f->len + r->n > HX_CSV_BUF && hx_csv_flush(f) < 0)
+    return -1;
+  if (f->error)
+    return -1;
   memcpy(f->buf + f->len, r->s, r->n);
   f->len += r->n;
+  return 0;
 }
 
 int hx_csv_open(hx_csv *f, const char *dir, const char *name, const hx_row *head, char *err,
@@ -237,13 +259,16 @@ int hx_csv_open(hx_csv *f, const char *dir, const char *name, const hx_row *head
   snprintf(path, sizeof(path), "%s/%s", dir, name);
   f->len = 0;
   f->error = 0;
+  f->err_no = 0;
+  f->size = 0;
+  snprintf(f->name, sizeof(f->name), "%s", name);
   if ((f->fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)) < 0) {
     snprintf(err, errlen, "%s: %s", path, strerror(errno));
     return -1;
   }
   hx_csv_put(f, head);
   if (hx_csv_flush(f) < 0) {
-    snprintf(err, errlen, "%s: writing the header failed", path);
+    snprintf(err, errlen, "%s: writing the header failed: %s", path, strerror(f->err_no));
     return -1;
   }
   return 0;
@@ -284,12 +309,35 @@ int hx_records_mkdir(const char *dir, char *err, size_t errlen)
   return 0;
 }
 
+/* the path of summary.json's temporary file */
+static void rec_summary_tmp(const hx_records *rec, char *path, size_t len)
+{
+  snprintf(path, len, "%s/summary.json.tmp", rec->dir);
+}
+
+/* create summary.json.tmp with HX_SUMMARY_ROOM bytes allocated; 0, or -1 with a message */
+static int rec_summary_room(hx_records *rec, char *err, size_t errlen)
+{
+  char path[HX_PATH_MAX + 40];
+  int rc;
+  rec_summary_tmp(rec, path, sizeof(path));
+  if ((rec->summary_fd = open(path, O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)) < 0) {
+    snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    return -1;
+  }
+  if ((rc = posix_fallocate(rec->summary_fd, 0, HX_SUMMARY_ROOM)) != 0) {
+    snprintf(err, errlen, "%s: setting aside %d bytes: %s", path, HX_SUMMARY_ROOM, strerror(rc));
+    return -1;
+  }
+  return 0;
+}
+
 int hx_records_open(const hx_scenario *sc, hx_records *rec, const char *dir, char *err,
                     size_t errlen)
 {
   hx_row head;
   memset(rec, 0, sizeof(*rec));
-  rec->state.fd = rec->arm.fd = rec->cmd.fd = -1;
+  rec->state.fd = rec->arm.fd = rec->cmd.fd = rec->summary_fd = -1;
   if (strlen(dir) >= sizeof(rec->dir)) {
     snprintf(err, errlen, "%s: path too long", dir);
     return -1;
@@ -306,7 +354,9 @@ int hx_records_open(const hx_scenario *sc, hx_records *rec, const char *dir, cha
   if (hx_csv_open(&rec->arm, dir, "arm.csv", &head, err, errlen) < 0)
     return -1;
   hx_records_head_cmd(sc, &head);
-  return hx_csv_open(&rec->cmd, dir, "command.csv", &head, err, errlen);
+  if (hx_csv_open(&rec->cmd, dir, "command.csv", &head, err, errlen) < 0)
+    return -1;
+  return rec_summary_room(rec, err, errlen);
 }
 
 /* feed the step-response trackers with one state */
@@ -329,25 +379,39 @@ static void rec_metrics_add(const hx_scenario *sc, hx_records *rec, const hx_veh
   rec->n_states++;
 }
 
-void hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_record *pr)
+int hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_record *pr)
 {
   hx_row r;
+  int bad = 0;
   if (hx_msg_logged(sc, pr->step)) {
     hx_records_row_state(sc, &pr->state, &r);
-    hx_csv_put(&rec->state, &r);
+    bad |= hx_csv_put(&rec->state, &r) < 0;
     if (pr->has_command) {
       hx_records_row_cmd(sc, pr->step, &pr->command, &r);
-      hx_csv_put(&rec->cmd, &r);
+      bad |= hx_csv_put(&rec->cmd, &r) < 0;
     }
   }
   rec_metrics_add(sc, rec, &pr->state);
+  return bad ? -1 : 0;
 }
 
-void hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a)
+int hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a)
 {
   hx_row r;
   hx_records_row_arm(sc, a, &r);
-  hx_csv_put(&rec->arm, &r);
+  return hx_csv_put(&rec->arm, &r);
+}
+
+int hx_records_error(const hx_records *rec, char *msg, size_t len)
+{
+  const hx_csv *files[3] = {&rec->state, &rec->arm, &rec->cmd};
+  for (int i = 0; i < 3; i++)
+    if (files[i]->error) {
+      snprintf(msg, len, "%s writing %s", files[i]->err_no == ENOSPC ? "no space left"
+               : strerror(files[i]->err_no), files[i]->name);
+      return 0;
+    }
+  return -1;
 }
 
 int hx_records_flush(hx_records *rec)
@@ -360,6 +424,18 @@ int hx_records_close(hx_records *rec)
 {
   int a = hx_csv_close(&rec->state), b = hx_csv_close(&rec->arm), c = hx_csv_close(&rec->cmd);
   return a < 0 || b < 0 || c < 0 ? -1 : 0;
+}
+
+void hx_records_release(hx_records *rec)
+{
+  char tmp[HX_PATH_MAX + 40];
+  hx_records_close(rec);
+  if (rec->summary_fd >= 0) {
+    close(rec->summary_fd);
+    rec->summary_fd = -1;
+    rec_summary_tmp(rec, tmp, sizeof(tmp));
+    unlink(tmp);
+  }
 }
 
 /* ---- summary.json ---- */
@@ -445,10 +521,17 @@ int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_ru
   char path[HX_PATH_MAX + 32], tmp[HX_PATH_MAX + 40];
   double wall = sum->wall_time;
   FILE *f;
+  int fd;
   snprintf(path, sizeof(path), "%s/summary.json", rec->dir);
-  snprintf(tmp, sizeof(tmp), "%s.tmp", path);
-  if (!(f = fopen(tmp, "w")))
+  rec_summary_tmp(rec, tmp, sizeof(tmp));
+  /* into the room set aside at open (a full disk has none left), else a new file */
+  fd = rec->summary_fd >= 0 ? dup(rec->summary_fd) : open(tmp, O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0 || lseek(fd, 0, SEEK_SET) != 0 || !(f = fdopen(fd, "w"))) {
+    if (fd >= 0)
+      close(fd);
+    unlink(tmp);
     return -1;
+  }
   fputs("{\n  \"run_id\": ", f);
   json_str(f, sum->run_id ? sum->run_id : "");
   fputs(",\n  \"scenario\": ", f);
@@ -471,7 +554,11 @@ int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_ru
   json_rejected(f, sum);
   json_metrics(f, rec);
   fputs("}\n", f);
-  if (fclose(f) != 0)
+  long end = fflush(f) == 0 ? ftell(f) : -1;
+  int bad = end < 0 || ferror(f) || ftruncate(fileno(f), end) != 0;
+  if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
+    unlink(tmp);
     return -1;
-  return rename(tmp, path);
+  }
+  return 0;
 }

@@ -36,10 +36,14 @@ typedef struct {
   char s[HX_ROW_MAX];              /* text, ending in '\n' once complete (not NUL-terminated) */
 } hx_row;
 
-/* one CSV file written in whole rows */
+/* one CSV file written in whole rows: a write that fails part-way is cut back to the last whole
+ * row, and nothing is written after a failure */
 typedef struct {
   int fd;                          /* open file, -1 if none */
   int error;                       /* 1 after a write failed */
+  int err_no;                      /* errno of the failed write (ENOSPC: the disk is full) */
+  char name[32];                   /* file name, for messages ("state.csv") */
+  long long size;                  /* bytes in the file, whole rows */
   size_t len;                      /* bytes buffered */
   char buf[HX_CSV_BUF];            /* whole rows not yet written */
 } hx_csv;
@@ -53,7 +57,10 @@ typedef struct {
   double t_step[HX_NLOOPS];        /* s, time of each reference's (last) change */
   double y_prev[HX_NLOOPS];        /* last measurement of each loop (m, rad) */
   int64_t n_states;                /* state samples the trackers have seen */
+  int summary_fd;                  /* summary.json.tmp, its room taken at open (-1: none) */
 } hx_records;
+
+#define HX_SUMMARY_ROOM 16384      /* bytes set aside for summary.json when the files open */
 
 #define HX_SUM_SERVICES 9          /* services summary.json counts rejections of: participants + the clock */
 
@@ -92,8 +99,9 @@ void hx_records_row_cmd(const hx_scenario *sc, int64_t k, const hx_cmd_msg *c, h
 /* open a CSV file dir/name (truncated) and write its header; 0, or -1 with a message in err */
 int hx_csv_open(hx_csv *f, const char *dir, const char *name, const hx_row *head, char *err,
                 size_t errlen);
-/* add one whole row, writing the buffered whole rows out first if it would not fit */
-void hx_csv_put(hx_csv *f, const hx_row *r);
+/* add one whole row, writing the buffered whole rows out first if it would not fit; 0, or -1 once
+ * a write failed (f->error set; the row is dropped) */
+int hx_csv_put(hx_csv *f, const hx_row *r);
 /* write the buffered rows out; 0, or -1 (f->error set) */
 int hx_csv_flush(hx_csv *f);
 /* flush and close; 0, or -1 if any write failed */
@@ -102,23 +110,31 @@ int hx_csv_close(hx_csv *f);
 /* create the directory dir (one level) if it is not there and check that it is writable;
  * 0, or -1 with a message in err */
 int hx_records_mkdir(const char *dir, char *err, size_t errlen);
-/* create the output directory (one level) and open the three files with their headers;
- * 0, or -1 with a message in err */
+/* create the output directory (one level), open the three files with their headers and set
+ * aside HX_SUMMARY_ROOM bytes for summary.json, so that a disk filled by the run still takes the
+ * summary that says so; 0, or -1 with a message in err */
 int hx_records_open(const hx_scenario *sc, hx_records *rec, const char *dir, char *err,
                     size_t errlen);
-/* one PlantRecord: its state.csv and command.csv rows where logged, and the trackers */
-void hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_record *pr);
-/* one arm record: its arm.csv row */
-void hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a);
+/* one PlantRecord: its state.csv and command.csv rows where logged, and the trackers; 0, or -1
+ * once a write failed (hx_records_error says which) */
+int hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_record *pr);
+/* one arm record: its arm.csv row; 0, or -1 once a write failed */
+int hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a);
+/* after a failed write: "no space left writing state.csv" (or the system's reason for another
+ * error) into msg; 0, or -1 if no write failed */
+int hx_records_error(const hx_records *rec, char *msg, size_t len);
 /* write every buffered row out; 0, or -1 if any write failed */
 int hx_records_flush(hx_records *rec);
 /* the five services of a run in rejected[], nothing counted (the in-process runner: nothing
  * crosses a network there) */
 void hx_records_services(hx_run_summary *sum);
 
-/* write summary.json (to a temporary name, renamed into place); 0 or -1 */
+/* write summary.json (into the room set aside at open, renamed into place); 0 or -1 */
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
-/* flush and close the files; 0, or -1 if any write failed */
+/* flush and close the CSV files; 0, or -1 if any write failed */
 int hx_records_close(hx_records *rec);
+/* after hx_records_summary (or instead of it): close everything and give the summary's room
+ * back (summary.json.tmp removed) */
+void hx_records_release(hx_records *rec);
 
 #endif

@@ -9,6 +9,7 @@ crash_tests = {
   'sigint' : ['signal.sh', 'INT'],
   'sigterm' : ['signal.sh', 'TERM'],
   'grandchildren' : ['grandchildren.sh', ''],
+  'disk-full' : ['disk-full.sh', ''],
 }
 foreach name, cmd : crash_tests
   test('crash-' + name, find_program(cmd[0]), args : [cmd[1]], suite : 'crash',
