@@ -136,8 +136,11 @@ int cli_proc_running(const cli_proc *procs, int n)
 void cli_proc_signal_all(cli_proc *procs, int n, int sig)
 {
   for (int i = 0; i < n; i++)
-    if (procs[i].running)
+    if (procs[i].running) {
       kill(-procs[i].pid, sig);   /* its group: what it started goes with it */
+      if (sig == SIGTERM)
+        kill(-procs[i].pid, SIGCONT);   /* a stopped process acts on SIGTERM only once resumed */
+    }
 }
 
 /* 1 if any process of the group of a spawned child is left */

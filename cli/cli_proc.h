@@ -39,7 +39,8 @@ int cli_proc_running(const cli_proc *procs, int n);
 
 #define CLI_GROUP_GRACE 1.0   /* s between SIGTERM and SIGKILL to what a child left behind */
 
-/* send sig to every process still running, and to what each started (its process group) */
+/* send sig to every process still running, and to what each started (its process group); with
+ * SIGTERM also SIGCONT, so that a stopped one acts on it */
 void cli_proc_signal_all(cli_proc *procs, int n, int sig);
 
 /* once the children have been reaped: end what they left behind (a --controller-cmd's own

@@ -30,6 +30,11 @@
 #define GRACE_AFTER_DEATH 2.5   /* s a dead service leaves the clock to abort the run itself */
 #define GRACE_AFTER_STOP 1.5    /* s after a stop request before every service gets SIGTERM */
 #define GRACE_KILL 3.0          /* s after a stop request before SIGKILL */
+/* once the run is known aborted, every service has its reason and ends on its own at once; one
+ * that does not is frozen or stuck, and the run must end within the deadline + 2 s */
+#define GRACE_ABORT_TERM 0.3    /* s after the abort was seen before SIGCONT and SIGTERM */
+#define GRACE_ABORT_KILL 0.8    /* s after it before SIGKILL */
+#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's: time to write every row it acknowledged */
 
 static const char *const service_names[N_SERVICES] = {"logger", "plant", "arm", "controller", "clock"};
 
@@ -66,6 +71,7 @@ typedef struct {
   double t_progress;            /* monotonic s of the last progress output */
   double t_death;               /* monotonic s when a service died unexpectedly, 0 if none */
   double t_stop;                /* monotonic s of the stop request, 0 if none */
+  double t_abort;               /* monotonic s when the launcher saw the run aborted, 0 if not */
   int tty;                      /* stderr is a terminal */
 } run_watch;
 
@@ -526,14 +532,26 @@ static void supervise(cli_proc *procs, int n, run_watch *w)
   for (int i = 0; i < n && w->t_death == 0; i++)
     if (!procs[i].running && !cli_proc_ok(&procs[i]))
       w->t_death = procs[i].t_exit;
+  if (w->t_abort == 0 && w->seen && w->last.state == hexsim_RUN_ABORTED)
+    w->t_abort = now;
   double since_stop = w->t_stop > 0 ? now - w->t_stop : 0;
   double since_death = w->t_death > 0 ? now - w->t_death : 0;
-  static int termed, killed;
-  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH)) {
+  double since_abort = w->t_abort > 0 ? now - w->t_abort : 0;
+  static int termed, killed, others_killed;
+  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH ||
+                  since_abort > GRACE_ABORT_TERM)) {
     termed = 1;
     cli_proc_signal_all(procs, n, SIGTERM);
   }
-  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL)) {
+  /* after an abort, what is frozen or stuck is killed, the logger last */
+  if (!others_killed && since_abort > GRACE_ABORT_KILL) {
+    others_killed = 1;
+    for (int i = 0; i < n; i++)
+      if (strcmp(procs[i].name, "logger") != 0)
+        cli_proc_signal_all(&procs[i], 1, SIGKILL);
+  }
+  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL ||
+                  since_abort > GRACE_ABORT_KILL_LOGGER)) {
     killed = 1;
     cli_proc_signal_all(procs, n, SIGKILL);
   }
