@@ -61,6 +61,7 @@ typedef struct {
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
   svc_args svc;                 /* the options the services take, checked as they check them */
+  char instance[17];            /* this launch of the run, 16 hex digits (the clock's --instance) */
 } run_opts;
 
 /* what the launcher knows of the run */
@@ -374,6 +375,8 @@ static void clock_args(cli_proc *p, run_opts *o)
     cli_proc_arg(p, "--deadline");
     cli_proc_arg(p, (char *)o->deadline);
   }
+  cli_proc_arg(p, "--instance");
+  cli_proc_arg(p, o->instance);
 }
 
 /* find a command word without a slash on PATH, like the shell; 0, or -1 */
@@ -471,11 +474,26 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
 }
 
 /* the DDS side of the launcher: a reader of RunStatus in the run's partition */
-static dds_entity_t status_reader(const svc_args *a, dds_entity_t *pp)
+static dds_entity_t status_reader(const svc_args *a, dds_entity_t pp)
 {
-  *pp = svc_participant(a, "launcher");
-  dds_entity_t topic = svc_topic(a, *pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
-  return svc_reader(a, *pp, topic, SVC_QOS_STATE, NULL);
+  dds_entity_t topic = svc_topic(a, pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
+  return svc_reader(a, pp, topic, SVC_QOS_STATE, NULL);
+}
+
+/* with the clock elsewhere: the launch's instance from the first RunParams of the run id, and
+ * then the RunStatus reader of that launch (*rd, once known) */
+static void find_launch(svc_args *a, dds_entity_t pp, dds_entity_t rd_params, dds_entity_t *rd)
+{
+  void *ptr[1] = {NULL};
+  dds_sample_info_t info;
+  while (*rd == 0 && dds_take(rd_params, ptr, &info, 1, 1) > 0) {
+    const hexsim_RunParams *rp = ptr[0];
+    if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0 && rp->instance != 0) {
+      a->instance = rp->instance;
+      *rd = status_reader(a, pp);
+    }
+    dds_return_loan(rd_params, ptr, 1);
+  }
 }
 
 /* take any new RunStatus into the watch */
@@ -723,7 +741,16 @@ static int launch(run_opts *o, const hx_scenario *sc)
   a.domain = o->svc.domain;
   a.dds_config = o->dds_config;
   a.secure = o->secure;
-  dds_entity_t pp, rd = status_reader(&a, &pp);
+  /* the launch's instance: drawn here and handed to the clock, or, with the clock elsewhere, read
+   * from its RunParams (the RunStatus reader follows once it is known) */
+  dds_entity_t pp = svc_participant(&a, "launcher"), rd = 0, rd_params = 0;
+  if (runs_here(o, "clock")) {
+    a.instance = o->svc.instance;
+    rd = status_reader(&a, pp);
+  } else {
+    rd_params = svc_reader_of(&a, pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE,
+                              NULL, NULL);
+  }
   run_watch w;
   memset(&w, 0, sizeof w);
   w.t_start = cli_now();
@@ -745,13 +772,17 @@ static int launch(run_opts *o, const hx_scenario *sc)
     }
   while (cli_proc_running(procs, n) > 0) {
     cli_proc_reap(procs, n);
-    poll_status(rd, &w, o->run_id);
+    if (rd == 0)
+      find_launch(&a, pp, rd_params, &rd);
+    if (rd != 0)
+      poll_status(rd, &w, o->run_id);
     show_progress(&w, sc, o->quiet);
     supervise(procs, n, &w);
     usleep(20000);
   }
   cli_proc_end_groups(procs, n);
-  poll_status(rd, &w, o->run_id);
+  if (rd != 0)
+    poll_status(rd, &w, o->run_id);
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
   svc_participant_delete(pp);
@@ -796,6 +827,8 @@ int cli_run_main(int argc, char **argv)
   static hx_scenario sc;
   if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return CLI_EXIT_INPUT;
+  o.svc.instance = svc_new_instance();
+  snprintf(o.instance, sizeof o.instance, "%016llx", (unsigned long long)o.svc.instance);
   if (o.run_id_arg)
     snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */
   else

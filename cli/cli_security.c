@@ -30,9 +30,11 @@ typedef struct {
   const char *sub[6];
 } sec_identity;
 
-/* the identities of a deployment, from docs/topics.md (the launcher only follows RunStatus) */
+/* the identities of a deployment, from docs/topics.md (the launcher only follows RunStatus, and
+ * RunParams for the launch's instance; the clock reads RunParams for another launch's) */
 static const sec_identity identities[] = {
-  {"clock", {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_StepGrant"}, {"hexsim_StepAck"}},
+  {"clock", {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_StepGrant"},
+   {"hexsim_StepAck", "hexsim_RunParams"}},
   {"plant", {"hexsim_StepAck", "hexsim_VehicleState", "hexsim_PlantRecords"},
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_StepGrant", "hexsim_ActuatorCommand",
     "hexsim_ArmMassProps"}},
@@ -42,7 +44,7 @@ static const sec_identity identities[] = {
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_VehicleState"}},
   {"logger", {"hexsim_StepAck"},
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_PlantRecords", "hexsim_ArmStates"}},
-  {"launcher", {NULL}, {"hexsim_RunStatus"}},
+  {"launcher", {NULL}, {"hexsim_RunStatus", "hexsim_RunParams"}},
 };
 #define N_IDENTITIES ((int)(sizeof identities / sizeof identities[0]))
 

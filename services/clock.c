@@ -20,7 +20,8 @@
 typedef struct {
   const svc_args *args;         /* command line */
   dds_entity_t pp;              /* participant */
-  dds_entity_t wr_params;       /* RunParams writer */
+  dds_entity_t wr_params;       /* RunParams writer (partition hexsim.<run_id>) */
+  dds_entity_t rd_params;       /* RunParams reader there: another launch's clock */
   dds_entity_t wr_status;       /* RunStatus writer */
   dds_entity_t wr_grant;        /* StepGrant writer */
   dds_entity_t rd_ack;          /* StepAck reader */
@@ -164,6 +165,12 @@ static int clk_take_ack(clk *c, int i, const hexsim_StepAck *a, const dds_sample
     r = HX_VAL_STALE;
   if (r == HX_VAL_OK)
     r = svc_pin_check(&c->pin[i], info);
+  if (r == HX_VAL_SOURCE && i >= 0 && c->state == hexsim_RUN_WAITING) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "two participants \"%s\" in run %s before it started (another "
+             "launch with the same run id?): refused", c->name[i], c->args->run_id);
+    clk_abort(c, "", msg);
+  }
   if (!svc_val_verdict(c->args->prog, &c->val, NULL, "StepAck", a->step, r))
     return 0;
   if (c->pin[i].writer == 0)
@@ -263,6 +270,7 @@ static int clk_params(clk *c, hexsim_RunParams *rp)
   strcpy(rp->run_id, a->run_id);
   rp->step = -1;
   rp->protocol = hexsim_PROTOCOL_VERSION;
+  rp->instance = a->instance;
   rp->scenario = text;
   snprintf(rp->scenario_name, sizeof(rp->scenario_name), "%s", sc->name);
   rp->steps = sc->steps;
@@ -281,12 +289,48 @@ static int clk_params(clk *c, hexsim_RunParams *rp)
   return 0;
 }
 
+/* listener: RunParams of this run id, this clock's own and any other launch's: a second clock
+ * on the run id aborts the run, before it starts or while it runs, so that neither launch
+ * completes (lock held by nothing: takes it) */
+static void clk_on_params(dds_entity_t rd, void *arg)
+{
+  clk *c = arg;
+  void *ptr[1] = {NULL};
+  dds_sample_info_t info;
+  char msg[256];
+  pthread_mutex_lock(&c->lock);
+  while (dds_take(rd, ptr, &info, 1, 1) > 0) {
+    const hexsim_RunParams *rp = ptr[0];
+    if (info.valid_data && strcmp(rp->run_id, c->args->run_id) == 0 &&
+        rp->instance != c->args->instance) {
+      snprintf(msg, sizeof(msg), "run id %s is in use by another launch (a second clock, instance "
+               "%016llx): two runs with the same run id are refused", c->args->run_id,
+               (unsigned long long)rp->instance);
+      clk_abort(c, "", msg);
+    }
+    dds_return_loan(rd, ptr, 1);
+  }
+  pthread_mutex_unlock(&c->lock);
+}
+
+/* the RunParams reader that hears another launch's clock: made once this clock's own RunParams
+ * are out and the lock is free (its listener takes it, and a local write delivers at once) */
+static void clk_watch_params(clk *c)
+{
+  svc_args run = *c->args;
+  run.instance = 0;
+  c->rd_params = svc_reader_of(&run, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+                               SVC_QOS_STATE, clk_on_params, c);
+}
+
 /* participant, topics, endpoints */
 static void clk_endpoints(clk *c)
 {
   const svc_args *a = c->args;
+  svc_args run = *a;   /* RunParams alone in the run id's partition, hexsim.<run_id> */
+  run.instance = 0;
   c->pp = svc_participant(a, "clock");
-  c->wr_params = svc_writer_of(a, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+  c->wr_params = svc_writer_of(&run, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
                                SVC_QOS_STATE, 0);
   c->wr_status = svc_writer_of(a, c->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus",
                                SVC_QOS_STATE, 0);
@@ -522,6 +566,8 @@ int main(int argc, char **argv)
                          "every participant, grants steps, acknowledges the end or aborts.");
   if (r)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
+  if (a.instance == 0)
+    a.instance = svc_new_instance();
   memset(&c, 0, sizeof(c));
   c.args = &a;
   c.window = a.window;
@@ -542,6 +588,7 @@ int main(int argc, char **argv)
     svc_log(a.prog, "run %s: %s, %lld steps, window %d, waiting for %s", a.run_id, rp.scenario_name,
             (long long)c.steps, c.window, a.participants);
   pthread_mutex_unlock(&c.lock);
+  clk_watch_params(&c);
   r = clk_loop(&c);
   clk_finish(&c);
   svc_val_report(a.prog, &c.val);

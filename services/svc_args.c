@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/random.h>
 #include <unistd.h>
 
 /* the one mutable global: set by SIGINT / SIGTERM */
@@ -57,7 +58,7 @@ void svc_log(const char *prog, const char *fmt, ...)
 
 enum {
   OPT_RUN_ID = 256, OPT_DOMAIN, OPT_DDS_CONFIG, OPT_SECURE, OPT_SCENARIO, OPT_SET, OPT_OUT, OPT_WINDOW,
-  OPT_ACK_EVERY, OPT_DEADLINE, OPT_STARTUP, OPT_TIMEOUT, OPT_PARTICIPANTS, OPT_QUIET
+  OPT_ACK_EVERY, OPT_DEADLINE, OPT_STARTUP, OPT_TIMEOUT, OPT_PARTICIPANTS, OPT_QUIET, OPT_INSTANCE
 };
 
 /* print the usage of a service */
@@ -86,7 +87,9 @@ static void svc_usage(const char *prog, unsigned which, const char *what)
            "  --ack-every N          steps between batched acknowledgements (default W/2, >= 1)\n"
            "  --deadline S           step deadline: abort if no participant advances for S s (default 5)\n"
            "  --timeout S            services give up after S s without progress (default 15)\n"
-           "  --participants LIST    gating participants (default plant,arm,controller,logger)\n",
+           "  --participants LIST    gating participants (default plant,arm,controller,logger)\n"
+           "  --instance HEX         this launch of the run, 16 hex digits, not 0 (default: random);\n"
+           "                         the run's topics are in partition hexsim.ID.HEX\n",
            SVC_WINDOW_MAX);
   printf("\nexit status: 0 run completed, 1 setup error, 2 run aborted or failed, 3 interrupted\n");
 }
@@ -117,6 +120,24 @@ static int svc_num(const char *prog, const char *opt, const char *s, double lo, 
     return -1;
   }
   return 0;
+}
+
+int svc_parse_instance(const char *s, uint64_t *v)
+{
+  char *end;
+  if (strlen(s) != 16 || strspn(s, "0123456789abcdefABCDEF") != 16)
+    return -1;
+  *v = strtoull(s, &end, 16);
+  return *v != 0 && *end == 0 ? 0 : -1;
+}
+
+uint64_t svc_new_instance(void)
+{
+  uint64_t v = 0;
+  while (v == 0)
+    if (getrandom(&v, sizeof(v), 0) != (ssize_t)sizeof(v))
+      v = ((uint64_t)time(NULL) << 32) ^ (uint64_t)getpid() ^ (uint64_t)clock();
+  return v;
 }
 
 /* set the defaults of every option */
@@ -176,6 +197,7 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
     {"timeout", required_argument, NULL, OPT_TIMEOUT},
     {"participants", required_argument, NULL, OPT_PARTICIPANTS},
     {"quiet", no_argument, NULL, OPT_QUIET},
+    {"instance", required_argument, NULL, OPT_INSTANCE},
     {NULL, 0, NULL, 0}};
   unsigned need[] = {[OPT_SCENARIO - OPT_RUN_ID] = SVC_OPT_SCENARIO,
                      [OPT_SET - OPT_RUN_ID] = SVC_OPT_SCENARIO,
@@ -185,7 +207,8 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
                      [OPT_DEADLINE - OPT_RUN_ID] = SVC_OPT_CLOCK,
                      [OPT_TIMEOUT - OPT_RUN_ID] = SVC_OPT_CLOCK,
                      [OPT_PARTICIPANTS - OPT_RUN_ID] = SVC_OPT_CLOCK,
-                     [OPT_QUIET - OPT_RUN_ID] = 0};
+                     [OPT_QUIET - OPT_RUN_ID] = 0,
+                     [OPT_INSTANCE - OPT_RUN_ID] = SVC_OPT_CLOCK};
   int c;
   svc_args_defaults(a, prog);
   opterr = 0;
@@ -223,6 +246,12 @@ int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const cha
     case OPT_OUT: a->out_dir = optarg; break;
     case OPT_PARTICIPANTS: a->participants = optarg; break;
     case OPT_QUIET: a->quiet = 1; break;
+    case OPT_INSTANCE:
+      if (svc_parse_instance(optarg, &a->instance) < 0) {
+        svc_log(prog, "--instance: \"%s\" is not 16 hex digits other than all zeros", optarg);
+        return -1;
+      }
+      break;
     default:
       if (svc_args_number(a, c, optarg) < 0)
         return -1;

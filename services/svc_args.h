@@ -14,6 +14,8 @@
 #ifndef SVC_ARGS_H
 #define SVC_ARGS_H
 
+#include <stdint.h>
+
 #define SVC_RING 1024          /* per-step ring buffers; the window is at most SVC_RING / 2 */
 #define SVC_WINDOW_MAX (SVC_RING / 2)
 #define SVC_MAX_SETS 64        /* --set options */
@@ -41,10 +43,18 @@ typedef struct {
   double timeout;                   /* s, a service gives up after this long without progress (clock) */
   const char *participants;         /* comma-separated gating participants (clock) */
   int quiet;                        /* 1: no progress lines */
+  uint64_t instance;                /* this launch of the run (RunParams.instance), 0 while unknown:
+                                     * the run's topics are in partition hexsim.<run_id>.<instance>,
+                                     * RunParams alone in hexsim.<run_id> (--instance: the clock) */
 } svc_args;
 
 /* parse the command line; returns 0 to run, 1 after --help (exit 0), -1 after an error message */
 int svc_args_parse(svc_args *a, int argc, char **argv, unsigned which, const char *what);
+
+/* a launch instance from 16 hex digits (not all zeros); 0, or -1 */
+int svc_parse_instance(const char *s, uint64_t *v);
+/* a new launch instance: random, not 0 */
+uint64_t svc_new_instance(void);
 
 /* install SIGINT/SIGTERM handlers that set the stop flag */
 void svc_signals_install(void);

@@ -261,12 +261,17 @@ static dds_qos_t *svc_qos(svc_qos_class cls, int depth)
   return q;
 }
 
-/* QoS of a publisher or subscriber: the run's partition "hexsim.<run_id>" (caller deletes) */
+/* QoS of a publisher or subscriber: the run's partition, "hexsim.<run_id>.<instance>" once the
+ * launch is known, "hexsim.<run_id>" (RunParams) before (caller deletes) */
 static dds_qos_t *svc_partition_qos(const svc_args *a)
 {
   dds_qos_t *q = dds_create_qos();
-  char partition[80];
-  snprintf(partition, sizeof(partition), "hexsim.%s", a->run_id);
+  char partition[96];
+  if (a->instance)
+    snprintf(partition, sizeof(partition), "hexsim.%s.%016llx", a->run_id,
+             (unsigned long long)a->instance);
+  else
+    snprintf(partition, sizeof(partition), "hexsim.%s", a->run_id);
   dds_qset_partition1(q, partition);
   return q;
 }

@@ -25,6 +25,7 @@ struct svc_peer_books {
   dds_entity_t ws;            /* waitset of the main loop */
   dds_entity_t guard;         /* wakes the main loop */
   pthread_mutex_t lock;       /* guards the peer, these books and the service's own state */
+  svc_args args;              /* the command line, with the launch's instance once known */
   svc_pump_fn pump;           /* the service's step function */
   void *svc;                  /* its context */
 
@@ -359,15 +360,15 @@ static void svc_peer_on_status(dds_entity_t rd, void *arg)
 }
 
 /* the run-control topics and endpoints */
+/* the run-control endpoints of this launch of the run, once RunParams named it (partition
+ * hexsim.<run_id>.<instance>) */
 static void svc_peer_endpoints(svc_peer *p)
 {
   svc_peer_books *b = p->books;
   const svc_args *a = p->args;
-  dds_entity_t t_params = svc_topic(a, p->pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE);
   dds_entity_t t_status = svc_topic(a, p->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
   dds_entity_t t_ack = svc_topic(a, p->pp, &hexsim_StepAck_desc, "hexsim_StepAck", SVC_QOS_STATE);
   dds_listener_t *l;
-  b->rd_params = svc_reader(a, p->pp, t_params, SVC_QOS_STATE, NULL);
   l = svc_data_listener(svc_peer_on_status, p);
   b->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);
   dds_delete_listener(l);
@@ -393,7 +394,9 @@ void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned fl
   }
   memset(p, 0, sizeof(*p));
   p->books = b;
-  p->args = a;
+  b->args = *a;   /* the peer's own copy: svc_peer_params adds the launch's instance */
+  b->args.instance = 0;
+  p->args = &b->args;
   p->name = name;
   b->reads_grants = (flags & SVC_PEER_GRANTS) != 0;
   b->pump = pump;
@@ -410,7 +413,9 @@ void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned fl
   b->ws = SVC_CHECK(a->prog, dds_create_waitset(p->pp), "dds_create_waitset");
   b->guard = SVC_CHECK(a->prog, dds_create_guardcondition(p->pp), "dds_create_guardcondition");
   SVC_CHECK(a->prog, dds_waitset_attach(b->ws, b->guard, 0), "dds_waitset_attach");
-  svc_peer_endpoints(p);
+  /* RunParams alone in hexsim.<run_id>: the rest once it names the launch (svc_peer_params) */
+  b->rd_params = svc_reader_of(a, p->pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE,
+                               NULL, NULL);
 }
 
 int svc_peer_has(const svc_peer *p, const char *role)
@@ -474,9 +479,11 @@ int svc_peer_params(svc_peer *p)
     dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
     if (dds_take(b->rd_params, ptr, &info, 1, 1) > 0) {
       const hexsim_RunParams *rp = ptr[0];
-      if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0) {
+      if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0 && rp->instance != 0) {
         char err[640];
         got = 1;
+        p->books->args.instance = rp->instance;
+        svc_peer_endpoints(p);
         res = svc_peer_take_params(p, rp, err, sizeof(err));
         if (res < 0) {
           /* the clock is there and waits for us: tell it why at once, so that the run aborts

@@ -207,6 +207,7 @@ public:
   explicit Controller(const Options &o) : o_(o), listener_(*this) {}
   ~Controller();
   void setup_participant();
+  void join_launch(unsigned long long instance);
   int get_params();
   int get_ready();
   int run();
@@ -284,8 +285,25 @@ void Controller::setup_participant()
   sub_ = pp_->create_subscriber(sq);
   if (!pub_ || !sub_)
     fatal("cannot create the publisher or the subscriber of partition hexsim." + o_.run_id);
+  // RunParams alone in hexsim.<run_id>: the rest once it names the launch (join_launch)
   rd_params_ = reader(topic(fdds::TypeSupport(new hexsim::RunParamsPubSubType()), "hexsim_RunParams"),
                       Qos::State, nullptr);
+}
+
+// the launch RunParams named: every other endpoint in its partition hexsim.<run_id>.<instance>
+void Controller::join_launch(unsigned long long instance)
+{
+  char hex[17];
+  snprintf(hex, sizeof hex, "%016llx", instance);
+  const std::string part = "hexsim." + o_.run_id + "." + hex;
+  fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
+  pq.partition().push_back(part.c_str());
+  sq.partition().push_back(part.c_str());
+  pub_ = pp_->create_publisher(pq);
+  sub_ = pp_->create_subscriber(sq);
+  if (!pub_ || !sub_)
+    fatal("cannot create the publisher or the subscriber of partition " + part);
   rd_status_ = reader(topic(fdds::TypeSupport(new hexsim::RunStatusPubSubType()), "hexsim_RunStatus"),
                       Qos::State, nullptr);
   wr_ack_ = writer(topic(fdds::TypeSupport(new hexsim::StepAckPubSubType()), "hexsim_StepAck"),
@@ -405,8 +423,9 @@ int Controller::get_params()
       rd_params_->wait_for_unread_message(Duration_t(0, 100000000));
       continue;
     }
-    if (!info.valid_data || rp.run_id().to_string() != o_.run_id)
+    if (!info.valid_data || rp.run_id().to_string() != o_.run_id || rp.instance() == 0)
       continue;
+    join_launch(rp.instance());
     std::string err;
     std::lock_guard<std::mutex> g(lock_);
     if (!take_params(rp, err)) {
@@ -534,6 +553,8 @@ void Controller::watch_status()
 {
   hexsim::RunStatus s;
   fdds::SampleInfo info;
+  if (!rd_status_)   // the launch is not known yet
+    return;
   int m = matched(rd_status_);
   std::lock_guard<std::mutex> g(lock_);
   while (rd_status_->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
@@ -615,6 +636,8 @@ void Controller::finish()
     needed = failed_ && !clock_gone_ && state_ != hexsim::RUN_ABORTED && state_ != hexsim::RUN_COMPLETED;
     gone = clock_gone_;
   }
+  if (!wr_ack_)   // never joined a launch
+    return;
   if (needed) {
     const double t_end = now() + kLinger;
     while (!was_ready_ && matched(wr_ack_) < 1 && now() < t_end)

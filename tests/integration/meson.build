@@ -3,7 +3,7 @@
 # run already keeps both cores busy.
 integration_tests = ['run-default', 'determinism', 'kill-controller', 'missing-participant',
                      'concurrent-runs', 'controller-template',
-                     'controller-cmd', 'controller-cascade', 'compare-controllers']
+                     'controller-cmd', 'controller-cascade', 'compare-controllers', 'same-run-id']
 foreach name : integration_tests
   test(name, find_program(name + '.sh'), suite : 'integration', is_parallel : false,
     timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],

@@ -114,8 +114,9 @@ static void rogue_round(const svc_args *a, const hx_scenario *sc, dds_entity_t w
   rogue_base(a, sc, k + P, &c); rogue_write(a, wr, &c, &s->source);
 }
 
-/* the run's scenario from its RunParams; 0 or -1 */
-static int rogue_params(const svc_args *a, dds_entity_t pp, hx_scenario *sc)
+/* the run's scenario and the launch's instance (a->instance: the rogue joins that launch's
+ * partition) from its RunParams; 0 or -1 */
+static int rogue_params(svc_args *a, dds_entity_t pp, hx_scenario *sc)
 {
   dds_entity_t rd = svc_reader_of(a, pp, &hexsim_RunParams_desc, "hexsim_RunParams",
                                   SVC_QOS_STATE, NULL, NULL);
@@ -128,6 +129,8 @@ static int rogue_params(const svc_args *a, dds_entity_t pp, hx_scenario *sc)
       const hexsim_RunParams *rp = ptr[0];
       int r = info.valid_data ? hx_scenario_load_string(rp->scenario, strlen(rp->scenario), "RunParams",
                                                         sc, err, sizeof(err)) : -2;
+      if (r == 0)
+        a->instance = rp->instance;
       dds_return_loan(rd, ptr, 1);
       if (r == 0)
         return 0;
@@ -160,7 +163,7 @@ static int64_t rogue_state_from(dds_entity_t rd, int64_t from)
 }
 
 /* beside the real controller: R rounds of the 14 commands; the exit status */
-static int rogue_stranger(const svc_args *a, const rogue_opts *o)
+static int rogue_stranger(svc_args *a, const rogue_opts *o)
 {
   dds_entity_t pp = svc_participant(a, "controller"), rd, wr;
   hx_scenario *sc = calloc(1, sizeof(*sc));
@@ -242,6 +245,7 @@ static int rogue_controller(const svc_args *a)
     r = svc_peer_exit_setup(&c->peer);
   } else {
     pp = c->peer.pp;
+    a = c->peer.args;   /* with the launch's instance, from RunParams */
     c->wr_cmd = svc_writer_of(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
                               SVC_QOS_STREAM, SVC_DEPTH(c->peer.window));
     rd = svc_reader_of(a, pp, &hexsim_VehicleState_desc, "hexsim_VehicleState",

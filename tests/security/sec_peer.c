@@ -4,7 +4,7 @@
  * identity); everything stays on loopback.
  *
  *   sec_peer intruder RUN_ID   readers of VehicleState and RunStatus and a writer of
- *                              ActuatorCommand, in the run's partition; writes a command of run
+ *                              ActuatorCommand, in the run's partitions; writes a command of run
  *                              RUN_ID every 10 ms until SIGTERM, then prints what it saw
  *   sec_peer listener RUN_ID   the intruder without the writes (the control against a plain run)
  *   sec_peer beacon RUN_ID     a plain VehicleState writer in the same partition (samples of run
@@ -45,13 +45,17 @@ typedef struct {
   int status_matched;   /* most writers the RunStatus reader ever matched */
 } peer_seen;
 
-/* publisher or subscriber QoS of partition hexsim.RUN_ID (caller deletes) */
+/* publisher or subscriber QoS of the run's partitions: hexsim.RUN_ID (RunParams, the beacon)
+ * and hexsim.RUN_ID.* (every launch of the run: docs/protocol.md, "Run identity") (caller
+ * deletes) */
 static dds_qos_t *partition_qos(const char *run_id)
 {
-  char part[80];
+  char part[80], launches[84];
+  const char *parts[2] = {part, launches};
   dds_qos_t *q = dds_create_qos();
   snprintf(part, sizeof part, "hexsim.%s", run_id);
-  dds_qset_partition1(q, part);
+  snprintf(launches, sizeof launches, "hexsim.%s.*", run_id);
+  dds_qset_partition(q, 2, parts);
   return q;
 }
 
