@@ -22,7 +22,7 @@ for round in 1 2 3; do
     rc=$ra; [ $x = b ] && rc=$rb
     grep -h "run id $id is in use by another launch\|two participants" "$TMP/$x$round.err" | tail -n 1 | sed 's/^/  /'
     [ "$rc" -eq 2 ] || fail "round $round, launch $x: exit status $rc, expected 2 (refused)"
-    grep -q "in use by another launch\|two participants .* another launch" "$TMP/$x$round.err" \
+    grep -q "in use by another launch\|two participants .*another launch" "$TMP/$x$round.err" \
       || { fail "round $round, launch $x: no message about the other launch"; tail -n 3 "$TMP/$x$round.err" >&2; }
     grep -q '"status": "completed"' "$TMP/$x$round/summary.json" 2>/dev/null \
       && fail "round $round, launch $x: summary.json says completed"
