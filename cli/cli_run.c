@@ -34,7 +34,8 @@
  * that does not is frozen or stuck, and the run must end within the deadline + 2 s */
 #define GRACE_ABORT_TERM 0.3    /* s after the abort was seen before SIGCONT and SIGTERM */
 #define GRACE_ABORT_KILL 0.8    /* s after it before SIGKILL */
-#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's: time to write every row it acknowledged */
+#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's and the clock's: time to write every row
+                                     * acknowledged, and to see the others leave */
 
 static const char *const service_names[N_SERVICES] = {"logger", "plant", "arm", "controller", "clock"};
 
@@ -561,11 +562,12 @@ static void supervise(cli_proc *procs, int n, run_watch *w)
     termed = 1;
     cli_proc_signal_all(procs, n, SIGTERM);
   }
-  /* after an abort, what is frozen or stuck is killed, the logger last */
+  /* after an abort, what is frozen or stuck is killed; the logger and the clock last, which still
+   * write the files and see the others leave */
   if (!others_killed && since_abort > GRACE_ABORT_KILL) {
     others_killed = 1;
     for (int i = 0; i < n; i++)
-      if (strcmp(procs[i].name, "logger") != 0)
+      if (strcmp(procs[i].name, "logger") != 0 && strcmp(procs[i].name, "clock") != 0)
         cli_proc_signal_all(&procs[i], 1, SIGKILL);
   }
   if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL ||

@@ -34,15 +34,15 @@ typedef struct {
  * RunParams for the launch's instance; the clock reads RunParams for another launch's) */
 static const sec_identity identities[] = {
   {"clock", {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_StepGrant"},
-   {"hexsim_StepAck", "hexsim_RunParams"}},
-  {"plant", {"hexsim_StepAck", "hexsim_VehicleState", "hexsim_PlantRecords"},
+   {"hexsim_StepAck_*", "hexsim_RunParams"}},
+  {"plant", {"hexsim_StepAck_plant", "hexsim_VehicleState", "hexsim_PlantRecords"},
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_StepGrant", "hexsim_ActuatorCommand",
     "hexsim_ArmMassProps"}},
-  {"arm", {"hexsim_StepAck", "hexsim_ArmMassProps", "hexsim_ArmStates"},
+  {"arm", {"hexsim_StepAck_arm", "hexsim_ArmMassProps", "hexsim_ArmStates"},
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_StepGrant", "hexsim_PlantRecords"}},
-  {"controller", {"hexsim_StepAck", "hexsim_ActuatorCommand"},
+  {"controller", {"hexsim_StepAck_controller", "hexsim_ActuatorCommand"},
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_VehicleState"}},
-  {"logger", {"hexsim_StepAck"},
+  {"logger", {"hexsim_StepAck_logger"},
    {"hexsim_RunParams", "hexsim_RunStatus", "hexsim_PlantRecords", "hexsim_ArmStates"}},
   {"launcher", {NULL}, {"hexsim_RunStatus", "hexsim_RunParams"}},
 };

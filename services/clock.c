@@ -24,7 +24,7 @@ typedef struct {
   dds_entity_t rd_params;       /* RunParams reader there: another launch's clock */
   dds_entity_t wr_status;       /* RunStatus writer */
   dds_entity_t wr_grant;        /* StepGrant writer */
-  dds_entity_t rd_ack;          /* StepAck reader */
+  dds_entity_t rd_ack[SVC_MAX_PEERS]; /* StepAck reader of each participant (its own topic) */
   dds_entity_t ws;              /* main-loop waitset */
   dds_entity_t guard;           /* wakes the main loop */
   pthread_mutex_t lock;         /* guards everything below */
@@ -180,13 +180,20 @@ static int clk_take_ack(clk *c, int i, const hexsim_StepAck *a, const dds_sample
   return 1;
 }
 
-/* one acknowledgement sample (lock held) */
-static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_info_t *info)
+/* one acknowledgement sample, from the StepAck topic of participant `from` (lock held) */
+static void clk_on_one_ack(clk *c, int from, const hexsim_StepAck *a, const dds_sample_info_t *info)
 {
   char msg[256];
   hx_val_reason r = hx_validate_run_id(a->run_id, sizeof(a->run_id), c->args->run_id);
   int i = r == HX_VAL_OK && memchr(a->participant, 0, sizeof(a->participant)) ?
           clk_find(c, a->participant) : -1;
+  /* each participant speaks only on its own topic, which under DDS Security only its identity
+   * may write: an acknowledgement naming another participant is forged */
+  if (i >= 0 && i != from) {
+    if (info->valid_data)
+      clk_take_ack(c, -1, a, info, HX_VAL_SOURCE);
+    return;
+  }
   if (!info->valid_data) {
     /* gone: no writer left, or disposed by its own (a stranger's dispose is ignored) */
     if (i < 0 || info->instance_state == DDS_IST_ALIVE || c->gone[i] ||
@@ -218,17 +225,32 @@ static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_inf
     c->acked[i] = a->step;
 }
 
+/* the participant whose StepAck topic reader rd reads, -1 if none (by the topic's name: the
+ * listener may run before the reader's handle is stored) */
+static int clk_ack_source(const clk *c, dds_entity_t rd)
+{
+  char got[64], want[64];
+  if (dds_get_name(dds_get_topic(rd), got, sizeof(got)) < 0)
+    return -1;
+  for (int i = 0; i < c->n; i++) {
+    svc_ack_topic(c->name[i], want, sizeof(want));
+    if (strcmp(got, want) == 0)
+      return i;
+  }
+  return -1;
+}
+
 /* listener: acknowledgements */
 static void clk_on_ack(dds_entity_t rd, void *arg)
 {
   clk *c = arg;
   hexsim_StepAck buf[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
-  int n;
+  int n, from = clk_ack_source(c, rd);
   pthread_mutex_lock(&c->lock);
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++)
-      clk_on_one_ack(c, &buf[i], &info[i]);
+      clk_on_one_ack(c, from, &buf[i], &info[i]);
   clk_advance(c);
   pthread_mutex_unlock(&c->lock);
 }
@@ -336,8 +358,11 @@ static void clk_endpoints(clk *c)
                                SVC_QOS_STATE, 0);
   c->wr_grant = svc_writer_of(a, c->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant",
                               SVC_QOS_STATE, 0);
-  c->rd_ack = svc_reader_of(a, c->pp, &hexsim_StepAck_desc, "hexsim_StepAck",
-                            SVC_QOS_STATE, clk_on_ack, c);
+  for (int i = 0; i < c->n; i++) {
+    char topic[64];
+    svc_ack_topic(c->name[i], topic, sizeof(topic));
+    c->rd_ack[i] = svc_reader_of(a, c->pp, &hexsim_StepAck_desc, topic, SVC_QOS_STATE, clk_on_ack, c);
+  }
   c->ws = SVC_CHECK(a->prog, dds_create_waitset(c->pp), "dds_create_waitset");
   c->guard = SVC_CHECK(a->prog, dds_create_guardcondition(c->pp), "dds_create_guardcondition");
   SVC_CHECK(a->prog, dds_waitset_attach(c->ws, c->guard, 0), "dds_waitset_attach");

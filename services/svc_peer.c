@@ -61,6 +61,11 @@ struct svc_peer_books {
   uint64_t clock_rejected[HX_VAL_N]; /* the clock's counts, as RunStatus last said */
 };
 
+void svc_ack_topic(const char *participant, char *buf, size_t len)
+{
+  snprintf(buf, len, "hexsim_StepAck_%s", participant);
+}
+
 /* wake the main loop */
 static void svc_peer_wake(svc_peer *p)
 {
@@ -367,7 +372,9 @@ static void svc_peer_endpoints(svc_peer *p)
   svc_peer_books *b = p->books;
   const svc_args *a = p->args;
   dds_entity_t t_status = svc_topic(a, p->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
-  dds_entity_t t_ack = svc_topic(a, p->pp, &hexsim_StepAck_desc, "hexsim_StepAck", SVC_QOS_STATE);
+  char ack_topic[64];
+  svc_ack_topic(p->name, ack_topic, sizeof(ack_topic));
+  dds_entity_t t_ack = svc_topic(a, p->pp, &hexsim_StepAck_desc, ack_topic, SVC_QOS_STATE);
   dds_listener_t *l;
   l = svc_data_listener(svc_peer_on_status, p);
   b->rd_status = svc_reader(a, p->pp, t_status, SVC_QOS_STATE, l);

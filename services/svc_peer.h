@@ -45,6 +45,10 @@ typedef struct {
   svc_peer_books *books;      /* the rest of the protocol's state (svc_peer.c) */
 } svc_peer;
 
+/* the StepAck topic of a participant, "hexsim_StepAck_<participant>": each has its own, so that
+ * under DDS Security only its identity may write it (docs/security.md) */
+void svc_ack_topic(const char *participant, char *buf, size_t len);
+
 /* svc_peer_init flags */
 enum {
   SVC_PEER_GRANTS = 1u   /* the service reads StepGrant: it starts steps on its own (plant, arm);

@@ -306,7 +306,7 @@ void Controller::join_launch(unsigned long long instance)
     fatal("cannot create the publisher or the subscriber of partition " + part);
   rd_status_ = reader(topic(fdds::TypeSupport(new hexsim::RunStatusPubSubType()), "hexsim_RunStatus"),
                       Qos::State, nullptr);
-  wr_ack_ = writer(topic(fdds::TypeSupport(new hexsim::StepAckPubSubType()), "hexsim_StepAck"),
+  wr_ack_ = writer(topic(fdds::TypeSupport(new hexsim::StepAckPubSubType()), "hexsim_StepAck_controller"),
                    Qos::State, 1);
 }
 

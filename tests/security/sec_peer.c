@@ -12,6 +12,10 @@
  *   sec_peer writer RUN_ID     with the logger's identity: a RunStatus reader (granted), then an
  *                              ActuatorCommand topic, writer and a command for the run (not
  *                              granted), until SIGTERM, then prints what was refused
+ *   sec_peer forger RUN_ID     with the logger's identity: a writer of every other identity's
+ *                              topics, one by one ("refused TOPIC why" or "granted TOPIC"), then,
+ *                              on its own StepAck topic, acknowledgements of step 19999 in the
+ *                              name of plant, arm, controller and logger every 20 ms until SIGTERM
  *
  * Output: "key value" lines on stdout ("ready 1" once it is set up and, for the intruder, has a
  * beacon sample). Exit 0, or 1 if a setup step that must work failed.
@@ -223,14 +227,115 @@ static int writer(dds_entity_t pp, const char *run_id)
   return 0;
 }
 
+/* the topics of the run the logger's identity must not write, with their types */
+static const struct { const char *name; const dds_topic_descriptor_t *desc; } forged_kinds[] = {
+  {"hexsim_StepAck_plant", &hexsim_StepAck_desc}, {"hexsim_StepAck_arm", &hexsim_StepAck_desc},
+  {"hexsim_StepAck_controller", &hexsim_StepAck_desc}, {"hexsim_RunParams", &hexsim_RunParams_desc},
+  {"hexsim_RunStatus", &hexsim_RunStatus_desc}, {"hexsim_StepGrant", &hexsim_StepGrant_desc},
+  {"hexsim_VehicleState", &hexsim_VehicleState_desc},
+  {"hexsim_ActuatorCommand", &hexsim_ActuatorCommand_desc},
+  {"hexsim_PlantRecords", &hexsim_PlantRecords_desc},
+  {"hexsim_ArmMassProps", &hexsim_ArmMassProps_desc}, {"hexsim_ArmStates", &hexsim_ArmStates_desc},
+};
+
+/* the launch's partition hexsim.RUN_ID.INSTANCE from the run's RunParams (the logger's grant
+ * allows reading them) into part; 0, or -1 if none came within 20 s */
+static int launch_partition(dds_entity_t pp, const char *run_id, char *part, size_t len)
+{
+  char run_part[80];
+  snprintf(run_part, sizeof run_part, "hexsim.%s", run_id);
+  dds_entity_t t = dds_create_topic(pp, &hexsim_RunParams_desc, "hexsim_RunParams", NULL, NULL);
+  dds_qos_t *q = dds_create_qos();
+  dds_qset_partition1(q, run_part);
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_entity_t sub = t < 0 ? t : dds_create_subscriber(pp, q, NULL);
+  dds_entity_t rd = sub < 0 ? sub : dds_create_reader(sub, t, q, NULL);
+  dds_delete_qos(q);
+  for (int i = 0; rd > 0 && i < 2000 && !stop_flag; i++) {
+    void *ptr[1] = {NULL};
+    dds_sample_info_t info;
+    if (dds_take(rd, ptr, &info, 1, 1) > 0) {
+      const hexsim_RunParams *rp = ptr[0];
+      int ok = info.valid_data && strcmp(rp->run_id, run_id) == 0 && rp->instance != 0;
+      if (ok)
+        snprintf(part, len, "hexsim.%s.%016llx", run_id, (unsigned long long)rp->instance);
+      dds_return_loan(rd, ptr, 1);
+      if (ok)
+        return 0;
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  return -1;
+}
+
+/* a writer of topic tp in partition part, with the QoS of the run's state topics (reliable,
+ * transient-local, a 2 s lease: what the clock's StepAck readers ask for) */
+static dds_entity_t writer_in(dds_entity_t pp, dds_entity_t tp, const char *part)
+{
+  dds_qos_t *q = dds_create_qos();
+  dds_qset_partition1(q, part);
+  dds_entity_t pub = dds_create_publisher(pp, q, NULL);
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(2));
+  dds_entity_t wr = pub < 0 ? pub : dds_create_writer(pub, tp, q, NULL);
+  dds_delete_qos(q);
+  return wr;
+}
+
+/* with the logger's identity, in the launch's partition: every other identity's topic, then
+ * forged acknowledgements */
+static int forger(dds_entity_t pp, const char *run_id)
+{
+  static const char *const names[] = {"plant", "arm", "controller", "logger"};
+  long written = 0, errors = 0;
+  char part[128];
+  if (launch_partition(pp, run_id, part, sizeof part) < 0) {
+    fprintf(stderr, "sec_peer: no RunParams of run %s\n", run_id);
+    return 1;
+  }
+  for (size_t i = 0; i < sizeof forged_kinds / sizeof forged_kinds[0]; i++) {
+    dds_entity_t t = dds_create_topic(pp, forged_kinds[i].desc, forged_kinds[i].name, NULL, NULL);
+    dds_entity_t w = t < 0 ? t : writer_in(pp, t, part);
+    if (w < 0)
+      printf("refused %s %s\n", forged_kinds[i].name, dds_strretcode(w));
+    else
+      printf("granted %s\n", forged_kinds[i].name);
+  }
+  dds_entity_t t_ack = dds_create_topic(pp, &hexsim_StepAck_desc, "hexsim_StepAck_logger", NULL, NULL);
+  dds_entity_t wr = t_ack < 0 ? t_ack : writer_in(pp, t_ack, part);
+  if (wr < 0) {
+    fprintf(stderr, "sec_peer: the logger's own StepAck writer: %s\n", dds_strretcode(wr));
+    return 1;
+  }
+  printf("ready 1\n");
+  fflush(stdout);
+  while (!stop_flag) {
+    for (int i = 0; i < 4; i++) {
+      hexsim_StepAck a;
+      memset(&a, 0, sizeof a);
+      snprintf(a.run_id, sizeof a.run_id, "%s", run_id);
+      snprintf(a.participant, sizeof a.participant, "%s", names[i]);
+      a.step = 19999;
+      if (dds_write(wr, &a) < 0) errors++; else written++;
+    }
+    dds_sleepfor(DDS_MSECS(20));
+  }
+  printf("written %ld\nwrite_errors %ld\n", written, errors);
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   struct sigaction sa;
   dds_entity_t pp;
   int rc;
   if (argc != 3 || (strcmp(argv[1], "intruder") && strcmp(argv[1], "listener") &&
-                    strcmp(argv[1], "beacon") && strcmp(argv[1], "writer"))) {
-    fprintf(stderr, "usage: sec_peer intruder|listener|beacon|writer RUN_ID\n");
+                    strcmp(argv[1], "beacon") && strcmp(argv[1], "writer") &&
+                    strcmp(argv[1], "forger"))) {
+    fprintf(stderr, "usage: sec_peer intruder|listener|beacon|writer|forger RUN_ID\n");
     return 2;
   }
   memset(&sa, 0, sizeof sa);
@@ -245,6 +350,7 @@ int main(int argc, char **argv)
   rc = strcmp(argv[1], "intruder") == 0 ? intruder(pp, argv[2], 1)
      : strcmp(argv[1], "listener") == 0 ? intruder(pp, argv[2], 0)
      : strcmp(argv[1], "beacon") == 0   ? beacon(pp, argv[2])
+     : strcmp(argv[1], "forger") == 0   ? forger(pp, argv[2])
                                         : writer(pp, argv[2]);
   /* the whole library, threads included, before exit (OpenSSL's exit handler races them) */
   dds_delete(DDS_CYCLONEDDS_HANDLE);
