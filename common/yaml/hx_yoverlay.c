@@ -1,0 +1,300 @@
+/* hx_yoverlay: reading files, merging `base:` chains, laying --set settings over the tree. */
+#include "hx_yoverlay.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hx_yparse.h"
+
+/* the whole file as a NUL-terminated malloc'd string, or NULL with errno set */
+static char *read_file(const char *path, size_t *len)
+{
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    return NULL;
+  }
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  while (buf) {
+    errno = 0;
+    n += fread(buf + n, 1, cap - n - 1, f);
+    if (ferror(f)) {
+      int e = errno ? errno : EIO;   // a directory reads as EISDIR
+      free(buf);
+      buf = NULL;
+      errno = e;
+      break;
+    }
+    if (feof(f)) {
+      buf[n] = '\0';
+      break;
+    }
+    char *bigger = realloc(buf, 2 * cap);
+    if (!bigger) {
+      free(buf);
+      buf = NULL;
+      errno = ENOMEM;
+      break;
+    }
+    buf = bigger;
+    cap *= 2;
+  }
+  fclose(f);
+  *len = n;
+  return buf;
+}
+
+/* the chain of files being loaded, to detect base cycles */
+typedef struct {
+  int n;                            /* files on the chain */
+  const char *name[HX_YBASE_DEPTH + 1];  /* each as named */
+  char *real[HX_YBASE_DEPTH + 1];    /* each canonical (realpath), malloc'd */
+} hx_chain;
+
+/* path of a base file: relative to the directory of the file that names it */
+static char *base_path(hx_yld *ld, const char *file, const char *base)
+{
+  const char *slash = strrchr(file, '/');
+  if (base[0] == '/' || !slash) {
+    return hx_ystrndup(ld, base, strlen(base));
+  }
+  size_t dir = (size_t)(slash - file) + 1, blen = strlen(base);
+  char *p = hx_yalloc(ld, dir + blen + 1);
+  if (p) {
+    memcpy(p, file, dir);
+    memcpy(p + dir, base, blen);
+  }
+  return p;
+}
+
+/* "a -> b -> a" for a cycle message */
+static void chain_text(const hx_chain *ch, int from, const char *last, char *buf, size_t len)
+{
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int i = from; i < ch->n && used < len; i++) {
+    int w = snprintf(buf + used, len - used, "%s -> ", ch->name[i]);
+    used += w > 0 ? (size_t)w : 0;
+  }
+  if (used < len) {
+    snprintf(buf + used, len - used, "%s", last);
+  }
+}
+
+static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from_src, int from_line);
+
+/* the tree of the file a root's `base:` names, with the root laid over it */
+static hx_ynode *load_base(hx_yld *ld, const char *path, hx_ynode *root, hx_chain *ch)
+{
+  int i = hx_ymap_find(root, "base");
+  hx_ynode *b = root->item[i];
+  int bline = root->key_line[i];
+  if (b->kind != HX_YSCALAR || !b->text[0]) {
+    return hx_yerr_at(ld, b->src, b->line, "base", "expected a file name"), NULL;
+  }
+  if (ch->n > HX_YBASE_DEPTH) {
+    return hx_yerr_at(ld, b->src, bline, "base", "more than %d nested bases", HX_YBASE_DEPTH), NULL;
+  }
+  char *bpath = base_path(ld, path, b->text);
+  hx_ynode *under = bpath ? load_chain(ld, bpath, ch, b->src, b->line) : NULL;
+  if (!under) {
+    return NULL;
+  }
+  hx_ymap_remove(root, "base");
+  return hx_ytree_merge(ld, under, root) < 0 ? NULL : under;
+}
+
+/* file -> tree with its bases merged under it; errors in reading a base are reported at `base:` */
+static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from_src, int from_line)
+{
+  size_t len = 0;
+  char *text = read_file(path, &len);
+  if (!text) {
+    const char *why = strerror(errno);
+    if (from_src < 0) {
+      return hx_yerr_at(ld, hx_yld_add_src(ld, path), 0, "(file)", "cannot read: %s", why), NULL;
+    }
+    return hx_yerr_at(ld, from_src, from_line, "base", "cannot read '%s': %s", path, why), NULL;
+  }
+  char *real = realpath(path, NULL);
+  for (int i = 0; real && i < ch->n; i++) {
+    if (ch->real[i] && strcmp(ch->real[i], real) == 0) {
+      char cyc[HX_YMSG_MAX / 2];
+      chain_text(ch, i, path, cyc, sizeof(cyc));
+      free(real);
+      free(text);
+      return hx_yerr_at(ld, from_src, from_line, "base", "cycle of bases: %s", cyc), NULL;
+    }
+  }
+  int src = hx_yld_add_src(ld, path);
+  ch->name[ch->n] = src >= 0 ? ld->src[src] : path;
+  ch->real[ch->n] = real;
+  ch->n++;
+  int empty = 0;
+  hx_ynode *root = src >= 0 ? hx_yparse(ld, text, len, src, 0, "(syntax)", &empty) : NULL;
+  free(text);
+  if (!root && empty) {
+    hx_yerr_at(ld, src, 1, "(root)", "expected a mapping, got an empty document");
+  } else if (root && root->kind != HX_YMAP) {
+    hx_yerr_at(ld, root->src, root->line, "(root)", "expected a mapping");
+    root = NULL;
+  } else if (root && hx_ymap_find(root, "base") >= 0) {
+    root = load_base(ld, path, root, ch);
+  }
+  ch->n--;
+  free(ch->real[ch->n]);
+  return root;
+}
+
+/* one segment of a --set key: a name, or an index */
+typedef struct {
+  char name[HX_YKEY_MAX];  /* the key (segments that are not indices) */
+  int index;              /* the index (segments that are) */
+  int is_index;           /* 1 for "[i]" */
+} hx_seg;
+
+/* split "a.b[2].c" into segments; returns the count, or -1 if malformed */
+static int set_split(const char *key, size_t len, hx_seg *seg, int max)
+{
+  int n = 0;
+  size_t i = 0;
+  while (i < len && n < max) {
+    if (key[i] == '[' && n > 0) {
+      char *end = NULL;
+      long v = strtol(key + i + 1, &end, 10);
+      if (end == key + i + 1 || (size_t)(end - key) >= len || *end != ']' || v < 0 || v > INT_MAX) {
+        return -1;
+      }
+      seg[n].is_index = 1;
+      seg[n++].index = (int)v;
+      i = (size_t)(end - key) + 1;
+      continue;
+    }
+    if (n > 0 && key[i++] != '.') {
+      return -1;
+    }
+    size_t j = i;
+    while (j < len && key[j] != '.' && key[j] != '[' && key[j] != ']') {
+      j++;
+    }
+    if (j == i || j - i >= sizeof(seg[n].name)) {
+      return -1;
+    }
+    memcpy(seg[n].name, key + i, j - i);
+    seg[n].name[j - i] = '\0';
+    seg[n++].is_index = 0;
+    i = j;
+  }
+  return i == len ? n : -1;
+}
+
+/* lay a value at the place a --set key names (creating absent keys); `where` names it in messages */
+static int set_place(hx_yld *ld, hx_ynode *root, const hx_seg *seg, int nseg, hx_ynode *val,
+                     const char *where, int src, int line)
+{
+  hx_ynode *cur = root;
+  for (int s = 0; s < nseg; s++) {
+    hx_ynode **slot;
+    int *kline = NULL;
+    if (seg[s].is_index) {
+      if (cur->kind != HX_YSEQ) {
+        return hx_yerr_at(ld, src, line, where, "cannot index: not a sequence");
+      }
+      if (seg[s].index >= cur->n) {
+        return hx_yerr_at(ld, src, line, where, "index %d out of range (%d items)", seg[s].index, cur->n);
+      }
+      slot = &cur->item[seg[s].index];
+    } else {
+      if (cur->kind != HX_YMAP) {
+        return hx_yerr_at(ld, src, line, where, "cannot set '%s': its parent is not a mapping", seg[s].name);
+      }
+      int i = hx_ymap_find(cur, seg[s].name);
+      if (i < 0) {
+        if (s + 1 < nseg && seg[s + 1].is_index) {
+          return hx_yerr_at(ld, src, line, where, "cannot index '%s': no such key", seg[s].name);
+        }
+        // an absent key is added, with empty mappings on the way, so optional groups can be set
+        hx_ynode *child = s == nseg - 1 ? val : hx_ynode_new(ld, HX_YMAP, src, line);
+        char *k = hx_ystrndup(ld, seg[s].name, strlen(seg[s].name));
+        if (!child || !k || hx_ynode_append(ld, cur, k, line, child) < 0) {
+          return -1;
+        }
+        i = cur->n - 1;
+      }
+      slot = &cur->item[i];
+      kline = &cur->key_line[i];
+    }
+    if (s < nseg - 1) {
+      cur = *slot;
+      continue;
+    }
+    if (*slot != val) {
+      // a mapping laid over a mapping hx_ymerges, as a file over its base does; anything else replaces
+      if (hx_ymerges(*slot, val)) {
+        if (hx_ytree_merge(ld, *slot, val) < 0) {
+          return -1;
+        }
+      } else {
+        *slot = val;
+      }
+    }
+    if (kline) {
+      *kline = line;
+    }
+  }
+  return 0;
+}
+
+/* lay one KEY=VALUE setting (number k, 1-based) over the tree; its source is "--set", its line k */
+static int set_apply(hx_yld *ld, hx_ynode *root, const char *set, int k)
+{
+  int src = hx_yld_add_src(ld, "--set");
+  if (src < 0) {
+    return -1;
+  }
+  const char *eq = set ? strchr(set, '=') : NULL;
+  if (!set) {
+    return hx_yerr_at(ld, src, k, "(key)", "expected KEY=VALUE (got nothing)");
+  }
+  if (!eq) {
+    return hx_yerr_at(ld, src, k, set, "expected KEY=VALUE (no '=')");
+  }
+  char where[HX_YKEY_MAX];
+  snprintf(where, sizeof(where), "%.*s", (int)(eq - set), set);
+  hx_seg seg[32];
+  int nseg = set_split(set, (size_t)(eq - set), seg, 32);
+  if (nseg <= 0) {
+    return hx_yerr_at(ld, src, k, where[0] ? where : "(empty)",
+                      "malformed key: expected names joined by '.', each optionally followed by [index]");
+  }
+  int empty = 0;
+  hx_ynode *val = hx_yparse(ld, eq + 1, strlen(eq + 1), src, k, where, &empty);
+  if (!val && empty) {
+    // "key=" is an empty (null) scalar, as "key:" is in a file
+    if ((val = hx_ynode_new(ld, HX_YSCALAR, src, k))) {
+      val->plain = 1;
+      val->text = hx_ystrndup(ld, "", 0);
+    }
+  }
+  if (!val || (val->kind == HX_YSCALAR && !val->text)) {
+    return -1;
+  }
+  return set_place(ld, root, seg, nseg, val, where, src, k);
+}
+
+/* file + bases + settings -> one merged tree, or NULL with a message */
+hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, int nsets)
+{
+  hx_chain ch;
+  memset(&ch, 0, sizeof(ch));
+  hx_ynode *root = load_chain(ld, path, &ch, -1, 0);
+  for (int k = 0; root && k < nsets; k++) {
+    if (set_apply(ld, root, sets[k], k + 1) < 0) {
+      root = NULL;
+    }
+  }
+  return root;
+}

@@ -1,0 +1,19 @@
+/* hx_yoverlay: a YAML file with its `base:` chain and KEY=VALUE settings laid over it.
+ *
+ * A file may name a `base:` file (a path relative to itself); the file's own keys are laid
+ * over the base's: mappings merge key by key (unless they name a different `kind` or `shape`),
+ * scalars and sequences replace. Settings (dotted keys with [index], as
+ * `--set run.duration=5`) are laid over the result; each is the source "--set", its line the
+ * setting's number. Base cycles and chains deeper than HX_YBASE_DEPTH are refused.
+ */
+#ifndef HX_YOVERLAY_H
+#define HX_YOVERLAY_H
+
+#include "hx_ytree.h"
+
+#define HX_YBASE_DEPTH 16     /* longest chain of base files */
+
+/* file + bases + settings -> one merged tree whose root is a mapping, or NULL with a message */
+hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, int nsets);
+
+#endif
