@@ -496,16 +496,10 @@ static int cascade_numbers(hx_yld *ld, const hx_ynode *n, const hx_cascade_key *
   return count;
 }
 
-/* cascade: the cascade controller's settings (docs/controllers.md), each key checked here and
- * kept as given; hx_cascade_apply_scenario lays them over the gains derived from the vehicle */
-static int read_cascade(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *base)
+/* the keys of a `cascade:` mapping as settings, each checked, in file order; *count gets how many */
+static int read_cascade_settings(hx_yld *ld, const hx_ynode *n, hx_cascade_setting *set, int *count)
 {
-  hx_scenario *sc = base;
-  (void)parent;
-  sc->n_cascade = 0;
-  if (!n) {
-    return 0;
-  }
+  *count = 0;
   if (n->kind != HX_YMAP) {
     return hx_yfail(ld, n, "expected a mapping, got %s", hx_ynode_what(n));
   }
@@ -514,27 +508,37 @@ static int read_cascade(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *b
   }
   for (int i = 0; i < n->n; i++) {
     const hx_cascade_key *k = hx_cascade_key_find(n->key[i]);
-    hx_cascade_setting *set = &sc->cascade[i];
+    hx_cascade_setting *one = &set[i];
     size_t mark = hx_ykey_push(ld, n->key[i]);
     int rc = 0;
     char msg[HX_YMSG_MAX / 2];
     if (!k) {
       hx_cascade_key_list(msg, sizeof(msg));
       rc = hx_yerr_at(ld, n->item[i]->src, n->key_line[i], ld->key, "unknown key (valid keys: %s)", msg);
-    } else if ((set->nv = cascade_numbers(ld, n->item[i], k, set->v)) < 0) {
+    } else if ((one->nv = cascade_numbers(ld, n->item[i], k, one->v)) < 0) {
       rc = -1;
-    } else if (hx_cascade_key_check(k, set->v, set->nv, msg, sizeof(msg)) != 0) {
+    } else if (hx_cascade_key_check(k, one->v, one->nv, msg, sizeof(msg)) != 0) {
       rc = hx_yfail(ld, n->item[i], "%s", msg);
     }
     hx_ykey_pop(ld, mark);
     if (rc < 0) {
       return -1;
     }
-    snprintf(set->key, sizeof(set->key), "%s", k->name);
-    set->line = n->key_line[i];
-    sc->n_cascade = i + 1;
+    snprintf(one->key, sizeof(one->key), "%s", k->name);
+    one->line = n->key_line[i];
+    *count = i + 1;
   }
   return 0;
+}
+
+/* cascade: the cascade controller's settings (docs/controllers.md), each key checked here and
+ * kept as given; hx_cascade_apply_scenario lays them over the gains derived from the vehicle */
+static int read_cascade(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *base)
+{
+  hx_scenario *sc = base;
+  (void)parent;
+  sc->n_cascade = 0;
+  return n ? read_cascade_settings(ld, n, sc->cascade, &sc->n_cascade) : 0;
 }
 
 /* output limits in order */
@@ -731,6 +735,27 @@ char *hx_scenario_flatten(const char *path, const char *const *sets, int nsets, 
   free(sc);
   hx_yld_free(&ld);
   return text;
+}
+
+/* the `cascade:` section of a YAML text, read as in a scenario */
+int hx_scenario_load_cascade(const char *text, size_t len, const char *name, hx_cascade_setting *set,
+                             int *n, char *err, size_t errlen)
+{
+  hx_yld ld;
+  hx_yld_init(&ld, err, errlen);
+  *n = 0;
+  int src = hx_yld_add_src(&ld, name ? name : "<string>");
+  int empty = 0;
+  hx_ynode *root = src >= 0 ? hx_yparse(&ld, text, len, src, 0, "(syntax)", &empty) : NULL;
+  const hx_ynode *sec = hx_ymap_get(root, "cascade");
+  int rc = root || empty ? 0 : -1;
+  if (sec) {
+    size_t mark = hx_ykey_push(&ld, "cascade");
+    rc = read_cascade_settings(&ld, sec, set, n);
+    hx_ykey_pop(&ld, mark);
+  }
+  hx_yld_free(&ld);
+  return rc;
 }
 
 int hx_scenario_hold(const hx_scenario *sc)

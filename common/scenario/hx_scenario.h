@@ -68,6 +68,12 @@ int hx_scenario_load(const char *path, const char *const *sets, int nsets, hx_sc
 int hx_scenario_load_string(const char *text, size_t len, const char *name, hx_scenario *sc,
                             char *err, size_t errlen);
 
+/* the `cascade:` section of a YAML text (`name` stands for the file in messages), read and checked
+ * as a scenario's; set gets its keys in file order (at most HX_CASC_MAX_SETTINGS), *n how many (0:
+ * no section); returns 0, or -1 with "name:line: cascade.key: message" in err */
+int hx_scenario_load_cascade(const char *text, size_t len, const char *name, hx_cascade_setting *set,
+                             int *n, char *err, size_t errlen);
+
 /* one self-contained YAML text of a file with its bases and settings merged (malloc'd, caller frees);
  * loading it with hx_scenario_load_string gives the same scenario; NULL with a message in err */
 char *hx_scenario_flatten(const char *path, const char *const *sets, int nsets, char *err,

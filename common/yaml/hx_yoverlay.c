@@ -107,6 +107,21 @@ static hx_ynode *load_base(hx_yld *ld, const char *path, hx_ynode *root, hx_chai
   return hx_ytree_merge(ld, under, root) < 0 ? NULL : under;
 }
 
+/* a file's text as a tree whose root is a mapping, its source named `path`; NULL with a message */
+static hx_ynode *file_tree(hx_yld *ld, const char *path, const char *text, size_t len)
+{
+  int src = hx_yld_add_src(ld, path);
+  int empty = 0;
+  hx_ynode *root = src >= 0 ? hx_yparse(ld, text, len, src, 0, "(syntax)", &empty) : NULL;
+  if (!root && empty) {
+    hx_yerr_at(ld, src, 1, "(root)", "expected a mapping, got an empty document");
+  } else if (root && root->kind != HX_YMAP) {
+    hx_yerr_at(ld, root->src, root->line, "(root)", "expected a mapping");
+    root = NULL;
+  }
+  return root;
+}
+
 /* file -> tree with its bases merged under it; errors in reading a base are reported at `base:` */
 static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from_src, int from_line)
 {
@@ -129,19 +144,12 @@ static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from
       return hx_yerr_at(ld, from_src, from_line, "base", "cycle of bases: %s", cyc), NULL;
     }
   }
-  int src = hx_yld_add_src(ld, path);
-  ch->name[ch->n] = src >= 0 ? ld->src[src] : path;
+  ch->name[ch->n] = path;
   ch->real[ch->n] = real;
   ch->n++;
-  int empty = 0;
-  hx_ynode *root = src >= 0 ? hx_yparse(ld, text, len, src, 0, "(syntax)", &empty) : NULL;
+  hx_ynode *root = file_tree(ld, path, text, len);
   free(text);
-  if (!root && empty) {
-    hx_yerr_at(ld, src, 1, "(root)", "expected a mapping, got an empty document");
-  } else if (root && root->kind != HX_YMAP) {
-    hx_yerr_at(ld, root->src, root->line, "(root)", "expected a mapping");
-    root = NULL;
-  } else if (root && hx_ymap_find(root, "base") >= 0) {
+  if (root && hx_ymap_find(root, "base") >= 0) {
     root = load_base(ld, path, root, ch);
   }
   ch->n--;
@@ -149,50 +157,8 @@ static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from
   return root;
 }
 
-/* one segment of a --set key: a name, or an index */
-typedef struct {
-  char name[HX_YKEY_MAX];  /* the key (segments that are not indices) */
-  int index;              /* the index (segments that are) */
-  int is_index;           /* 1 for "[i]" */
-} hx_seg;
-
-/* split "a.b[2].c" into segments; returns the count, or -1 if malformed */
-static int set_split(const char *key, size_t len, hx_seg *seg, int max)
-{
-  int n = 0;
-  size_t i = 0;
-  while (i < len && n < max) {
-    if (key[i] == '[' && n > 0) {
-      char *end = NULL;
-      long v = strtol(key + i + 1, &end, 10);
-      if (end == key + i + 1 || (size_t)(end - key) >= len || *end != ']' || v < 0 || v > INT_MAX) {
-        return -1;
-      }
-      seg[n].is_index = 1;
-      seg[n++].index = (int)v;
-      i = (size_t)(end - key) + 1;
-      continue;
-    }
-    if (n > 0 && key[i++] != '.') {
-      return -1;
-    }
-    size_t j = i;
-    while (j < len && key[j] != '.' && key[j] != '[' && key[j] != ']') {
-      j++;
-    }
-    if (j == i || j - i >= sizeof(seg[n].name)) {
-      return -1;
-    }
-    memcpy(seg[n].name, key + i, j - i);
-    seg[n].name[j - i] = '\0';
-    seg[n++].is_index = 0;
-    i = j;
-  }
-  return i == len ? n : -1;
-}
-
 /* lay a value at the place a --set key names (creating absent keys); `where` names it in messages */
-static int set_place(hx_yld *ld, hx_ynode *root, const hx_seg *seg, int nseg, hx_ynode *val,
+static int set_place(hx_yld *ld, hx_ynode *root, const hx_ykey_seg *seg, int nseg, hx_ynode *val,
                      const char *where, int src, int line)
 {
   hx_ynode *cur = root;
@@ -264,8 +230,8 @@ static int set_apply(hx_yld *ld, hx_ynode *root, const char *set, int k)
   }
   char where[HX_YKEY_MAX];
   snprintf(where, sizeof(where), "%.*s", (int)(eq - set), set);
-  hx_seg seg[32];
-  int nseg = set_split(set, (size_t)(eq - set), seg, 32);
+  hx_ykey_seg seg[HX_YKEY_SEGS];
+  int nseg = hx_ykey_split(set, (size_t)(eq - set), seg, HX_YKEY_SEGS);
   if (nseg <= 0) {
     return hx_yerr_at(ld, src, k, where[0] ? where : "(empty)",
                       "malformed key: expected names joined by '.', each optionally followed by [index]");
@@ -296,5 +262,19 @@ hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, i
       root = NULL;
     }
   }
+  return root;
+}
+
+/* one file (no bases, no settings) -> a tree whose root is a mapping */
+hx_ynode *hx_yload_file(hx_yld *ld, const char *path)
+{
+  size_t len = 0;
+  char *text = read_file(path, &len);
+  if (!text) {
+    const char *why = strerror(errno);
+    return hx_yerr_at(ld, hx_yld_add_src(ld, path), 0, "(file)", "cannot read: %s", why), NULL;
+  }
+  hx_ynode *root = file_tree(ld, path, text, len);
+  free(text);
   return root;
 }

@@ -16,4 +16,8 @@
 /* file + bases + settings -> one merged tree whose root is a mapping, or NULL with a message */
 hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, int nsets);
 
+/* one file (no `base:` handling, no settings) -> a tree whose root is a mapping, or NULL with a
+ * message */
+hx_ynode *hx_yload_file(hx_yld *ld, const char *path);
+
 #endif

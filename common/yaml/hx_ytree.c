@@ -1,6 +1,7 @@
 /* hx_ytree: the loader (messages, memory, sources, current key) and the tree's operations. */
 #include "hx_ytree.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -298,4 +299,55 @@ int hx_ytree_merge(hx_yld *ld, hx_ynode *dst, const hx_ynode *over)
   dst->src = over->src;
   dst->line = over->line;
   return 0;
+}
+
+/* split "a.b[2].c" into segments; returns the count, or -1 if malformed */
+int hx_ykey_split(const char *key, size_t len, hx_ykey_seg *seg, int max)
+{
+  int n = 0;
+  size_t i = 0;
+  while (i < len && n < max) {
+    if (key[i] == '[' && n > 0) {
+      char *end = NULL;
+      long v = strtol(key + i + 1, &end, 10);
+      if (end == key + i + 1 || (size_t)(end - key) >= len || *end != ']' || v < 0 || v > INT_MAX) {
+        return -1;
+      }
+      seg[n].is_index = 1;
+      seg[n++].index = (int)v;
+      i = (size_t)(end - key) + 1;
+      continue;
+    }
+    if (n > 0 && key[i++] != '.') {
+      return -1;
+    }
+    size_t j = i;
+    while (j < len && key[j] != '.' && key[j] != '[' && key[j] != ']') {
+      j++;
+    }
+    if (j == i || j - i >= sizeof(seg[n].name)) {
+      return -1;
+    }
+    memcpy(seg[n].name, key + i, j - i);
+    seg[n].name[j - i] = '\0';
+    seg[n++].is_index = 0;
+    i = j;
+  }
+  return i == len ? n : -1;
+}
+
+/* the node a dotted key with [i] indices names, or NULL */
+hx_ynode *hx_yat_path(const hx_ynode *root, const char *key)
+{
+  hx_ykey_seg seg[HX_YKEY_SEGS];
+  int nseg = hx_ykey_split(key, strlen(key), seg, HX_YKEY_SEGS);
+  hx_ynode *cur = (hx_ynode *)root;
+  for (int s = 0; cur && s < nseg; s++) {
+    if (seg[s].is_index) {
+      cur = cur->kind == HX_YSEQ && seg[s].index < cur->n ? cur->item[seg[s].index] : NULL;
+    } else {
+      cur = hx_ymap_get(cur, seg[s].name);
+    }
+  }
+  return nseg > 0 ? cur : NULL;
 }

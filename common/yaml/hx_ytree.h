@@ -13,6 +13,14 @@
 
 #define HX_YKEY_MAX 256       /* longest dotted key in a message */
 #define HX_YMSG_MAX 768       /* longest message body */
+#define HX_YKEY_SEGS 32       /* most segments of a dotted key */
+
+/* one segment of a dotted key ("a.b[2].c" has four): a name, or an index */
+typedef struct {
+  char name[HX_YKEY_MAX];  /* the key (segments that are not indices) */
+  int index;               /* the index (segments that are), >= 0 */
+  int is_index;            /* 1 for "[i]" */
+} hx_ykey_seg;
 
 typedef enum { HX_YSCALAR = 0, HX_YSEQ, HX_YMAP } hx_ykind;
 
@@ -106,5 +114,12 @@ int hx_ymerges(const hx_ynode *base, const hx_ynode *over);
 
 /* lay `over` onto `dst` (both mappings): mappings merge key by key, anything else replaces */
 int hx_ytree_merge(hx_yld *ld, hx_ynode *dst, const hx_ynode *over);
+
+/* split a dotted key with [i] indices ("a.b[2].c", len bytes) into at most max segments;
+ * returns the count, or -1 if malformed */
+int hx_ykey_split(const char *key, size_t len, hx_ykey_seg *seg, int max);
+
+/* the node a dotted key with [i] indices names under root ("arm.joints[2].origin[0]"), or NULL */
+hx_ynode *hx_yat_path(const hx_ynode *root, const char *key);
 
 #endif

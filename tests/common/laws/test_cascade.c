@@ -748,7 +748,7 @@ static void test_section(void)
     {"cascade:\n  rate_kp: [1, 2]\n",
      "b.yaml:2: cascade.rate_kp: expected a number or [x, y, z] (got 2 numbers)"},
     {"cascade:\n  period: -1\n", "b.yaml:2: cascade.period: must be > 0 (got -1)"},
-    {"cascade:\n  mass: '3'\n", "b.yaml:2: cascade.mass: expected plain numbers"},
+    {"cascade:\n  mass: '3'\n", "b.yaml:2: cascade.mass: expected a number, got the quoted string '3'"},
     {"cascade:\n  inertia: [1, 2, -3]\n",
      "b.yaml:2: cascade.inertia: must be symmetric and positive definite"},
     {"cascade: 3\n", "b.yaml:1: cascade: expected a mapping"},
