@@ -14,13 +14,15 @@
 #include "hx_fit.h"
 #include "hx_math.h"
 #include "hx_scenario.h"
+#include "hx_yoverlay.h"
+#include "hx_yparse.h"
+#include "hx_yschema.h"
 
 #include <errno.h>
 #include <getopt.h>
 #include <libgen.h>
 #include <limits.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -56,14 +58,22 @@ typedef struct {
   double factor[FIT_MAX_KEYS];     /* key value = factor * parameter */
 } fit_param;
 
+/* one figure's row of the tables file, before it is stored in hx_fit_tables' columns */
+typedef struct {
+  double max, min;                 /* m or kg m^2, max > min */
+  double weight;                   /* >= 0; 0 leaves the figure out of the fit */
+} fit_entry;
+
 /* what the tables file holds */
 typedef struct {
   char source[128];                /* where the tables come from */
   hx_fit_about about;              /* what the tables' inertia is about */
+  fit_entry entry[HX_FIT_NFIG];    /* the tables as read, in hx_fit's figure order */
   hx_fit_tables t;                 /* the tables, weights and scales */
   int n_par;                       /* parameters */
   fit_param par[HX_FIT_MAX_PAR];
 } fit_spec;
+_Static_assert(sizeof(hx_fit_about) == sizeof(int), "inertia_about is read as an enum");
 
 /* the state of one fit */
 typedef struct {
@@ -112,19 +122,6 @@ static void usage(FILE *out)
           "\n"
           "A residual is weight * (ours - table) / (the table's max - min of that figure); the\n"
           "cost is their sum of squares. Units: m for the CG, kg m^2 for the inertia.\n");
-}
-
-/* print "FILE:LINE: KEY: message" */
-static void spec_error(const char *file, int line, const char *key, const char *fmt, ...)
-  __attribute__((format(printf, 4, 5)));
-static void spec_error(const char *file, int line, const char *key, const char *fmt, ...)
-{
-  va_list ap;
-  fprintf(stderr, "%s:%d: %s: ", file, line, key);
-  va_start(ap, fmt);
-  vfprintf(stderr, fmt, ap);
-  va_end(ap);
-  fputc('\n', stderr);
 }
 
 /* parse --weight FIG=W; 0, or -1 with a message */
@@ -226,236 +223,157 @@ static int parse_args(int argc, char **argv, fit_opts *o)
   return 0;
 }
 
-/* 0 if every key of map is in allowed (NULL-terminated), else -1 with a message */
-static int check_keys(const char *file, struct fy_node *map, const char *at, const char *const *allowed)
+/* ------------------------------------------------------------ the tables file */
+
+/* a table entry's max above its min */
+static int check_entry(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
 {
-  void *it = NULL;
-  struct fy_node_pair *pair;
-  while ((pair = fy_node_mapping_iterate(map, &it)) != NULL) {
-    char key[128], valid[256] = "";
-    if (!cli_yaml_text(fy_node_pair_key(pair), key, sizeof key))
-      continue;
-    int ok = 0;
-    for (int i = 0; allowed[i]; i++) {
-      ok |= strcmp(key, allowed[i]) == 0;
-      snprintf(valid + strlen(valid), sizeof valid - strlen(valid), "%s%s", i ? ", " : "", allowed[i]);
-    }
-    if (!ok) {
-      spec_error(file, cli_yaml_line(fy_node_pair_key(pair)), at[0] ? at : key,
-                 "unknown key%s%s (valid keys: %s)", at[0] ? " " : "", at[0] ? key : "", valid);
+  const fit_entry *e = base;
+  if (!(e->max > e->min))
+    return hx_yfail_key(ld, map, parent, "max", "must be > min (got %g <= %g)", e->max, e->min);
+  return 0;
+}
+
+static const hx_yfield entry_f[] = {
+  HX_YREQ("max", HX_FT_NUM, fit_entry, max, HX_CK_NONE),
+  HX_YREQ("min", HX_FT_NUM, fit_entry, min, HX_CK_NONE),
+  HX_YOPT("weight", HX_FT_NUM, fit_entry, weight, HX_CK_NONNEG, 1),
+};
+static const hx_ytable entry_tab = HX_YTABLE(entry_f, NULL, check_entry);
+
+/* the figures in hx_fit's order (hx_fit_figure_name) */
+#define ENTRY(fig, i) HX_YREQ(fig, HX_FT_SUB, fit_spec, entry[i], HX_CK_NONE, .sub = &entry_tab)
+static const hx_yfield tables_f[] = {
+  ENTRY("X_B", 0), ENTRY("Y_B", 1), ENTRY("Z_B", 2), ENTRY("Jxx", 3), ENTRY("Jyy", 4),
+  ENTRY("Jzz", 5), ENTRY("Jxy", 6), ENTRY("Jxz", 7), ENTRY("Jyz", 8),
+};
+static const hx_ytable tables_tab = HX_YTABLE(tables_f, NULL, NULL);
+
+/* a parameter's range [lo, hi] */
+static int read_param_range(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *base)
+{
+  fit_param *p = base;
+  double v[2];
+  (void)parent;
+  if (hx_yval_numbers(ld, n, 2, 2, 1, v) < 0)
+    return -1;
+  if (!(v[0] < v[1]))
+    return hx_yfail(ld, n, "expected [lo, hi] with lo < hi (got [%g, %g])", v[0], v[1]);
+  p->lo = v[0];
+  p->hi = v[1];
+  return 0;
+}
+
+/* a parameter's keys {KEY: factor, ...}, each factor a nonzero number */
+static int read_param_keys(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *base)
+{
+  fit_param *p = base;
+  (void)parent;
+  if (n->kind != HX_YMAP || n->n < 1 || n->n > FIT_MAX_KEYS)
+    return hx_yfail(ld, n, "expected a mapping of 1 to %d {KEY: factor}", FIT_MAX_KEYS);
+  for (int k = 0; k < n->n; k++) {
+    size_t mark = hx_ykey_push(ld, n->key[k]);
+    int rc = hx_yval_number(ld, n->item[k], 0, &p->factor[k]);
+    if (rc == 0 && p->factor[k] == 0.0)
+      rc = hx_yfail(ld, n->item[k], "the factor must not be 0");
+    if (rc == 0 && strlen(n->key[k]) >= sizeof p->key[k])
+      rc = hx_yfail(ld, n->item[k], "key too long (at most %zu characters)", sizeof p->key[k] - 1);
+    hx_ykey_pop(ld, mark);
+    if (rc != 0)
       return -1;
-    }
+    snprintf(p->key[k], sizeof p->key[k], "%s", n->key[k]);
   }
+  p->n_keys = n->n;
   return 0;
 }
 
-/* a required number at map.key; 0, or -1 with a message (line: the mapping's, for a missing key) */
-static int get_number(const char *file, struct fy_node *map, int map_line, const char *at,
-                      const char *key, double *out)
+/* a parameter has a name */
+static int check_param(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
 {
-  int line = map_line;
-  char where[192], text[64];
-  snprintf(where, sizeof where, "%s.%s", at, key);
-  struct fy_node *v = cli_yaml_get(map, key, &line);
-  if (!v) {
-    spec_error(file, map_line, where, "missing key");
-    return -1;
-  }
-  if (cli_yaml_number(v, out) != 0) {
-    spec_error(file, cli_yaml_line(v), where, "expected a number, got '%s'",
-               cli_yaml_text(v, text, sizeof text) ? text : "(a collection)");
-    return -1;
-  }
-  return 0;
+  const fit_param *p = base;
+  return p->name[0] ? 0 : hx_yfail_key(ld, map, parent, "name", "must not be empty");
 }
 
-/* one figure's entry {max, min, weight}; 0 or -1 */
-static int parse_entry(const char *file, struct fy_node *v, int line, const char *fig, fit_spec *s)
-{
-  static const char *const keys[] = {"max", "min", "weight", NULL};
-  char at[64];
-  snprintf(at, sizeof at, "tables.%s", fig);
-  int i = hx_fit_figure_index(fig);
-  if (!fy_node_is_mapping(v)) {
-    spec_error(file, line, at, "expected a mapping {max, min, weight}");
-    return -1;
-  }
-  if (check_keys(file, v, at, keys) != 0 || get_number(file, v, line, at, "max", &s->t.max[i]) != 0 ||
-      get_number(file, v, line, at, "min", &s->t.min[i]) != 0)
-    return -1;
-  s->t.weight[i] = 1.0;
-  if (cli_yaml_get(v, "weight", NULL) && get_number(file, v, line, at, "weight", &s->t.weight[i]) != 0)
-    return -1;
-  s->t.scale[i] = s->t.max[i] - s->t.min[i];
-  if (!(s->t.scale[i] > 0.0) || s->t.weight[i] < 0.0) {
-    spec_error(file, line, at, s->t.weight[i] < 0.0 ? "weight must be >= 0" : "max must be > min");
-    return -1;
-  }
-  return 0;
-}
+static const hx_yfield param_f[] = {
+  HX_YREQ("name", HX_FT_STR, fit_param, name, HX_CK_NONE, .cap = sizeof(((fit_param *)0)->name)),
+  HX_YOPT("unit", HX_FT_STR, fit_param, unit, HX_CK_NONE, 0, .cap = sizeof(((fit_param *)0)->unit),
+          .defs = "m"),
+  {.key = "range", .type = HX_FT_CUSTOM, .off = 0, .req = 1, .custom = read_param_range},
+  {.key = "keys", .type = HX_FT_CUSTOM, .off = 0, .req = 1, .custom = read_param_keys},
+};
+static const hx_ytable param_tab = HX_YTABLE(param_f, NULL, check_param);
+static const hx_ylist params_list = {&param_tab, sizeof(fit_param), 1, HX_FIT_MAX_PAR,
+                                     offsetof(fit_spec, par), offsetof(fit_spec, n_par), NULL};
 
-/* the tables: every figure once; 0 or -1 */
-static int parse_tables(const char *file, struct fy_node *root, fit_spec *s)
+/* the entries into hx_fit's columns */
+static int check_spec(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
 {
-  int line = 1;
-  struct fy_node *tables = cli_yaml_get(root, "tables", &line);
-  if (!tables || !fy_node_is_mapping(tables)) {
-    spec_error(file, tables ? line : 1, "tables", tables ? "expected a mapping" : "missing key");
-    return -1;
-  }
-  static const char *const figs[] = {"X_B", "Y_B", "Z_B", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", NULL};
-  if (check_keys(file, tables, "tables", figs) != 0)
-    return -1;
+  fit_spec *s = base;
+  (void)ld, (void)map, (void)parent;
   for (int i = 0; i < HX_FIT_NFIG; i++) {
-    int fline = line;
-    char at[32];
-    snprintf(at, sizeof at, "tables.%s", figs[i]);
-    struct fy_node *v = cli_yaml_get(tables, figs[i], &fline);
-    if (!v) {
-      spec_error(file, line, at, "missing key");
-      return -1;
-    }
-    if (parse_entry(file, v, fline, figs[i], s) != 0)
-      return -1;
+    s->t.max[i] = s->entry[i].max;
+    s->t.min[i] = s->entry[i].min;
+    s->t.weight[i] = s->entry[i].weight;
+    s->t.scale[i] = s->entry[i].max - s->entry[i].min;
   }
   return 0;
 }
 
-/* a parameter's keys {KEY: factor, ...}; 0 or -1 */
-static int parse_param_keys(const char *file, struct fy_node *keys, int line, const char *at, fit_param *p)
-{
-  if (!keys || !fy_node_is_mapping(keys) || fy_node_mapping_item_count(keys) < 1 ||
-      fy_node_mapping_item_count(keys) > FIT_MAX_KEYS) {
-    spec_error(file, line, at, keys ? "expected a mapping of 1 to %d {KEY: factor}" : "missing key",
-               FIT_MAX_KEYS);
-    return -1;
-  }
-  void *it = NULL;
-  struct fy_node_pair *pair;
-  while ((pair = fy_node_mapping_iterate(keys, &it)) != NULL) {
-    int k = p->n_keys++;
-    if (!cli_yaml_text(fy_node_pair_key(pair), p->key[k], sizeof p->key[k]) ||
-        cli_yaml_number(fy_node_pair_value(pair), &p->factor[k]) != 0 || p->factor[k] == 0.0) {
-      spec_error(file, cli_yaml_line(fy_node_pair_key(pair)), at, "expected KEY: factor, a nonzero number");
-      return -1;
-    }
-  }
-  return 0;
-}
+static const char *const about_names[] = {"cg", "o", NULL};   /* indexed by hx_fit_about */
+static const hx_yfield spec_f[] = {
+  HX_YOPT("source", HX_FT_STR, fit_spec, source, HX_CK_NONE, 0, .cap = sizeof(((fit_spec *)0)->source)),
+  HX_YOPT("inertia_about", HX_FT_ENUM, fit_spec, about, HX_CK_NONE, HX_FIT_ABOUT_CG, .names = about_names),
+  {.key = "tables", .type = HX_FT_SUB, .off = 0, .req = 1, .sub = &tables_tab},
+  HX_YREQ("parameters", HX_FT_LIST, fit_spec, par, HX_CK_NONE, .list = &params_list),
+};
+static const hx_ytable spec_tab = HX_YTABLE(spec_f, NULL, check_spec);
 
-/* a parameter's range [lo, hi]; 0 or -1 */
-static int parse_range(const char *file, struct fy_node *range, int line, const char *at, fit_param *p)
-{
-  if (!range || !fy_node_is_sequence(range) || fy_node_sequence_item_count(range) != 2 ||
-      cli_yaml_number(fy_node_sequence_get_by_index(range, 0), &p->lo) != 0 ||
-      cli_yaml_number(fy_node_sequence_get_by_index(range, 1), &p->hi) != 0 || !(p->lo < p->hi)) {
-    spec_error(file, range ? cli_yaml_line(range) : line, at, range ? "expected [lo, hi] with lo < hi"
-               : "missing key");
-    return -1;
-  }
-  return 0;
-}
-
-/* one parameter {name, unit, range, keys}; 0 or -1 */
-static int parse_param(const char *file, struct fy_node *item, int idx, fit_param *p)
-{
-  static const char *const keys[] = {"name", "unit", "range", "keys", NULL};
-  char at[64], where[80];
-  int line = cli_yaml_line(item), kl = line;
-  snprintf(at, sizeof at, "parameters[%d]", idx);
-  if (!fy_node_is_mapping(item)) {
-    spec_error(file, line, at, "expected a mapping {name, unit, range, keys}");
-    return -1;
-  }
-  if (check_keys(file, item, at, keys) != 0)
-    return -1;
-  struct fy_node *name = cli_yaml_get(item, "name", &kl);
-  if (!cli_yaml_text(name, p->name, sizeof p->name) || !p->name[0]) {
-    spec_error(file, name ? kl : line, at, name ? "name: expected a string" : "name: missing key");
-    return -1;
-  }
-  if (!cli_yaml_text(cli_yaml_get(item, "unit", NULL), p->unit, sizeof p->unit))
-    snprintf(p->unit, sizeof p->unit, "m");
-  snprintf(where, sizeof where, "%s.range", at);
-  kl = line;
-  struct fy_node *range = cli_yaml_get(item, "range", &kl);
-  if (parse_range(file, range, kl, where, p) != 0)
-    return -1;
-  snprintf(where, sizeof where, "%s.keys", at);
-  kl = line;
-  struct fy_node *k = cli_yaml_get(item, "keys", &kl);
-  return parse_param_keys(file, k, kl, where, p);
-}
-
-/* the parameter list; 0 or -1 */
-static int parse_parameters(const char *file, struct fy_node *root, fit_spec *s)
-{
-  int line = 1;
-  struct fy_node *list = cli_yaml_get(root, "parameters", &line);
-  int n = list && fy_node_is_sequence(list) ? fy_node_sequence_item_count(list) : -1;
-  if (n < 1 || n > HX_FIT_MAX_PAR) {
-    spec_error(file, list ? line : 1, "parameters", list ? "expected a list of 1 to %d parameters"
-               : "missing key", HX_FIT_MAX_PAR);
-    return -1;
-  }
-  s->n_par = n;
-  for (int i = 0; i < n; i++)
-    if (parse_param(file, fy_node_sequence_get_by_index(list, i), i, &s->par[i]) != 0)
-      return -1;
-  return 0;
-}
-
-/* inertia_about: cg (default) or o; 0 or -1 */
-static int parse_about(const char *file, struct fy_node *root, fit_spec *s)
-{
-  int line = 1;
-  char text[16];
-  struct fy_node *v = cli_yaml_get(root, "inertia_about", &line);
-  s->about = HX_FIT_ABOUT_CG;
-  if (!v)
-    return 0;
-  if (!cli_yaml_text(v, text, sizeof text) || (strcmp(text, "cg") != 0 && strcmp(text, "o") != 0)) {
-    spec_error(file, line, "inertia_about", "expected cg or o");
-    return -1;
-  }
-  s->about = strcmp(text, "o") == 0 ? HX_FIT_ABOUT_O : HX_FIT_ABOUT_CG;
-  return 0;
-}
-
-/* read the tables file; 0, or -1 with a message */
+/* read the tables file; 0, or -1 with "FILE:LINE: KEY: message" */
 static int load_spec(const char *file, fit_spec *s)
 {
-  static const char *const keys[] = {"source", "inertia_about", "tables", "parameters", NULL};
+  char err[1024];
+  hx_yld ld;
+  hx_yld_init(&ld, err, sizeof err);
   memset(s, 0, sizeof *s);
-  FILE *f = fopen(file, "r");
-  if (!f) {
-    spec_error(file, 0, "(file)", "cannot read: %s", strerror(errno));
+  hx_ynode *root = hx_yload_file(&ld, file);
+  int rc = root ? hx_yread_map(&ld, root, root, &spec_tab, s) : -1;
+  hx_yld_free(&ld);
+  if (rc != 0) {
+    fprintf(stderr, "%s\n", err);
     return -1;
   }
-  fclose(f);
-  struct fy_document *doc = fy_document_build_from_file(NULL, file);
-  struct fy_node *root = doc ? fy_document_root(doc) : NULL;
-  int rc = -1;
-  if (!root || !fy_node_is_mapping(root))
-    spec_error(file, 1, doc ? "(root)" : "(syntax)", doc ? "expected a mapping" : "not valid YAML "
-               "(libfyaml's message above)");
-  else if (check_keys(file, root, "", keys) == 0 && parse_about(file, root, s) == 0 &&
-           parse_tables(file, root, s) == 0 && parse_parameters(file, root, s) == 0)
-    rc = 0;
-  if (rc == 0 && !cli_yaml_text(cli_yaml_get(root, "source", NULL), s->source, sizeof s->source))
+  if (!s->source[0])
     snprintf(s->source, sizeof s->source, "%.127s", file);
-  if (doc)
-    fy_document_destroy(doc);
-  return rc;
+  return 0;
+}
+
+/* ------------------------------------------------------------ the scenario */
+
+/* the scenario with the settings laid over it, flattened (so checked whole) and parsed again
+ * into ld; NULL with a message */
+static hx_ynode *flattened_tree(hx_yld *ld, const char *scenario, const char *const *sets, int n)
+{
+  char err[1024];
+  char *text = hx_scenario_flatten(scenario, sets, n, err, sizeof err);
+  if (!text) {
+    fprintf(stderr, "%s\n", err);
+    return NULL;
+  }
+  int src = hx_yld_add_src(ld, scenario), empty = 0;
+  hx_ynode *root = src >= 0 ? hx_yparse(ld, text, strlen(text), src, 0, "(syntax)", &empty) : NULL;
+  free(text);
+  if (!root)
+    cli_error(CMD, "cannot parse the flattened %s", scenario);
+  return root;
 }
 
 /* a parameter's start: the scenario's value of its first key / factor; warns when its keys
  * disagree (the fit sets them all); 0, or -1 if a key is not a number of the scenario */
-static int param_start(const fit_opts *o, struct fy_node *root, fit_param *par)
+static int param_start(const fit_opts *o, const hx_ynode *root, fit_param *par)
 {
   for (int k = 0; k < par->n_keys; k++) {
     double v;
-    if (cli_yaml_number(cli_yaml_at_key(root, par->key[k]), &v) != 0) {
+    if (cli_yaml_number(hx_yat_path(root, par->key[k]), &v) != 0) {
       cli_error(CMD, "%s: parameter %s: '%s' is not a number in %s", o->tables, par->name,
                 par->key[k], o->scenario);
       return -1;
@@ -474,22 +392,13 @@ static int param_start(const fit_opts *o, struct fy_node *root, fit_param *par)
  * scenario; also checks that every key exists; 0, or -1 with a message */
 static int read_starts(const fit_opts *o, fit_spec *s)
 {
-  char err[1024];
-  char *text = hx_scenario_flatten(o->scenario, o->sets.item, o->sets.n, err, sizeof err);
-  if (!text) {
-    fprintf(stderr, "%s\n", err);
-    return -1;
-  }
-  struct fy_document *doc = fy_document_build_from_malloc_string(NULL, text, strlen(text));
-  if (!doc) {
-    free(text);
-    cli_error(CMD, "cannot parse the flattened %s", o->scenario);
-    return -1;
-  }
-  int rc = 0;
+  hx_yld ld;
+  hx_yld_init(&ld, NULL, 0);
+  const hx_ynode *root = flattened_tree(&ld, o->scenario, o->sets.item, o->sets.n);
+  int rc = root ? 0 : -1;
   for (int i = 0; i < s->n_par && rc == 0; i++)
-    rc = param_start(o, fy_document_root(doc), &s->par[i]);
-  fy_document_destroy(doc);
+    rc = param_start(o, root, &s->par[i]);
+  hx_yld_free(&ld);
   return rc;
 }
 
@@ -769,18 +678,18 @@ static void overlay_header(FILE *f, const fit_ctx *c, const char *name, const do
 static int write_overlay(fit_ctx *c, const double *p, double rms)
 {
   const fit_opts *o = c->o;
-  char dir[PATH_MAX], rel[PATH_MAX], err[1024], name[64];
+  char dir[PATH_MAX], rel[PATH_MAX], name[64];
   snprintf(dir, sizeof dir, "%s", o->out);
   if (relative_path(dirname(dir), o->scenario, rel, sizeof rel) != 0) {
     cli_error(CMD, "cannot resolve the folder of %s: %s", o->out, strerror(errno));
     return -1;
   }
   make_sets(c, p);
-  char *text = hx_scenario_flatten(o->scenario, c->sets, c->n_sets, err, sizeof err);
-  struct fy_document *doc = text ? fy_document_build_from_malloc_string(NULL, text, strlen(text)) : NULL;
-  if (!doc) {
-    fprintf(stderr, "%s\n", text ? "cannot parse the flattened scenario" : err);
-    free(text);
+  hx_yld ld;
+  hx_yld_init(&ld, NULL, 0);
+  const hx_ynode *root = flattened_tree(&ld, o->scenario, c->sets, c->n_sets);
+  if (!root) {
+    hx_yld_free(&ld);
     return -1;
   }
   char units[FIT_MAX_SETS][128];
@@ -789,16 +698,16 @@ static int write_overlay(fit_ctx *c, const double *p, double rms)
   FILE *f = fopen(o->out, "w");
   if (!f) {
     cli_error(CMD, "cannot write %s: %s", o->out, strerror(errno));
-    fy_document_destroy(doc);
+    hx_yld_free(&ld);
     return -1;
   }
   overlay_name(o, name, sizeof name);
   overlay_header(f, c, name, p, rms);
   fprintf(f, "base: %s\n\nname: %s\ndescription: \"%.60s with its dimensions fitted to %.100s\"\n\n", rel,
           name, c->sc->name, c->spec->source);
-  int rc = cli_yaml_emit_subset(f, fy_document_root(doc), ptrs, n);
+  int rc = cli_yaml_emit_subset(f, root, ptrs, n);
   rc |= fclose(f) != 0 ? -1 : 0;
-  fy_document_destroy(doc);
+  hx_yld_free(&ld);
   if (rc != 0)
     cli_error(CMD, "error writing %s", o->out);
   return rc;

@@ -1,6 +1,6 @@
 /* cli_report: `hexsim report DIR`, the plots and an HTML page of a run's output folder.
  *
- * It reads summary.json (libfyaml) and the CSV files' headers, finds every plotted column by
+ * It reads summary.json (common/yaml) and the CSV files' headers, finds every plotted column by
  * its header cell "name[unit]" (so a column's position does not matter, and its unit is
  * checked before it is scaled), scans the rows for each quantity's range, writes one gnuplot
  * script DIR/plots/plots.gp (re-runnable by hand: cd DIR/plots && gnuplot plots.gp), runs
@@ -9,6 +9,7 @@
  */
 #include "cli.h"
 #include "cli_yaml.h"
+#include "hx_yoverlay.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -129,7 +130,8 @@ typedef struct {
 typedef struct {
   char run_id[128], scenario[128], status[32], reason[512];
   char steps[32], steps_planned[32], dt[32], sim_time[32], wall_time[32], rate[32], log_every[32];
-  struct fy_document *doc;   /* kept for the metrics */
+  hx_yld ld;                 /* owns the tree, kept for the metrics */
+  hx_ynode *root;            /* summary.json as a tree */
 } rp_summary;
 
 /* everything one report needs */
@@ -315,32 +317,33 @@ static int scan_file(rp_report *r, int which)
 }
 
 /* a scalar of summary.json at a path into buf ("-" when absent or null; numbers to 6 digits) */
-static void summary_text(struct fy_node *root, const char *path, char *buf, size_t len)
+static void summary_text(const hx_ynode *root, const char *path, char *buf, size_t len)
 {
-  struct fy_node *n = fy_node_by_path(root, path, (size_t)-1, FYNWF_DONT_FOLLOW);
+  const hx_ynode *n = hx_yat_path(root, path);
   double v;
   if (!cli_yaml_text(n, buf, len) || strcmp(buf, "null") == 0 || buf[0] == '\0')
     snprintf(buf, len, "-");
-  else if (fy_node_get_style(n) == FYNS_PLAIN && cli_yaml_number(n, &v) == 0)
+  else if (n->plain && cli_yaml_number(n, &v) == 0)
     snprintf(buf, len, "%.6g", v);
 }
 
 /* 0 if the dotted key is in the document, else -1 with "FILE:LINE: KEY: missing key", LINE that
  * of the mapping that lacks it (1 for the top level) */
-static int require_key(const char *path, struct fy_node *root, const char *key)
+static int require_key(const char *path, const hx_ynode *root, const char *key)
 {
-  struct fy_node *node = root;
+  const hx_ynode *node = root;
   int line = 1;
   for (const char *p = key; node && *p;) {
     char name[64];
     size_t n = strcspn(p, ".");
     snprintf(name, sizeof name, "%.*s", (int)n, p);
-    int at = line;
-    node = cli_yaml_get(node, name, &line);
-    if (!node) {
+    int at = line, i = hx_ymap_find(node, name);
+    if (i < 0) {
       cli_error(CMD, "%s:%d: %s: missing key", path, at, key);
       return -1;
     }
+    line = node->key_line[i];
+    node = node->item[i];
     p += n + (p[n] == '.');
   }
   return 0;
@@ -355,10 +358,12 @@ static int read_summary(const char *dir, rp_summary *s)
     cli_error(CMD, "%s: cannot read: %s", path, strerror(errno));
     return -1;
   }
-  s->doc = fy_document_build_from_file(NULL, path);
-  struct fy_node *root = s->doc ? fy_document_root(s->doc) : NULL;
-  if (!root || !fy_node_is_mapping(root)) {
-    cli_error(CMD, "%s: not a JSON object", path);
+  char err[1024];
+  hx_yld_init(&s->ld, err, sizeof err);
+  const hx_ynode *root = s->root = hx_yload_file(&s->ld, path);
+  s->ld.err = NULL;   // the message buffer is this function's; no message comes after loading
+  if (!root) {
+    cli_error(CMD, "%s", err);
     return -1;
   }
   static const char *const required[] = {"run_id", "scenario", "status", "metrics.altitude",
@@ -366,17 +371,17 @@ static int read_summary(const char *dir, rp_summary *s)
   for (size_t i = 0; i < sizeof required / sizeof required[0]; i++)
     if (require_key(path, root, required[i]) != 0)
       return -1;
-  summary_text(root, "/run_id", s->run_id, sizeof s->run_id);
-  summary_text(root, "/scenario", s->scenario, sizeof s->scenario);
-  summary_text(root, "/status", s->status, sizeof s->status);
-  summary_text(root, "/abort_reason", s->reason, sizeof s->reason);
-  summary_text(root, "/steps", s->steps, sizeof s->steps);
-  summary_text(root, "/steps_planned", s->steps_planned, sizeof s->steps_planned);
-  summary_text(root, "/dt_s", s->dt, sizeof s->dt);
-  summary_text(root, "/sim_time_s", s->sim_time, sizeof s->sim_time);
-  summary_text(root, "/wall_time_s", s->wall_time, sizeof s->wall_time);
-  summary_text(root, "/steps_per_s", s->rate, sizeof s->rate);
-  summary_text(root, "/log_every", s->log_every, sizeof s->log_every);
+  summary_text(root, "run_id", s->run_id, sizeof s->run_id);
+  summary_text(root, "scenario", s->scenario, sizeof s->scenario);
+  summary_text(root, "status", s->status, sizeof s->status);
+  summary_text(root, "abort_reason", s->reason, sizeof s->reason);
+  summary_text(root, "steps", s->steps, sizeof s->steps);
+  summary_text(root, "steps_planned", s->steps_planned, sizeof s->steps_planned);
+  summary_text(root, "dt_s", s->dt, sizeof s->dt);
+  summary_text(root, "sim_time_s", s->sim_time, sizeof s->sim_time);
+  summary_text(root, "wall_time_s", s->wall_time, sizeof s->wall_time);
+  summary_text(root, "steps_per_s", s->rate, sizeof s->rate);
+  summary_text(root, "log_every", s->log_every, sizeof s->log_every);
   return 0;
 }
 
@@ -633,11 +638,11 @@ static void html_run(FILE *h, const rp_report *r)
 }
 
 /* one metric cell: the value scaled, or "-" */
-static void html_metric(FILE *h, struct fy_node *loop, const char *key, double scale, const char *fmt)
+static void html_metric(FILE *h, const hx_ynode *loop, const char *key, double scale, const char *fmt)
 {
   double v;
   fputs("<td>", h);
-  if (cli_yaml_number(cli_yaml_get(loop, key, NULL), &v) == 0)
+  if (cli_yaml_number(hx_ymap_get(loop, key), &v) == 0)
     fprintf(h, fmt, scale * v);
   else
     fputs("-", h);
@@ -648,8 +653,7 @@ static void html_metric(FILE *h, struct fy_node *loop, const char *key, double s
 static void html_metrics(FILE *h, const rp_report *r)
 {
   static const char *const loops[] = {"altitude", "roll", "pitch", "yaw"};
-  struct fy_node *metrics = fy_node_by_path(fy_document_root(r->sum.doc), "/metrics", (size_t)-1,
-                                            FYNWF_DONT_FOLLOW);
+  const hx_ynode *metrics = hx_ymap_get(r->sum.root, "metrics");
   fputs("<h2>Step-response figures</h2>\n<p class=\"note\">From summary.json, in the layout of the "
         "paper's Table 6. Response time: 2 % settling; steady-state error: reference minus the mean "
         "of the last 10 % of the run; '-': the loop did not settle, or its step was zero.</p>\n"
@@ -657,9 +661,9 @@ static void html_metrics(FILE *h, const rp_report *r)
         "<th>overshoot (%)</th><th>steady-state error</th><th>largest |error|</th>"
         "<th>step at (s)</th></tr>\n", h);
   for (int i = 0; i < 4; i++) {
-    struct fy_node *loop = cli_yaml_get(metrics, loops[i], NULL);
+    const hx_ynode *loop = hx_ymap_get(metrics, loops[i]);
     char unit[16];
-    if (!cli_yaml_text(cli_yaml_get(loop, "unit", NULL), unit, sizeof unit))
+    if (!cli_yaml_text(hx_ymap_get(loop, "unit"), unit, sizeof unit))
       snprintf(unit, sizeof unit, "?");
     int rad = strcmp(unit, "rad") == 0;
     fprintf(h, "<tr><td>%s</td><td>%s</td>", loops[i], rad ? "deg" : unit);
@@ -802,8 +806,7 @@ int cli_report_write(const char *dir, int quiet)
     clean[n - 1] = '\0';
   r->dir = clean;
   int rc = report(r, quiet);
-  if (r->sum.doc)
-    fy_document_destroy(r->sum.doc);
+  hx_yld_free(&r->sum.ld);
   free(r);
   return rc;
 }

@@ -84,7 +84,7 @@ line=$(grep -n '^tables:' "$TMP/no-jyy.yaml" | cut -d: -f1)
 expect_error 1 "$TMP/no-jyy.yaml:$line: tables.Jyy: missing key" scenarios/manipulator.yaml --tables "$TMP/no-jyy.yaml"
 sed 's/^  Jzz: {max:/  Jzz: {maxi:/' scenarios/paper-tables.yaml > "$TMP/typo.yaml"
 line=$(grep -n 'maxi:' "$TMP/typo.yaml" | cut -d: -f1)
-expect_error 1 "$TMP/typo.yaml:$line: tables.Jzz: unknown key maxi (valid keys: max, min, weight)" \
+expect_error 1 "$TMP/typo.yaml:$line: tables.Jzz.maxi: unknown key (valid keys: max, min, weight)" \
   scenarios/manipulator.yaml --tables "$TMP/typo.yaml"
 sed 's/"airframe.size\[0\]"/"airframe.sizes[0]"/' scenarios/paper-tables.yaml > "$TMP/badkey.yaml"
 expect_error 1 "parameter box_x: 'airframe.sizes[0]' is not a number in scenarios/manipulator.yaml" \
