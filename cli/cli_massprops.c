@@ -3,6 +3,7 @@
  */
 #include "cli.h"
 #include "hx_arm.h"
+#include "hx_fit.h"
 #include "hx_math.h"
 #include "hx_quad.h"
 #include "hx_scenario.h"
@@ -14,9 +15,6 @@
 #include <string.h>
 
 #define CMD "massprops"
-#define N_FIGURES 9   /* cx, cy, cz, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz */
-
-static const char *figure_name[N_FIGURES] = {"X_B", "Y_B", "Z_B", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz"};
 
 /* the six inertia elements in the paper's Table 4 order, as indices into a row-major 3x3 */
 static const char *t4_name[6] = {"Jxx", "Jyy", "Jzz", "Jyz", "Jxy", "Jxz"};
@@ -33,13 +31,6 @@ typedef struct {
   const char *csv;          /* --csv FILE, or NULL */
   long numeric;             /* --numeric [N]: Gauss-Legendre points per cell and axis (0: off) */
 } massprops_opts;
-
-/* extremes of each figure over a sweep, with the pose where each occurs */
-typedef struct {
-  double min[N_FIGURES], max[N_FIGURES];                     /* m or kg m^2 */
-  double q_min[N_FIGURES][HX_MAX_JOINTS], q_max[N_FIGURES][HX_MAX_JOINTS]; /* rad */
-  long poses;                                                /* poses visited */
-} sweep_extremes;
 
 /* print the usage of the subcommand */
 static void usage(FILE *out)
@@ -182,20 +173,6 @@ static int pose_from_opts(const hx_scenario *sc, const massprops_opts *o, double
   return 0;
 }
 
-/* the nine figures of a pose: CG (m) and the six inertia elements about the CG (kg m^2) */
-static void figures_of(const hx_massprops *mp, double f[N_FIGURES])
-{
-  f[0] = mp->c[0];
-  f[1] = mp->c[1];
-  f[2] = mp->c[2];
-  f[3] = mp->J_c[0];
-  f[4] = mp->J_c[4];
-  f[5] = mp->J_c[8];
-  f[6] = mp->J_c[1];
-  f[7] = mp->J_c[2];
-  f[8] = mp->J_c[5];
-}
-
 /* print a 3x3 matrix as JSON rows */
 static void json_matrix(const double m[9])
 {
@@ -292,7 +269,7 @@ static void print_extreme_row(const char *label, const double *v, double (*poses
 }
 
 /* print the sweep's min/max tables in the paper's Table 2 and Table 3 layout */
-static void print_extremes(const hx_scenario *sc, const sweep_extremes *ex, long steps)
+static void print_extremes(const hx_scenario *sc, const hx_fit_extremes *ex, long steps)
 {
   int nj = sc->arm.n_joints;
   printf("Mass properties of %s (%s) over the arm's workspace\n", sc->name, sc->path);
@@ -303,32 +280,16 @@ static void print_extremes(const hx_scenario *sc, const sweep_extremes *ex, long
   printf(" deg\n\n");
   printf("Centre of gravity in B, m (the paper's Table 2)\n        ");
   for (int i = 0; i < 3; i++)
-    printf(" %10s", figure_name[i]);
+    printf(" %10s", hx_fit_figure_name(i));
   printf("\n");
   print_extreme_row("Max", ex->max, (double (*)[HX_MAX_JOINTS])ex->q_max, 0, 3, nj);
   print_extreme_row("Min", ex->min, (double (*)[HX_MAX_JOINTS])ex->q_min, 0, 3, nj);
   printf("\nInertia about the composite CG, kg m^2 (the paper's Table 3)\n        ");
-  for (int i = 3; i < N_FIGURES; i++)
-    printf(" %10s", figure_name[i]);
+  for (int i = 3; i < HX_FIT_NFIG; i++)
+    printf(" %10s", hx_fit_figure_name(i));
   printf("\n");
-  print_extreme_row("Max", ex->max, (double (*)[HX_MAX_JOINTS])ex->q_max, 3, N_FIGURES, nj);
-  print_extreme_row("Min", ex->min, (double (*)[HX_MAX_JOINTS])ex->q_min, 3, N_FIGURES, nj);
-}
-
-/* fold one pose's figures into the extremes */
-static void record_extremes(sweep_extremes *ex, const double f[N_FIGURES], const double *q, int nj)
-{
-  for (int i = 0; i < N_FIGURES; i++) {
-    if (ex->poses == 0 || f[i] < ex->min[i]) {
-      ex->min[i] = f[i];
-      memcpy(ex->q_min[i], q, sizeof(double) * (size_t)nj);
-    }
-    if (ex->poses == 0 || f[i] > ex->max[i]) {
-      ex->max[i] = f[i];
-      memcpy(ex->q_max[i], q, sizeof(double) * (size_t)nj);
-    }
-  }
-  ex->poses++;
+  print_extreme_row("Max", ex->max, (double (*)[HX_MAX_JOINTS])ex->q_max, 3, HX_FIT_NFIG, nj);
+  print_extreme_row("Min", ex->min, (double (*)[HX_MAX_JOINTS])ex->q_min, 3, HX_FIT_NFIG, nj);
 }
 
 /* write the CSV header naming each column and its unit */
@@ -339,18 +300,26 @@ static void csv_header(FILE *csv, const hx_arm_cfg *arm)
   fprintf(csv, "mass_kg,cg_x_m,cg_y_m,cg_z_m,Jxx_kgm2,Jyy_kgm2,Jzz_kgm2,Jxy_kgm2,Jxz_kgm2,Jyz_kgm2\n");
 }
 
-/* write one pose as a CSV row */
-static void csv_row(FILE *csv, const hx_massprops *mp, const double f[N_FIGURES], const double *q, int nj)
+/* the CSV file of a sweep and its joint count */
+typedef struct {
+  FILE *f;
+  int n_joints;
+} csv_out;
+
+/* write one pose as a CSV row (a sweep's per-pose callback; ctx is a csv_out) */
+static void csv_row(void *ctx, const double *q, const hx_massprops *mp, const double f[HX_FIT_NFIG])
 {
-  for (int j = 0; j < nj; j++)
-    fprintf(csv, "%.6f,", hx_rad2deg(q[j]));
-  fprintf(csv, "%.9g", mp->mass);
-  for (int i = 0; i < N_FIGURES; i++)
-    fprintf(csv, ",%.9g", f[i]);
-  fprintf(csv, "\n");
+  const csv_out *csv = ctx;
+  for (int j = 0; j < csv->n_joints; j++)
+    fprintf(csv->f, "%.6f,", hx_rad2deg(q[j]));
+  fprintf(csv->f, "%.9g", mp->mass);
+  for (int i = 0; i < HX_FIT_NFIG; i++)
+    fprintf(csv->f, ",%.9g", f[i]);
+  fprintf(csv->f, "\n");
 }
 
-/* visit the grid, fold the extremes and write the CSV; returns 0, or -1 if FILE cannot be written */
+/* visit the grid (hx_fit's sweep), print the extremes and write the CSV; returns 0, or -1 if
+ * FILE cannot be written */
 static int sweep(const hx_scenario *sc, const massprops_opts *o)
 {
   const hx_arm_cfg *arm = &sc->arm;
@@ -363,20 +332,9 @@ static int sweep(const hx_scenario *sc, const massprops_opts *o)
     }
     csv_header(csv, arm);
   }
-  sweep_extremes ex;
-  memset(&ex, 0, sizeof ex);
-  int idx[HX_MAX_JOINTS] = {0};
-  double q[HX_MAX_JOINTS] = {0}, zero[HX_MAX_JOINTS] = {0};
-  do {
-    hx_arm_grid_pose(arm, idx, (int)o->steps, q);
-    hx_massprops mp;
-    double f[N_FIGURES];
-    hx_arm_massprops(arm, q, zero, zero, &mp);
-    figures_of(&mp, f);
-    record_extremes(&ex, f, q, arm->n_joints);
-    if (csv)
-      csv_row(csv, &mp, f, q, arm->n_joints);
-  } while (hx_arm_grid_next(idx, arm->n_joints, (int)o->steps));
+  hx_fit_extremes ex;
+  csv_out out = {csv, arm->n_joints};
+  hx_fit_sweep_poses(arm, (int)o->steps, HX_FIT_ABOUT_CG, csv ? csv_row : NULL, &out, &ex);
   if (csv && fclose(csv) != 0) {
     cli_error(CMD, "error writing %s", o->csv);
     return -1;

@@ -54,8 +54,9 @@ static void fold(hx_fit_extremes *ex, const double f[HX_FIT_NFIG], const double 
   ex->poses++;
 }
 
-/* extremes of the figures over the grid (the grid of hexsim massprops --sweep) */
-void hx_fit_sweep(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_extremes *ex)
+/* extremes of the figures over the grid, each pose also handed to `pose` */
+void hx_fit_sweep_poses(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_pose_fn pose,
+                        void *ctx, hx_fit_extremes *ex)
 {
   memset(ex, 0, sizeof *ex);
   int idx[HX_MAX_JOINTS] = {0};
@@ -67,7 +68,15 @@ void hx_fit_sweep(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_e
     hx_arm_massprops(arm, q, NULL, NULL, &mp);
     hx_fit_figures(&mp, about, f);
     fold(ex, f, q, arm->n_joints);
+    if (pose)
+      pose(ctx, q, &mp, f);
   } while (hx_arm_grid_next(idx, arm->n_joints, steps));
+}
+
+/* extremes of the figures over the grid (the grid of hexsim massprops --sweep) */
+void hx_fit_sweep(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_extremes *ex)
+{
+  hx_fit_sweep_poses(arm, steps, about, NULL, NULL, ex);
 }
 
 /* weighted, scaled differences: r[2i] the max of figure i, r[2i+1] its min */

@@ -79,8 +79,17 @@ int hx_fit_figure_index(const char *name);
 /* the nine figures of one pose's mass properties, the inertia about `about` */
 void hx_fit_figures(const hx_massprops *mp, hx_fit_about about, double f[HX_FIT_NFIG]);
 
+/* called at every pose of a sweep: the pose q (rad, one per joint), its mass properties and
+ * its nine figures */
+typedef void (*hx_fit_pose_fn)(void *ctx, const double *q, const hx_massprops *mp,
+                               const double f[HX_FIT_NFIG]);
+
 /* extremes of the figures over the grid of steps (>= 2) points per joint */
 void hx_fit_sweep(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_extremes *ex);
+
+/* the same, handing every pose to pose(ctx, ...) (pose may be NULL), in grid order */
+void hx_fit_sweep_poses(const hx_arm_cfg *arm, int steps, hx_fit_about about, hx_fit_pose_fn pose,
+                        void *ctx, hx_fit_extremes *ex);
 
 /* the HX_FIT_NRES residuals of extremes against tables: r[2i] the max of figure i, r[2i+1] its min */
 void hx_fit_table_residuals(const hx_fit_tables *t, const hx_fit_extremes *ex, double r[HX_FIT_NRES]);
