@@ -717,6 +717,13 @@ char *hx_scenario_flatten(const char *path, const char *const *sets, int nsets, 
   // only a valid scenario is flattened, so a receiving host never sees a text that fails
   if (root && read_scenario(&ld, root, path, sc) == 0) {
     char *body = hx_yemit(root);
+    if (body && strlen(body) > (size_t)HX_YTEXT_MAX) {
+      // what is sent must load again where it is received
+      hx_yerr_at(&ld, 0, 0, "(flatten)", "the text is %zu bytes, more than the limit of %ld bytes",
+                 strlen(body), HX_YTEXT_MAX);
+      free(body);
+      body = NULL;
+    }
     if (body) {
       const char *head = "# flattened scenario: bases and settings merged\n";
       text = malloc(strlen(head) + strlen(body) + 1);

@@ -2,49 +2,104 @@
 #include "hx_yoverlay.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "hx_yparse.h"
 
-/* the whole file as a NUL-terminated malloc'd string, or NULL with errno set */
-static char *read_file(const char *path, size_t *len)
+/* what a file that is not a regular one is, for a message */
+static const char *file_kind(mode_t m)
 {
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    return NULL;
-  }
-  size_t cap = 4096, n = 0;
+  return S_ISDIR(m) ? "a directory" : S_ISFIFO(m) ? "a FIFO" : S_ISCHR(m) ? "a character device"
+         : S_ISBLK(m) ? "a block device" : S_ISSOCK(m) ? "a socket" : "of an unknown kind";
+}
+
+/* the rest of fd as a NUL-terminated malloc'd string, expected to be `hint` bytes; NULL with
+ * errno set, or NULL with the limit it breaks in why */
+static char *read_all(int fd, size_t hint, size_t *len, char *why, size_t whylen)
+{
+  size_t cap = hint + 2, n = 0;   // room for one byte more than expected: a file that grew
   char *buf = malloc(cap);
-  while (buf) {
-    errno = 0;
-    n += fread(buf + n, 1, cap - n - 1, f);
-    if (ferror(f)) {
-      int e = errno ? errno : EIO;   // a directory reads as EISDIR
-      free(buf);
-      buf = NULL;
-      errno = e;
-      break;
-    }
-    if (feof(f)) {
-      buf[n] = '\0';
-      break;
-    }
-    char *bigger = realloc(buf, 2 * cap);
-    if (!bigger) {
-      free(buf);
-      buf = NULL;
+  for (;;) {
+    if (!buf) {
       errno = ENOMEM;
+      return NULL;
+    }
+    ssize_t r = read(fd, buf + n, cap - 1 - n);
+    if (r < 0 && errno == EINTR) {
+      continue;
+    }
+    if (r < 0) {
+      int e = errno;
+      free(buf);
+      errno = e;
+      return NULL;
+    }
+    if (r == 0) {
       break;
     }
-    buf = bigger;
-    cap *= 2;
+    n += (size_t)r;
+    if (n > (size_t)HX_YTEXT_MAX) {
+      snprintf(why, whylen, "more than the limit of %ld bytes", HX_YTEXT_MAX);
+      free(buf);
+      return NULL;
+    }
+    if (n == cap - 1) {
+      char *bigger = realloc(buf, 2 * cap);
+      if (!bigger) {
+        free(buf);
+      }
+      buf = bigger;
+      cap *= 2;
+    }
   }
-  fclose(f);
+  buf[n] = '\0';
   *len = n;
   return buf;
+}
+
+/* the whole of a regular file of at most HX_YTEXT_MAX bytes as a NUL-terminated malloc'd string;
+ * NULL with errno set (why empty), or NULL with the limit it breaks in why */
+static char *read_file(const char *path, size_t *len, char *why, size_t whylen)
+{
+  why[0] = '\0';
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (fstat then refuses it)
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    return NULL;
+  }
+  struct stat st;
+  char *text = NULL;
+  if (fstat(fd, &st) != 0) {
+    snprintf(why, whylen, "cannot read: %s", strerror(errno));
+  } else if (!S_ISREG(st.st_mode)) {
+    snprintf(why, whylen, "not a regular file (%s)", file_kind(st.st_mode));
+  } else if (st.st_size > HX_YTEXT_MAX) {
+    snprintf(why, whylen, "%lld bytes, more than the limit of %ld bytes", (long long)st.st_size,
+             HX_YTEXT_MAX);
+  } else {
+    text = read_all(fd, (size_t)st.st_size, len, why, whylen);
+  }
+  int e = errno;
+  close(fd);
+  errno = e;
+  return text;
+}
+
+/* "cannot read: ..." at the file, or what limit it breaks, for a file that read_file refused */
+static int file_error(hx_yld *ld, const char *path, const char *why)
+{
+  const char *os = strerror(errno);
+  int src = hx_yld_add_src(ld, path);
+  if (why[0]) {
+    return hx_yerr_at(ld, src, 0, "(file)", "%s", why);
+  }
+  return hx_yerr_at(ld, src, 0, "(file)", "cannot read: %s", os);
 }
 
 /* the chain of files being loaded, to detect base cycles */
@@ -126,13 +181,16 @@ static hx_ynode *file_tree(hx_yld *ld, const char *path, const char *text, size_
 static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from_src, int from_line)
 {
   size_t len = 0;
-  char *text = read_file(path, &len);
+  char why[HX_YMSG_MAX / 2];
+  char *text = read_file(path, &len, why, sizeof(why));
+  if (!text && from_src < 0) {
+    return file_error(ld, path, why), NULL;
+  }
   if (!text) {
-    const char *why = strerror(errno);
-    if (from_src < 0) {
-      return hx_yerr_at(ld, hx_yld_add_src(ld, path), 0, "(file)", "cannot read: %s", why), NULL;
+    if (why[0]) {
+      return hx_yerr_at(ld, from_src, from_line, "base", "'%s': %s", path, why), NULL;
     }
-    return hx_yerr_at(ld, from_src, from_line, "base", "cannot read '%s': %s", path, why), NULL;
+    return hx_yerr_at(ld, from_src, from_line, "base", "cannot read '%s': %s", path, strerror(errno)), NULL;
   }
   char *real = realpath(path, NULL);
   for (int i = 0; real && i < ch->n; i++) {
@@ -269,10 +327,10 @@ hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, i
 hx_ynode *hx_yload_file(hx_yld *ld, const char *path)
 {
   size_t len = 0;
-  char *text = read_file(path, &len);
+  char why[HX_YMSG_MAX / 2];
+  char *text = read_file(path, &len, why, sizeof(why));
   if (!text) {
-    const char *why = strerror(errno);
-    return hx_yerr_at(ld, hx_yld_add_src(ld, path), 0, "(file)", "cannot read: %s", why), NULL;
+    return file_error(ld, path, why), NULL;
   }
   hx_ynode *root = file_tree(ld, path, text, len);
   free(text);

@@ -20,6 +20,7 @@ typedef struct {
   int fixed_line;     /* > 0: every node gets this line (a --set value) */
   const char *key;    /* key named by syntax errors */
   hx_anchor *anchors; /* anchors defined so far */
+  int depth;          /* sequences and mappings open around the node being parsed */
 } hx_parse;
 
 /* the syntax error libfyaml reported, as a message; returns -1 */
@@ -106,6 +107,12 @@ static int parse_map_pairs(hx_parse *ps, hx_ynode *map)
       return -1;
     }
     size_t mark = hx_ykey_push(ps->ld, key);
+    if (map->n >= HX_YKEYS_MAX) {
+      hx_yerr_at(ps->ld, ps->src, kline, ps->ld->key, "more than the limit of %d keys in one mapping",
+                 HX_YKEYS_MAX);
+      hx_ykey_pop(ps->ld, mark);
+      return -1;
+    }
     if (hx_ymap_find(map, key) >= 0) {
       hx_yerr_at(ps->ld, ps->src, kline, ps->ld->key, "duplicate key");
       hx_ykey_pop(ps->ld, mark);
@@ -143,6 +150,16 @@ static int parse_anchor(hx_parse *ps, struct fy_token *tok, const hx_ynode *n)
   return 0;
 }
 
+/* nodes in a tree (a tree is at most HX_YDEPTH_MAX deep) */
+static long count_nodes(const hx_ynode *n)
+{
+  long c = 1;
+  for (int i = 0; i < n->n; i++) {
+    c += count_nodes(n->item[i]);
+  }
+  return c;
+}
+
 /* the node an alias names, copied */
 static hx_ynode *parse_alias(hx_parse *ps, struct fy_event *ev, int line)
 {
@@ -153,6 +170,13 @@ static hx_ynode *parse_alias(hx_parse *ps, struct fy_event *ev, int line)
   }
   for (const hx_anchor *a = ps->anchors; a; a = a->next) {
     if (strcmp(a->name, name) == 0) {
+      // counted before copying: nested aliases grow exponentially ("billion laughs")
+      ps->ld->alias_nodes += count_nodes(a->node);
+      if (ps->ld->alias_nodes > HX_YALIAS_MAX) {
+        hx_yerr_at(ps->ld, ps->src, line, ps->ld->key, "aliases expand to more than the limit of %ld nodes",
+                   HX_YALIAS_MAX);
+        return NULL;
+      }
       return hx_ynode_copy(ps->ld, a->node);
     }
   }
@@ -205,7 +229,12 @@ static hx_ynode *parse_node(hx_parse *ps, struct fy_event *ev, int hint)
     return NULL;
   }
   fy_parser_event_free(ps->fyp, ev);
+  if (n->kind != HX_YSCALAR && ++ps->depth > HX_YDEPTH_MAX) {
+    hx_yerr_at(ps->ld, ps->src, line, ps->ld->key, "more than the limit of %d nested levels", HX_YDEPTH_MAX);
+    return NULL;
+  }
   int rc = n->kind == HX_YSEQ ? parse_seq_items(ps, n) : n->kind == HX_YMAP ? parse_map_pairs(ps, n) : 0;
+  ps->depth -= n->kind != HX_YSCALAR;
   return rc < 0 ? NULL : n;
 }
 
@@ -300,6 +329,11 @@ hx_ynode *hx_yparse(hx_yld *ld, const char *text, size_t len, int src, int fixed
                     const char *key, int *empty)
 {
   *empty = 0;
+  if (len > (size_t)HX_YTEXT_MAX) {
+    hx_yerr_at(ld, src, fixed_line > 0 ? fixed_line : 0, key, "%zu bytes, more than the limit of %ld bytes",
+               len, HX_YTEXT_MAX);
+    return NULL;
+  }
   if (utf8_check(ld, text, len, src, fixed_line, key) < 0) {
     return NULL;
   }

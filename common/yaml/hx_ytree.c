@@ -148,6 +148,10 @@ void hx_ykey_pop(hx_yld *ld, size_t mark)
 /* a new node of the given kind */
 hx_ynode *hx_ynode_new(hx_yld *ld, hx_ykind kind, int src, int line)
 {
+  if (++ld->nodes > HX_YNODES_MAX) {
+    hx_yerr_at(ld, src, line, ld->key, "more than the limit of %ld YAML nodes", HX_YNODES_MAX);
+    return NULL;
+  }
   hx_ynode *n = hx_yalloc(ld, sizeof(*n));
   if (n) {
     n->kind = kind;

@@ -15,6 +15,15 @@
 #define HX_YMSG_MAX 768       /* longest message body */
 #define HX_YKEY_SEGS 32       /* most segments of a dotted key */
 
+/* The loader's limits, so that no input costs more than a few tens of MB and a fraction of a
+ * second before its message (docs/scenario.md, "Limits"); each refusal names the file, the line
+ * and the limit. */
+#define HX_YTEXT_MAX (256L << 10) /* bytes of one file or text (256 KiB) */
+#define HX_YNODES_MAX 100000L     /* nodes of one load: every file, base and setting, aliases' copies */
+#define HX_YALIAS_MAX 10000L      /* nodes copied by aliases in one load */
+#define HX_YDEPTH_MAX 64          /* nested sequences and mappings */
+#define HX_YKEYS_MAX 1000         /* keys of one mapping (duplicates are looked for among them) */
+
 /* one segment of a dotted key ("a.b[2].c" has four): a name, or an index */
 typedef struct {
   char name[HX_YKEY_MAX];  /* the key (segments that are not indices) */
@@ -50,6 +59,8 @@ typedef struct {
   char key[HX_YKEY_MAX];      /* dotted key of the node being read ("a.b[2].c") */
   size_t klen;                /* its length, bytes */
   double vscale;              /* unit of the values being read (1, or deg -> rad); HX_FT_VAL */
+  long nodes;                 /* nodes built so far, aliases' copies included (HX_YNODES_MAX) */
+  long alias_nodes;           /* nodes copied by aliases so far (HX_YALIAS_MAX) */
 } hx_yld;
 
 /* start a loader writing its messages to err (err may be NULL) */
@@ -87,7 +98,8 @@ size_t hx_ykey_push_index(hx_yld *ld, int i);
 /* restore the current key to an earlier length */
 void hx_ykey_pop(hx_yld *ld, size_t mark);
 
-/* a new empty node of the given kind at a source and line, or NULL */
+/* a new empty node of the given kind at a source and line, or NULL (with a message past
+ * HX_YNODES_MAX nodes) */
 hx_ynode *hx_ynode_new(hx_yld *ld, hx_ykind kind, int src, int line);
 
 /* append an item (key NULL) to a sequence, or a key/value pair to a mapping */

@@ -5,6 +5,9 @@ test('cli-pendulum', find_program('pendulum.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 test('cli-fit-geometry', find_program('fit.sh'), suite : 'cli', timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
+# The scenario loader's limits: alias bombs, huge files, devices and FIFOs refused at once.
+test('cli-limits', find_program('limits.sh'), suite : 'cli', timeout : 180,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 test('cli-tune', find_program('tune.sh'), suite : 'cli', timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 # `hexsim report` after a short real run over DDS (loopback-only configuration).

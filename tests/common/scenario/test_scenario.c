@@ -21,6 +21,7 @@
 #include "hx_check.h"
 #include "hx_math.h"
 #include "hx_scenario.h"
+#include "hx_ytree.h"
 
 #define ERRLEN 1024
 #define NSHIPPED 4
@@ -310,6 +311,10 @@ static const bad_case bad_cases[] = {
   // the offending key lives in the base file, so the message names that file
   {"tests/bad/base-error.yaml", NULL, "tests/bad/zero-mass.yaml:4: airframe.mass: must be > 0 (got 0)"},
   {"tests/bad/no-such-scenario.yaml", NULL, "tests/bad/no-such-scenario.yaml:0: (file): cannot read: No such file or directory"},
+  // only regular files are read: a device would be read until memory runs out, a FIFO wait forever
+  {"tests/bad/base-dev-zero.yaml", NULL,
+   "tests/bad/base-dev-zero.yaml:2: base: '/dev/zero': not a regular file (a character device)"},
+  {"tests/bad", NULL, "tests/bad:0: (file): not a regular file (a directory)"},
   // bad settings: the source is "--set", the line the setting's number
   {"scenarios/manipulator.yaml", "run.dt", "--set:1: run.dt: expected KEY=VALUE (no '=')"},
   {"scenarios/manipulator.yaml", "run..dt=1",
@@ -587,6 +592,16 @@ static void test_string(void)
   CHECK(hx_scenario_load_string(t3, strlen(t3), "RunParams", &sc, err, sizeof(err)) == -1);
   CHECK_STR(err, "RunParams:1: (root): expected a mapping, got a sequence");
   // infinities only where allowed
+  // a text over the loader's size limit is refused before it is parsed
+  size_t big = (size_t)HX_YTEXT_MAX + 1;
+  char *t4 = malloc(big + 1);
+  if (t4) {
+    memset(t4, '#', big);
+    t4[big] = '\0';
+    CHECK(hx_scenario_load_string(t4, big, "RunParams", &sc, err, sizeof(err)) == -1);
+    CHECK_STR(err, "RunParams:0: (syntax): 262145 bytes, more than the limit of 262144 bytes");
+    free(t4);
+  }
   const char *inf_set[] = {"controller.yaw.u_min=-.inf", "controller.yaw.u_max=.inf"};
   CHECK(load_ok("scenarios/paper-table7.yaml", inf_set, 2, &sc) == 0);
   CHECK(sc.pid.loop[HX_LOOP_YAW].u_min == -INFINITY && sc.pid.loop[HX_LOOP_YAW].u_max == INFINITY);
