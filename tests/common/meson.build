@@ -6,6 +6,8 @@ unit_tests = {
   'signal' : {'traj' : hx_signal_dep, 'metrics' : hx_signal_dep},
   'laws' : {'pid' : hx_laws_dep, 'alloc' : hx_scen_dep, 'openloop' : hx_laws_dep,
             'cascade' : hx_ctl_dep},
+  'yaml' : {'ytree' : hx_yaml_dep, 'yparse' : hx_yaml_dep, 'yoverlay' : hx_yaml_dep,
+             'yemit' : hx_yaml_dep, 'yschema' : hx_yaml_dep},
   'scenario' : {'scenario' : hx_scen_dep},
   'sim' : {'msg' : hx_sim_dep, 'plantsim' : hx_sim_dep, 'armsim' : hx_sim_dep,
            'records' : hx_sim_dep, 'validate' : hx_ctl_dep},
