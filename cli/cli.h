@@ -46,6 +46,11 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 
+/* the run's controller: name (--controller, NULL: the scenario's controller.name) checked against
+ * the controller table and put in sc->controller; 0, or -1 after "unknown controller 'NAME'
+ * (known: ...)" naming the option or the scenario's key */
+int cli_controller(const char *cmd, hx_scenario *sc, const char *name);
+
 /* the last non-empty line of a file (at most len - 1 characters of it), or "" */
 void cli_last_line(const char *path, char *line, size_t len);
 

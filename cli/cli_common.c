@@ -1,5 +1,6 @@
 /* cli_common: argument, file and gnuplot helpers shared by the subcommands. */
 #include "cli.h"
+#include "hx_ctl.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -165,6 +166,21 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 }
 
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
+int cli_controller(const char *cmd, hx_scenario *sc, const char *name)
+{
+  char err[512];
+  if (hx_ctl_check(name ? name : sc->controller, err, sizeof err) == 0) {
+    if (name)
+      snprintf(sc->controller, sizeof sc->controller, "%s", name);
+    return 0;
+  }
+  if (name)
+    cli_error(cmd, "--controller: %s", err);
+  else
+    cli_error(cmd, "%s: controller.name: %s", sc->path, err);
+  return -1;
+}
+
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc)
 {
   char err[1024];

@@ -8,6 +8,7 @@
  * the error plot (gnuplot) to DIR/comparison.png and .svg.
  */
 #include "cli.h"
+#include "hx_ctl.h"
 #include "cli_proc.h"
 #include "hx_compare.h"
 #include "hx_math.h"
@@ -195,15 +196,25 @@ static int massprops_variant(const char *name, char *base, size_t len)
   return yes;
 }
 
-/* fail unless every controller's executable is there, before anything runs */
+/* fail unless every controller is the table's (NAME-massprops: only the cascade's) and its
+ * executable is there, before anything runs */
 static int check_controllers(const cmp_opts *o)
 {
   for (int i = 0; i < o->n; i++) {
-    char base[CMP_NAME_MAX], exe[80], path[1024];
-    massprops_variant(o->names[i], base, sizeof base);
+    char base[CMP_NAME_MAX], exe[80], path[1024], err[512];
+    int mp = massprops_variant(o->names[i], base, sizeof base);
+    if (hx_ctl_check(base, err, sizeof err) != 0) {
+      cli_error(CMD, "--controllers: %s", err);
+      return -1;
+    }
+    if (mp && strcmp(base, "cascade") != 0) {
+      cli_error(CMD, "--controllers: '%s': only the cascade takes the arm's mass properties "
+                "(cascade-massprops)", o->names[i]);
+      return -1;
+    }
     snprintf(exe, sizeof exe, "hexsim-controller-%s", base);
     if (cli_proc_find(exe, path, sizeof path) != 0) {
-      cli_error(CMD, "--controllers: no controller '%s' (%s is not next to hexsim)", o->names[i], exe);
+      cli_error(CMD, "--controllers: no executable %s next to hexsim", exe);
       return -1;
     }
   }

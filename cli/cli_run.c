@@ -385,7 +385,7 @@ static int service_exe(const char *name, const char *controller, cli_proc *p)
 static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
 {
   static char logs[1100];
-  const char *controller = o->controller ? o->controller : sc->controller;
+  const char *controller = sc->controller;
   int n = 0;
   snprintf(logs, sizeof logs, "%s/logs", o->out);
   if (make_dirs(logs) != 0) {
@@ -722,6 +722,10 @@ int cli_run_main(int argc, char **argv)
   }
   static hx_scenario sc;
   if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+    return 1;
+  /* the controller named (--controller, else the scenario's) must be a table entry, in process
+   * or not, before anything starts; a --controller-cmd program is the user's own */
+  if (!o.controller_cmd && cli_controller(CMD, &sc, o.controller) != 0)
     return 1;
   if (!o.run_id[0])
     default_run_id(o.run_id, sizeof o.run_id, sc.name);

@@ -2,7 +2,6 @@
  * (MODEL.md section 6; the search is common/study/hx_tune.c).
  */
 #include "cli.h"
-#include "hx_ctlsim.h"
 #include "hx_math.h"
 #include "hx_tune.h"
 
@@ -257,8 +256,13 @@ int cli_tune_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc, NULL) != 0)
     return 1;
+  if (strcmp(sc.controller, "pid") != 0) {
+    cli_error(CMD, "%s: controller.name: '%s': hexsim tune tunes the pid controller's four loops "
+              "only (try --set controller.name=pid)", o.scenario, sc.controller);
+    return 1;
+  }
   hx_tune_cfg cfg;
   hx_tune_scenario ts;
   hx_tune_result res;

@@ -13,7 +13,7 @@
  *
  * A service is a thin adapter: it takes samples, validates them (svc_val),
  * calls its participant's functions in common/ (hx_plantsim, hx_armsim,
- * hx_ctlsim, hx_records) and writes what they return.
+ * hx_ctl, hx_records) and writes what they return.
  *
  * All the state of a service sits in its own context struct, handed to the
  * Cyclone listeners by argument; the only global is the signal flag. Step

@@ -2,16 +2,26 @@
 #include "svc_ctl.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
-/* answer state st with the law's command and write it (lock held); 0 or -1 */
+#include "hx_armsim.h"
+
+#define SVC_CTL_MAX_OPTS 8   /* service options one controller takes */
+
+/* answer state st with the controller's command and write it (lock held); 0 or -1. The arm's
+ * mass properties of step k are computed here by hx_armsim_massprops, the very function the arm
+ * calls for its ArmMassProps samples (the arm's motion is prescribed by the scenario), rather
+ * than read from that topic: the start-up barrier makes only the arm's writer match the plant */
 static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
 {
   hexsim_ActuatorCommand s;
-  hx_cmd_msg cmd = {0};
+  hx_cmd_msg cmd;
+  hx_massprops mp;
   char err[256];
   dds_return_t rc;
-  if (c->law(c, st, &cmd, err, sizeof(err)) < 0) {
+  hx_armsim_massprops(&c->peer.sc, st->step, &mp);
+  if (hx_ctl_step(&c->ctl, &c->peer.sc, st, &mp, &cmd, err, sizeof(err)) < 0) {
     svc_peer_fail(&c->peer, "%s", err);
     return -1;
   }
@@ -21,7 +31,6 @@ static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
     return -1;
   }
   c->last = st->step;
-  c->next = cmd.step + cmd.hold_steps;
   return 0;
 }
 
@@ -31,11 +40,12 @@ static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
 static void svc_ctl_pump(void *arg)
 {
   svc_ctl *c = arg;
-  int64_t d = c->next - 1 < c->peer.steps - 1 ? c->next - 1 : c->peer.steps - 1;
+  int64_t next = c->ctl.next;
+  int64_t d = next - 1 < c->peer.steps - 1 ? next - 1 : c->peer.steps - 1;
   if (d > c->peer.done)
     svc_peer_done(&c->peer, d);
-  if (hx_val_rejected_total(&c->peer.val_wait) > 0 && c->next < c->peer.steps)
-    svc_peer_wait_for(&c->peer, "plant", "VehicleState", c->next);
+  if (hx_val_rejected_total(&c->peer.val_wait) > 0 && next < c->peer.steps)
+    svc_peer_wait_for(&c->peer, "plant", "VehicleState", next);
 }
 
 /* listener: VehicleState samples, exactly the steps the controller answers */
@@ -49,8 +59,9 @@ static void svc_ctl_on_state(dds_entity_t rd, void *arg)
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++) {
       hx_vehicle_msg st;
+      /* validated (run, numbers, step, writer) and counted; a rejected state is not answered */
       if (!info[i].valid_data || !svc_peer_live(&c->peer) ||
-          !svc_take_vehicle(&c->peer, &c->pin_state, &buf[i], &info[i], c->next, c->last, &st))
+          !svc_take_vehicle(&c->peer, &c->pin_state, &buf[i], &info[i], c->ctl.next, c->last, &st))
         continue;
       if (svc_ctl_answer(c, &st) < 0)
         break;
@@ -59,15 +70,6 @@ static void svc_ctl_on_state(dds_entity_t rd, void *arg)
   if (svc_peer_live(&c->peer))
     svc_ctl_pump(c);
   svc_peer_unlock(&c->peer);
-}
-
-void svc_ctl_init(svc_ctl *c, const svc_args *a, svc_ctl_law law, void *law_state)
-{
-  c->law = law;
-  c->law_state = law_state;
-  c->next = 0;
-  c->last = -1;
-  svc_peer_init(&c->peer, a, "controller", 0, svc_ctl_pump, c);
 }
 
 /* the two data endpoints, matched with the plant before "ready"; 0 or -1 */
@@ -85,19 +87,83 @@ static int svc_ctl_endpoints(svc_ctl *c)
   return svc_peer_ready(&c->peer, m, 2);
 }
 
-int svc_ctl_run(svc_ctl *c)
+/* take the controller's own options out of argv, each found in given[] with its value (NULL:
+ * none), each tried on a blank scenario so that a bad value fails at once; 0, or -1 with a
+ * message */
+static int svc_ctl_take_options(int *argc, char **argv, const svc_ctl_opt *opts, int n,
+                                int *given, const char **value)
 {
-  return svc_ctl_endpoints(c) < 0 ? svc_peer_exit_setup(&c->peer) : svc_peer_run(&c->peer);
+  static hx_scenario blank;
+  char err[512];
+  int j = 1;
+  for (int i = 1; i < *argc; i++) {
+    int k = 0;
+    while (k < n && strcmp(argv[i], opts[k].flag) != 0)
+      k++;
+    if (k == n) {
+      argv[j++] = argv[i];
+    } else if (opts[k].takes_value && i + 1 >= *argc) {
+      fprintf(stderr, "%s: %s needs a value\n", argv[0], argv[i]);
+      return -1;
+    } else {
+      given[k] = 1;
+      value[k] = opts[k].takes_value ? argv[++i] : NULL;
+      if (opts[k].apply(&blank, value[k], err, sizeof(err)) < 0) {
+        fprintf(stderr, "%s: %s: %s\n", argv[0], opts[k].flag, err);
+        return -1;
+      }
+    }
+  }
+  *argc = j;
+  argv[j] = NULL;
+  return 0;
 }
 
-void svc_ctl_command(const hx_vehicle_msg *st, int hold, int n, const double *omega,
-                     const double u[4], int clamped, hx_cmd_msg *cmd)
+/* the options over the run's scenario, then the controller opened; 0, or -1 after
+ * svc_peer_fail (lock held) */
+static int svc_ctl_setup(svc_ctl *c, const char *name, const svc_ctl_opt *opts, int n,
+                         const int *given, const char *const *value)
 {
-  cmd->step = st->step;
-  cmd->t = st->t;
-  cmd->hold_steps = hold;
-  cmd->n_rotors = n;
-  memcpy(cmd->omega, omega, sizeof(cmd->omega));
-  memcpy(cmd->u, u, sizeof(cmd->u));
-  cmd->clamped = clamped;
+  char err[1024];
+  for (int k = 0; k < n; k++)
+    if (given[k] && opts[k].apply(&c->peer.sc, value[k], err, sizeof(err)) < 0) {
+      svc_peer_fail(&c->peer, "%s: %s", opts[k].flag, err);
+      return -1;
+    }
+  if (hx_ctl_open(&c->ctl, name, &c->peer.sc, err, sizeof(err)) < 0) {
+    svc_peer_fail(&c->peer, "%s", err);
+    return -1;
+  }
+  return 0;
+}
+
+int svc_ctl_main(int argc, char **argv, const char *name, const char *what, const svc_ctl_opt *opts,
+                 int n)
+{
+  svc_args a;
+  svc_ctl *c;
+  int given[SVC_CTL_MAX_OPTS] = {0}, r;
+  const char *value[SVC_CTL_MAX_OPTS] = {0};
+  if (n > SVC_CTL_MAX_OPTS || svc_ctl_take_options(&argc, argv, opts, n, given, value) < 0)
+    return SVC_EXIT_SETUP;
+  if ((r = svc_args_parse(&a, argc, argv, 0, what)) != 0)
+    return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
+  svc_signals_install();
+  c = calloc(1, sizeof(*c));
+  if (!c)
+    return SVC_EXIT_SETUP;
+  c->last = -1;
+  svc_peer_init(&c->peer, &a, "controller", 0, svc_ctl_pump, c);
+  if (svc_peer_params(&c->peer) < 0) {
+    r = svc_peer_exit_setup(&c->peer);
+  } else {
+    svc_peer_lock(&c->peer);
+    r = svc_ctl_setup(c, name, opts, n, given, value);
+    svc_peer_unlock(&c->peer);
+    r = r < 0 || svc_ctl_endpoints(c) < 0 ? svc_peer_exit_setup(&c->peer) : svc_peer_run(&c->peer);
+  }
+  svc_peer_fini(&c->peer);
+  hx_ctl_close(&c->ctl);
+  free(c);
+  return r;
 }

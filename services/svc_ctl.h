@@ -1,42 +1,40 @@
-/* svc_ctl: the DDS shell every controller process shares.
+/* svc_ctl: the DDS shell of every controller process, over the controller table (hx_ctl).
  *
  * A controller answers each VehicleState k it receives (the plant sends only
  * the steps a command starts, once granted) with ActuatorCommand k, held for
  * its hold_steps; it reads no grants and has nothing to do between its
  * updates, which it says in its acknowledgements (docs/controllers.md). The
- * shell does that; a controller supplies only its law.
+ * shell does all of that for any entry of the table; a controller's main only
+ * names its entry (and the service options it takes): svc_ctl_main.
  */
 #ifndef SVC_CTL_H
 #define SVC_CTL_H
 
 #include "svc.h"
+#include "hx_ctl.h"
 #include "hx_msg.h"
 
-typedef struct svc_ctl svc_ctl;
+/* a service option of one controller, `FLAG [VALUE]`, laid over the run's scenario before the
+ * controller starts: an override of a scenario key for `hexsim run --controller-cmd` */
+typedef struct {
+  const char *flag;        /* "--massprops" */
+  int takes_value;         /* 1: `FLAG VALUE` */
+  /* lay it over sc (value NULL for a flag without one); 0, or -1 with the reason in err */
+  int (*apply)(hx_scenario *sc, const char *value, char *err, size_t errlen);
+} svc_ctl_opt;
 
-/* a control law: the command answering state st (lock held); 0, or -1 with the reason in err */
-typedef int (*svc_ctl_law)(svc_ctl *c, const hx_vehicle_msg *st, hx_cmd_msg *cmd, char *err,
-                           size_t errlen);
-
-struct svc_ctl {
+typedef struct {
   svc_peer peer;           /* protocol side, participant "controller" */
   dds_entity_t wr_cmd;     /* ActuatorCommand writer */
-  svc_ctl_law law;         /* the controller's own law */
-  void *law_state;         /* its state, handed back through c->law_state */
-  int64_t next;            /* step of the next state expected: the last command's step + hold */
+  hx_ctl ctl;              /* the controller: its table entry, state and schedule */
   int64_t last;            /* step of the last state answered, -1 before */
   svc_pin pin_state;       /* the plant's VehicleState writer */
-};
+} svc_ctl;
 
-/* participant and run-control endpoints of a controller with this law (exits on DDS setup errors) */
-void svc_ctl_init(svc_ctl *c, const svc_args *a, svc_ctl_law law, void *law_state);
-
-/* the data endpoints, matched with the plant, then the run; returns the exit code */
-int svc_ctl_run(svc_ctl *c);
-
-/* the command a law answers state st with: n rotor speeds omega (rad/s, HX_MAX_ROTORS
- * entries) and the virtual inputs u (rad/s), clamped rotors counted, held for hold base steps */
-void svc_ctl_command(const hx_vehicle_msg *st, int hold, int n, const double *omega,
-                     const double u[4], int clamped, hx_cmd_msg *cmd);
+/* the whole controller process of the table's entry `name`: arguments (the standard service
+ * ones, help text `what`, and the n options opts), the run's parameters, the options laid over
+ * its scenario, the entry opened, the run; returns the exit code */
+int svc_ctl_main(int argc, char **argv, const char *name, const char *what, const svc_ctl_opt *opts,
+                 int n);
 
 #endif

@@ -7,14 +7,14 @@
 #include <time.h>
 
 #include "hx_armsim.h"
-#include "hx_ctlsim.h"
+#include "hx_ctl.h"
 #include "hx_plantsim.h"
 #include "hx_records.h"
 
 /* the participants of one run */
 typedef struct {
   hx_plantsim plant;            /* the plant */
-  hx_ctlsim ctl;                /* the controller */
+  hx_ctl ctl;                   /* the controller: the scenario's entry of the table */
   hx_records rec;               /* the logger's files */
   hx_vehicle_msg to_ctl;        /* the last state the plant sent the controller */
   hx_cmd_msg cmd;               /* the controller's last command */
@@ -50,10 +50,10 @@ static int cosim_step(const hx_scenario *sc, cosim *c, int64_t k, char *err, siz
 {
   hx_massprops mp;
   hx_plantsim_out out;
-  if (hx_plantsim_needs_command(&c->plant) &&
-      hx_ctlsim_update(sc, &c->ctl, &c->to_ctl, &c->cmd, err, errlen) < 0)
-    return -1;
   hx_armsim_massprops(sc, k, &mp);
+  if (hx_plantsim_needs_command(&c->plant) &&
+      hx_ctl_step(&c->ctl, sc, &c->to_ctl, &mp, &c->cmd, err, errlen) < 0)
+    return -1;
   if (hx_plantsim_step(sc, &c->plant, &c->cmd, &mp, &out, err, errlen) < 0)
     return -1;
   cosim_deliver(sc, c, &out);
@@ -65,7 +65,6 @@ static int cosim_start(const hx_scenario *sc, cosim *c, char *err, size_t errlen
 {
   hx_massprops mp0;
   hx_plantsim_out out;
-  hx_ctlsim_init(sc, &c->ctl);
   if (hx_plantsim_init(sc, &c->plant, err, errlen) < 0)
     return -1;
   hx_armsim_massprops(sc, 0, &mp0);
@@ -102,9 +101,16 @@ int hx_cosim_run(const hx_scenario *sc, const char *run_id, const char *out_dir,
     snprintf(res->reason, sizeof(res->reason), "out of memory");
     return -1;
   }
+  /* the controller first: an unknown name or a law that cannot start leaves no files */
+  if (hx_ctl_open(&c->ctl, sc->controller, sc, err, sizeof(err)) < 0) {
+    snprintf(res->reason, sizeof(res->reason), "controller: %s", err);
+    free(c);
+    return -1;
+  }
   if (hx_records_open(sc, &c->rec, out_dir, err, sizeof(err)) < 0) {
     snprintf(res->reason, sizeof(res->reason), "%s", err);
     hx_records_close(&c->rec);
+    hx_ctl_close(&c->ctl);
     free(c);
     return -1;
   }
@@ -121,6 +127,7 @@ int hx_cosim_run(const hx_scenario *sc, const char *run_id, const char *out_dir,
     snprintf(res->reason, sizeof(res->reason), "%s", err);
   r = cosim_finish(sc, c, run_id, res);
   hx_plantsim_free(&c->plant);
+  hx_ctl_close(&c->ctl);
   free(c);
   return r;
 }

@@ -3,7 +3,7 @@
  *
  * The services (services/) are thin adapters: each reads its samples, calls
  * its participant's step functions in common/ (hx_plantsim, hx_armsim,
- * hx_ctlsim, hx_records) and writes its samples. This runner calls the same
+ * the controller table hx_ctl, hx_records) and writes its samples. This runner calls the same
  * functions with the same data, in the order the step protocol defines
  * (docs/protocol.md):
  *   plant start (step 0's mass properties) -> state 0;
@@ -30,8 +30,10 @@ typedef struct {
   char reason[256];       /* why it stopped early ("" when completed) */
 } hx_cosim_result;
 
-/* run the scenario in process, writing the log files into out_dir (created) under run id
- * run_id (NULL: "inprocess"); 0 when completed, -1 with res->reason when it failed (the files
+/* run the scenario in process with its controller (sc->controller, an entry of hx_ctl's table),
+ * writing the log files into out_dir (created) under run id run_id (NULL: "inprocess"); an
+ * unknown controller or one that cannot start is a setup error (res->started 0, no files);
+ * 0 when completed, -1 with res->reason when it failed (the files
  * then hold every complete row up to the failure and summary.json says "aborted") */
 int hx_cosim_run(const hx_scenario *sc, const char *run_id, const char *out_dir, hx_cosim_result *res);
 

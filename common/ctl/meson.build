@@ -1,5 +1,8 @@
-# hx_ctl: the controllers as participants: each law over the scenario and the samples.
-hx_ctl = static_library('hx_ctl', 'hx_ctlsim.c', 'hx_cascade_scen.c',
+# hx_ctl: the controllers as one table (hx_ctl), each entry a law over the scenario and the
+# samples: the paper's PIDs, the cascade (its scenario-facing configuration in hx_cascade_scen),
+# open loop, and the template.
+hx_ctl = static_library('hx_ctl', 'hx_ctl.c', 'hx_ctl_pid.c', 'hx_ctl_cascade.c',
+  'hx_ctl_openloop.c', 'hx_ctl_template.c', 'hx_cascade_scen.c',
   dependencies : [hx_sim_dep, fyaml_dep])
 hx_ctl_dep = declare_dependency(link_with : hx_ctl, include_directories : '.',
   dependencies : [hx_sim_dep, fyaml_dep])

@@ -44,6 +44,7 @@ _Static_assert(sizeof(hx_coupling) == sizeof(int), "enum size");
 _Static_assert(sizeof(hx_hold) == sizeof(int), "enum size");
 _Static_assert(sizeof(hx_integ_kind) == sizeof(int), "enum size");
 _Static_assert(sizeof(hx_traj_kind) == sizeof(int), "enum size");
+_Static_assert(sizeof(hx_ol_kind) == sizeof(int), "enum size");
 
 /* ---------------------------------------------------------------- the tree */
 
@@ -2037,6 +2038,15 @@ static const hx_field init_f[] = {
 };
 static const hx_table init_tab = TABLE(init_f, NULL, NULL);
 
+/* openloop: the open-loop controller's channels and its table of deviations (a path, resolved
+ * against the file that names it by resolve_paths) */
+static const char *const ol_kind_names[] = {"rotor", "virtual", "wrench", NULL};
+static const hx_field openloop_f[] = {
+  OPT("kind", FT_ENUM, hx_scenario, openloop_kind, CK_NONE, HX_OL_ROTOR, .names = ol_kind_names),
+  OPT("table", FT_STR, hx_scenario, openloop_table, CK_NONE, 0, .cap = HX_PATH_MAX),
+};
+static const hx_table openloop_tab = TABLE(openloop_f, NULL, NULL);
+
 /* a mapping that only groups keys: its fields' offsets are from the scenario itself */
 #define GROUP(k, t) {.key = (k), .type = FT_SUB, .off = 0, .req = 1, .sub = (t)}
 static const hx_field root_f[] = {
@@ -2053,6 +2063,7 @@ static const hx_field root_f[] = {
   {.key = "settling_band", .type = FT_SUB, .off = 0, .sub = &band_tab},
   GROUP("initial", &init_tab),
   {.key = "cascade", .type = FT_CUSTOM, .off = 0, .custom = read_cascade},
+  {.key = "openloop", .type = FT_SUB, .off = 0, .sub = &openloop_tab},
 };
 
 /* absent north / east references hold the initial position */
@@ -2086,12 +2097,28 @@ static int read_scenario(hx_ld *ld, hx_node *root, const char *path, hx_scenario
   return 0;
 }
 
-/* file + bases + settings -> one merged tree, or NULL with a message */
+/* keys naming a file, relative to the file that names them: openloop.table */
+static int resolve_paths(hx_ld *ld, hx_node *root)
+{
+  hx_node *ol = map_get(root, "openloop");
+  hx_node *t = ol && ol->kind == HN_MAP ? map_get(ol, "table") : NULL;
+  if (!t || t->kind != HN_SCALAR || !t->text[0]) {
+    return 0;
+  }
+  t->text = base_path(ld, ld->src[t->src], t->text);
+  return t->text ? 0 : -1;
+}
+
+/* file + bases + settings -> one merged tree, or NULL with a message; the files' relative
+ * paths resolved (a setting's stay relative to the working directory) */
 static hx_node *load_tree(hx_ld *ld, const char *path, const char *const *sets, int nsets)
 {
   hx_chain ch;
   memset(&ch, 0, sizeof(ch));
   hx_node *root = load_chain(ld, path, &ch, -1, 0);
+  if (root && resolve_paths(ld, root) < 0) {
+    root = NULL;
+  }
   for (int k = 0; root && k < nsets; k++) {
     if (set_apply(ld, root, sets[k], k + 1) < 0) {
       root = NULL;

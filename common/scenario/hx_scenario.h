@@ -18,6 +18,7 @@
 #include "hx_cascade_keys.h"
 #include "hx_dyn.h"
 #include "hx_integ.h"
+#include "hx_openloop.h"
 #include "hx_pid.h"
 #include "hx_traj.h"
 
@@ -54,6 +55,10 @@ typedef struct {
 
   int n_cascade;                    /* keys in the `cascade:` section (0: none) */
   hx_cascade_setting cascade[HX_CASC_MAX_SETTINGS]; /* the cascade controller's settings, in file order */
+
+  hx_ol_kind openloop_kind;         /* the open-loop controller's channels (`openloop.kind`) */
+  char openloop_table[HX_PATH_MAX]; /* its table of deviations from the hover trim: a path
+                                     * relative to the working directory ("" none) */
 } hx_scenario;
 
 /* base steps each controller command holds for: the scenario's controller period, at least 1 */

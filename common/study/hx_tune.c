@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "hx_armsim.h"
-#include "hx_ctlsim.h"
+#include "hx_ctl.h"
 #include "hx_plantsim.h"
 
 #define TUNE_SKIP 2          /* extrema of the transient, not classified */
@@ -292,29 +292,30 @@ static void tune_sample(const hx_tune_scenario *ts, const hx_scenario *sc, const
 static int tune_steps(const hx_tune_scenario *ts, const hx_scenario *sc, hx_plantsim *p,
                       hx_tune_trace *tr, char *err, size_t errlen)
 {
-  hx_ctlsim c;
+  hx_ctl c;
   hx_massprops mp;
   hx_plantsim_out out;
   hx_vehicle_msg to_ctl;
   hx_cmd_msg cmd;
   char msg[256];
-  hx_ctlsim_init(sc, &c);
   hx_armsim_massprops(sc, 0, &mp);
-  if (hx_plantsim_start(sc, p, &mp, &out, err, errlen) < 0)
+  if (hx_plantsim_start(sc, p, &mp, &out, err, errlen) < 0 ||
+      hx_ctl_open(&c, "pid", sc, err, errlen) < 0)
     return -1;
   to_ctl = out.state;
   for (int64_t k = 0; k < sc->steps && !tr->failed; k++) {
+    hx_armsim_massprops(sc, k, &mp);
     if (hx_plantsim_needs_command(p)) {
       tune_sample(ts, sc, &to_ctl, tr);
-      if (hx_ctlsim_update(sc, &c, &to_ctl, &cmd, msg, sizeof(msg)) < 0)
+      if (hx_ctl_step(&c, sc, &to_ctl, &mp, &cmd, msg, sizeof(msg)) < 0)
         tr->failed = 1;
     }
-    hx_armsim_massprops(sc, k, &mp);
     if (!tr->failed && hx_plantsim_step(sc, p, &cmd, &mp, &out, msg, sizeof(msg)) < 0)
       tr->failed = 1;
     if (out.send_state)
       to_ctl = out.state;
   }
+  hx_ctl_close(&c);
   return 0;
 }
 

@@ -10,7 +10,6 @@
 #include <time.h>
 
 #include "hx_armsim.h"
-#include "hx_ctlsim.h"
 #include "hx_validate.h"
 
 /* monotonic time, s */

@@ -9,7 +9,7 @@ unit_tests = {
   'scenario' : {'scenario' : hx_scen_dep},
   'sim' : {'msg' : hx_sim_dep, 'plantsim' : hx_sim_dep, 'armsim' : hx_sim_dep,
            'records' : hx_sim_dep, 'validate' : hx_ctl_dep},
-  'ctl' : {'ctlsim' : hx_ctl_dep},
+  'ctl' : {'ctl' : hx_ctl_dep, 'ctl_pid' : hx_ctl_dep},
   'cosim' : {'cosim' : hx_cosim_dep},
   'ident' : {'pendulum' : hx_ident_dep, 'fit' : hx_ident_dep},
   'study' : {'tune' : hx_study_dep, 'compare' : hx_study_dep},

@@ -21,7 +21,7 @@
 
 #include "fuzz_sample.h"
 #include "hx_armsim.h"
-#include "hx_ctlsim.h"
+#include "hx_ctl.h"
 #include "hx_dyn.h"
 #include "hx_plantsim.h"
 #include "hx_validate.h"
@@ -180,16 +180,22 @@ static void fz_vehicle(const fz_world *w, const hx_vehicle_msg *st)
       !isfinite(st->altitude) || !(fabs(sqrt(n2) - 1) <= 1e-6)) {
     fz_fail("an accepted state with wrong counts, a non-finite number or no unit quaternion", NULL);
   }
-  hx_ctlsim c;
   hx_cmd_msg cmd;
+  hx_massprops mp;
   hx_vehicle_msg s = *st;
   char err[FZ_ERRLEN];
   s.step = 0;
-  hx_ctlsim_init(&w->sc, &c);
-  if (hx_ctlsim_update(&w->sc, &c, &s, &cmd, err, sizeof(err)) == 0 &&
-      hx_validate_command(&w->sc, &cmd) != HX_VAL_OK) {
-    fz_fail("the controller answers an accepted state with a command that does not validate",
-            hx_val_reason_name(hx_validate_command(&w->sc, &cmd)));
+  hx_armsim_massprops(&w->sc, 0, &mp);
+  for (int i = 0; i < hx_ctl_count(); i++) {
+    hx_ctl c;
+    if (hx_ctl_open(&c, hx_ctl_at(i)->name, &w->sc, err, sizeof(err)) < 0)
+      continue;
+    if (hx_ctl_step(&c, &w->sc, &s, &mp, &cmd, err, sizeof(err)) == 0 &&
+        hx_validate_command(&w->sc, &cmd) != HX_VAL_OK) {
+      fz_fail("a controller answers an accepted state with a command that does not validate",
+              hx_val_reason_name(hx_validate_command(&w->sc, &cmd)));
+    }
+    hx_ctl_close(&c);
   }
 }
 

@@ -4,7 +4,6 @@
 
 #include "fuzz_sample.h"
 #include "hx_armsim.h"
-#include "hx_ctlsim.h"
 #include "hx_dyn.h"
 #include "hx_validate.h"
 

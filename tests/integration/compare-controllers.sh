@@ -44,6 +44,6 @@ grep -q '^--set:1: cascade.rate_kpp: unknown key' "$TMP/bad.stderr" || fail "a b
 "$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --controllers pid,nosuch \
   --out "$TMP/bad2" > /dev/null 2> "$TMP/bad2.stderr"
 rc=$?
-[ "$rc" -eq 1 ] && grep -q "no controller 'nosuch'" "$TMP/bad2.stderr" ||
+[ "$rc" -eq 1 ] && grep -q "unknown controller 'nosuch' (known: pid, cascade, openloop, template" "$TMP/bad2.stderr" ||
   fail "an unknown controller: exit $rc, $(cat "$TMP/bad2.stderr")"
 finish

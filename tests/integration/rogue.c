@@ -29,7 +29,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hx_ctlsim.h"
 #include "svc.h"
 
 #define ROGUE_WAIT 30.0   /* s, bound of every wait */

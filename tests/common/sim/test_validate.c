@@ -12,7 +12,6 @@
 
 #include "hx_armsim.h"
 #include "hx_check.h"
-#include "hx_ctlsim.h"
 #include "hx_validate.h"
 
 /* a command the scenario accepts: every rotor at the middle of its range */
