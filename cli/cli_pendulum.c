@@ -1,5 +1,5 @@
 /* cli_pendulum: `hexsim pendulum`, a moment of inertia identified from the period of a
- * compound-pendulum swing (MODEL.md section 6; the formula is common/ident/hx_pendulum.c).
+ * compound-pendulum swing (docs/model.md §6; the formula is common/ident/hx_pendulum.c).
  */
 #include "cli.h"
 #include "hx_math.h"
@@ -32,7 +32,7 @@ static void usage(FILE *out)
           "usage: hexsim pendulum --mass M --distance D --period T[,T,...] [--axis x|y|z]\n"
           "                       [--amplitude DEG] [--gravity G]\n"
           "\n"
-          "Identify a moment of inertia by the compound-pendulum method (MODEL.md section 6):\n"
+          "Identify a moment of inertia by the compound-pendulum method (docs/model.md §6):\n"
           "hang the body from a horizontal pivot axis at distance D from its centre of gravity,\n"
           "let it swing freely, and time the period T. Then\n"
           "  J_pivot = M g D T^2 / (4 pi^2)   about the pivot axis,\n"
@@ -143,7 +143,7 @@ static void mean_stderr(const double *x, int n, double *mean, double *se)
 /* print the measured inputs */
 static void print_measured(const pendulum_opts *o, double t, double se, double t0)
 {
-  printf("Compound-pendulum identification (MODEL.md section 6)\n");
+  printf("Compound-pendulum identification (docs/model.md §6)\n");
   printf("  measured\n");
   printf("    mass                   M  = %.6g kg\n", o->mass);
   printf("    pivot axis to CG       D  = %.6g m\n", o->distance);

@@ -1,5 +1,5 @@
 /* cli_tune: `hexsim tune`, Ziegler-Nichols closed-loop tuning of one loop of a scenario
- * (MODEL.md section 6; the search is common/study/hx_tune.c).
+ * (docs/model.md §6; the search is common/study/hx_tune.c).
  */
 #include "cli.h"
 #include "hx_ctlsim.h"
@@ -33,7 +33,7 @@ static void usage(FILE *out)
           "usage: hexsim tune SCENARIO --loop altitude|roll|pitch|yaw [--rule p|pi|pid]\n"
           "                   [--out OVERLAY.yaml] [--step S] [--range KMIN,KMAX] [--set KEY=VALUE]...\n"
           "\n"
-          "Ziegler-Nichols closed-loop tuning (MODEL.md section 6), automated: run the scenario in\n"
+          "Ziegler-Nichols closed-loop tuning (docs/model.md §6), automated: run the scenario in\n"
           "process with the loop P-only (T_i = T_d = 0; the other loops keep their gains) after a\n"
           "small step of its reference, classify the error's oscillation (decaying, sustained,\n"
           "growing: the peak-to-peak amplitude ratio per cycle after the transient), bracket the\n"
@@ -203,7 +203,7 @@ static int write_overlay(const tune_opts *o, double kc, double ti, double td, co
       fclose(f);
     return -1;
   }
-  fprintf(f, "# Ziegler-Nichols tuning of the %s loop by `hexsim tune` (MODEL.md section 6):\n"
+  fprintf(f, "# Ziegler-Nichols tuning of the %s loop by `hexsim tune` (docs/model.md §6):\n"
              "# K_u = %.6g, T_u = %.6g s, rule %s.\n",
           hx_loop_name(o->loop), r->ku, r->tu, o->rule == 'p' ? "p" : o->rule == 'i' ? "pi" : "pid");
   for (int i = 0; i < o->sets.n; i++)

@@ -77,7 +77,7 @@ plant:
   k_t: 0.3                        # N s/m, linear drag (our estimate for the larger airframe)
   k_r: 0.05                       # N m s/rad (our estimate)
   wind: [0, 0, 0]                 # m/s, NED
-  coupling: full                  # the exact equations of MODEL.md section 4
+  coupling: full                  # the exact equations of docs/model.md §4
   arm_hold: zoh
   rotors:
     geometry:                     # the paper's hexacopter, as in paper-table7.yaml

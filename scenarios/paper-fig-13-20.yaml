@@ -6,7 +6,7 @@
 # 20 Hz, the arm sweeping its workspace); the paper's Table 5 gains are for its 4 kg Table 7
 # vehicle and do not fit this 34 kg one. The paper gives neither its arm trajectories nor its
 # run length, so the figures are compared in kind, not number by number. Run it three times,
-# with --set plant.coupling=full, quasi-static and none (MODEL.md section 4), to show what the
+# with --set plant.coupling=full, quasi-static and none (docs/model.md §4), to show what the
 # arm's coupling terms do. Units: SI, angles in degrees. Schema: docs/scenario.md.
 base: hover-arm.yaml
 

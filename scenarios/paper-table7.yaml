@@ -21,7 +21,7 @@ plant:
   wind: [0, 0, 0]                 # m/s, NED; the paper flies in still air
   coupling: full                  # no arm, so every coupling mode is the same
   rotors:
-    # hexacopter geometry of the paper's mixer (MODEL.md section 2): angle from
+    # hexacopter geometry of the paper's mixer (docs/model.md §2): angle from
     # +x_B toward +y_B, spin +1 = drag torque along +z_B
     geometry:
       - {angle: 0, spin: 1}
@@ -57,7 +57,7 @@ run:
 controller:
   name: pid
   period: 1                       # the PIDs run at every 0.05 s step, as in the paper
-  attitude_in_degrees: true       # Table 5's attitude gains act on errors in degrees (MODEL.md section 6)
+  attitude_in_degrees: true       # Table 5's attitude gains act on errors in degrees (docs/model.md §6)
   # Table 5: k_c, T_i (s), T_d (s). The paper gives no derivative filter and no
   # output limits: unfiltered derivative, unlimited outputs (the rotor clamp is the only limit).
   altitude: {kc: 24.19, ti: 0.08299, td: 0.01328}     # u_T, rad/s per m

@@ -1,4 +1,4 @@
-/* hx_pendulum: a moment of inertia from a compound-pendulum swing (MODEL.md section 6).
+/* hx_pendulum: a moment of inertia from a compound-pendulum swing (docs/model.md §6).
  *
  * A rigid body of mass m swings freely about a horizontal pivot axis at distance d
  * from its centre of gravity. For small swings the period is

@@ -1,5 +1,5 @@
 /* hx_arm: forward kinematics of the arm and the composite mass properties
- * of airframe + arm (MODEL.md section 3), see hx_arm.h.
+ * of airframe + arm (docs/model.md §3), see hx_arm.h.
  *
  * Every rate is relative to B and differentiated in B. A frame k carries its
  * pose (R_k, p_k) and its motion relative to B: angular velocity W_k and
@@ -238,7 +238,7 @@ void hx_arm_massprops_kin(const hx_arm_cfg *cfg, const hx_arm_kin *kin, hx_massp
   steiner_rate(tmp, mp->c, mp->cd);
   hx_m3_addscl(mp->J_c_dot, Jo_dot, tmp, -M);
 
-  // h_rel = h_o - M c x cd: this term is the airframe's own share, rho = -c (MODEL.md section 3)
+  // h_rel = h_o - M c x cd: this term is the airframe's own share, rho = -c (docs/model.md §3)
   double v[3];
   hx_v3_cross(v, mp->c, mp->cd);
   hx_v3_addscl(mp->h_rel, h_o, v, -M);

@@ -1,7 +1,7 @@
 /* hx_arm: the airframe plus a serial arm of revolute joints; forward
  * kinematics and the composite mass properties of the whole vehicle.
  *
- * Frames (MODEL.md section 3): everything is expressed in the body frame B
+ * Frames (docs/model.md §3): everything is expressed in the body frame B
  * (FRD, origin O at the airframe's own centre of gravity). Frame 0 is B
  * itself; frame k (k = 1..n_joints) is attached after joint k:
  *   R_k = R_{k-1} * Rot(axis_k, q_k),   p_k = p_{k-1} + R_{k-1} * origin_k.

@@ -1,6 +1,6 @@
 /* hx_cascade: a cascade controller, position -> attitude -> rate -> allocation.
  *
- * Frames as MODEL.md: W is NED (gravity +g along z), B is FRD with origin O
+ * Frames as docs/model.md §1: W is NED (gravity +g along z), B is FRD with origin O
  * at the airframe's own CG; the controlled point is O (what the plant
  * publishes as pos_o / vel_o and what a user means by "hover at 10 m").
  *
@@ -26,7 +26,7 @@
  * (the actuators' delay: the command acts that much later), give
  *   (a) m = M, the composite mass;
  *   (b) p = c, the composite CG (alloc_about_cg = 1), so the rotor lever arms
- *       are those of the plant's rotation about c (MODEL.md section 4);
+ *       are those of the plant's rotation about c (docs/model.md §4);
  *       alloc_about_cg = 0 keeps p = O and adds the CG offset's gravity
  *       moment instead: tau_O = tau_c + c x (0, 0, -T);
  *   (c) J = J_c, so the rate loop's gains act on angular acceleration;

@@ -1,6 +1,6 @@
 /* hx_dyn: equations of motion of the hexacopter carrying a prescribed-motion arm.
  *
- * MODEL.md section 4, exactly. The translational state is the composite CG
+ * docs/model.md §4, exactly. The translational state is the composite CG
  * (not the airframe origin O), because its equation is Newton's law with no
  * arm terms at all; the arm enters only through the mass properties of the
  * rotation about that moving point:

@@ -1,6 +1,6 @@
 /* hx_dyn: equations of motion of the hexacopter carrying a prescribed-motion arm.
  *
- * MODEL.md section 4. Translation of the composite CG in the world frame W
+ * docs/model.md §4. Translation of the composite CG in the world frame W
  * (NED), rotation about the composite CG in the body frame B (FRD):
  *   M v_c' = R F_B + M g e_z,
  *   F_B    = sum(0, 0, -T_i) - k_t R^T (v_c - v_wind) + F_ext,

@@ -1,7 +1,7 @@
 /* hx_integ: one interface over the plant's integrators.
  *
  * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the input u held over each
- * macro step [t0, t0 + dt] (MODEL.md section 5).
+ * macro step [t0, t0 + dt] (docs/model.md §5).
  *
  * CVODE runs the variable-order Adams-Moulton method with fixed-point
  * (functional) iteration, not BDF with Newton, because the plant is not

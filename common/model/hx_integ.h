@@ -1,6 +1,6 @@
 /* hx_integ: one interface over the plant's integrators.
  *
- * MODEL.md section 5. Each call advances the state over one macro step
+ * docs/model.md §5. Each call advances the state over one macro step
  * [t0, t0 + dt] with the inputs held: CVODE (Adams-Moulton with fixed-point
  * iteration, since the plant is not stiff; re-initialised at every input
  * change), or fixed-step Heun RK2 or classic RK4 with `substeps` sub-steps.

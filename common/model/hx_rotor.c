@@ -1,6 +1,6 @@
 /* hx_rotor: rotor geometry, thrust and drag torque, and the paper's mixer.
  *
- * MODEL.md section 2. Everything is computed from the geometry data in
+ * docs/model.md §2. Everything is computed from the geometry data in
  * hx_rotor_cfg (angles, spins, arm length, rotor plane), never per rotor by
  * hand, so the same code serves the hexacopter and any other layout.
  */

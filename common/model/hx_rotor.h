@@ -1,6 +1,6 @@
 /* hx_rotor: rotor geometry, thrust and drag torque, and the paper's mixer.
  *
- * MODEL.md section 2. Rotor i sits at angle alpha_i from +x_B toward +y_B,
+ * docs/model.md §2. Rotor i sits at angle alpha_i from +x_B toward +y_B,
  * at distance `arm_length` from O, in the plane z_B = `z`. Spin s_i = +1
  * means the rotor's drag torque on the body is along +z_B. Thrust acts
  * along -z_B:

@@ -1,4 +1,4 @@
-/* hx_metrics: streaming step-response figures (MODEL.md section 6, the paper's Table 6).
+/* hx_metrics: streaming step-response figures (docs/model.md §6, the paper's Table 6).
  *
  * Constant memory per loop: each sample updates running extremes, crossing
  * times and the tail sum, so a service can track a run of any length. Times

@@ -1,6 +1,6 @@
 /* hx_metrics: step-response figures of one loop, computed as samples stream in.
  *
- * MODEL.md section 6 / the paper's Table 6: response time is 2 % settling
+ * docs/model.md §6 / the paper's Table 6: response time is 2 % settling
  * (the last time the output was outside a band of 2 % of the step, or of an
  * absolute band where the step is zero, measured from the step); steady-state
  * error is the reference minus the mean of the output over the last 10 % of

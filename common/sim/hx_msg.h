@@ -5,7 +5,7 @@
  * run id, which only the DDS layer needs); the services copy field by field
  * between the two, and the in-process runner (hx_cosim) passes these structs
  * directly, so both run the very same step functions on the very same data.
- * Frames as in MODEL.md: W is NED, B is FRD with origin O at the airframe's
+ * Frames as in docs/model.md §1: W is NED, B is FRD with origin O at the airframe's
  * own CG. SI units, angles in radians. t_k = k dt; a run has steps 0..N-1
  * and states 0..N. docs/protocol.md says who sends what when.
  */

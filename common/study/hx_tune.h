@@ -1,4 +1,4 @@
-/* hx_tune: Ziegler-Nichols closed-loop tuning, automated (MODEL.md section 6).
+/* hx_tune: Ziegler-Nichols closed-loop tuning, automated (docs/model.md §6).
  *
  * A "plant" is a callback that runs the closed loop with P-only control at a
  * gain magnitude k after a small reference step and returns the error e(t)

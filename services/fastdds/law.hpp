@@ -3,7 +3,7 @@
 // Pure C++ (no DDS): the scenario comes as the flattened YAML text of RunParams.scenario
 // (read here with libfyaml, not with the project's C scenario loader), the state as the
 // fields of VehicleState the law uses. Units SI, angles in radians inside; frames as in
-// MODEL.md (W NED, B FRD).
+// docs/model.md §1 (W NED, B FRD).
 #ifndef HEXSIM_FASTDDS_LAW_HPP
 #define HEXSIM_FASTDDS_LAW_HPP
 

@@ -5,7 +5,7 @@
 #include "hx_math.h"
 #include "hx_rotor.h"
 
-/* the paper's hexacopter rotors (Table 7 coefficients, MODEL.md section 2 geometry), speeds up to omega_max rad/s */
+/* the paper's hexacopter rotors (Table 7 coefficients, docs/model.md §2 geometry), speeds up to omega_max rad/s */
 static inline void hx_test_hexa_rotors(hx_rotor_cfg *rc, double omega_max)
 {
   static const double deg[6] = {0, 180, 300, 120, 60, 240};

@@ -1,4 +1,4 @@
-/* test_dyn: the equations of motion of MODEL.md section 4.
+/* test_dyn: the equations of motion of docs/model.md §4.
  *
  * Signs of the virtual inputs through the dynamics, free fall, hover trim
  * (with an arm-offset CG), motor lag, drag and wind, the coupling modes and
@@ -116,7 +116,7 @@ static void sign_case(int axis, double du, double wd_out[3], double euler[3], do
   hx_integ_destroy(ig);
 }
 
-/* MODEL.md section 2 through the dynamics: u_p > 0 pitches nose up (and the tilted thrust pulls
+/* docs/model.md §2 through the dynamics: u_p > 0 pitches nose up (and the tilted thrust pulls
  * the vehicle aft), u_r > 0 rolls left (drifts left), u_y > 0 yaws right; no cross-talk */
 static void test_signs(void)
 {

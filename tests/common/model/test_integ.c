@@ -1,4 +1,4 @@
-/* test_integ: the plant's integrators behind one interface (MODEL.md section 5).
+/* test_integ: the plant's integrators behind one interface (docs/model.md §5).
  *
  * Torque-free tumbling with a non-diagonal inertia conserves kinetic energy
  * and angular momentum; RK2 and RK4 show their orders; CVODE and RK4 agree;

@@ -1,5 +1,5 @@
 /* test_rotor: coefficients, geometry from data, the paper's mixer table and
- * the signs of the rotor moments (MODEL.md section 2). */
+ * the signs of the rotor moments (docs/model.md §2). */
 #include <math.h>
 
 #include "hx_check.h"
@@ -70,7 +70,7 @@ static void moment_of(const hx_rotor_cfg *rc, const double u[4], double f[3], do
   hx_rotor_wrench(rc, w, o, f, m);
 }
 
-/* MODEL.md section 2: u_p > 0 nose up (+M_y), u_r > 0 rolls left (-M_x), u_y > 0 yaws right (+M_z);
+/* docs/model.md §2: u_p > 0 nose up (+M_y), u_r > 0 rolls left (-M_x), u_y > 0 yaws right (+M_z);
  * each input moves its own axis only (the hexagon's symmetry cancels the rest exactly) */
 static void test_moment_signs(void)
 {

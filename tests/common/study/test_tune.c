@@ -156,7 +156,7 @@ static void test_classify(void)
   CHECK(v.cls == HX_TUNE_SHORT);
 }
 
-/* the rules of MODEL.md section 6 */
+/* the rules of docs/model.md §6 */
 static void test_rules(void)
 {
   double kc, ti, td;
