@@ -124,23 +124,6 @@ int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
   return SVC_VAL_END(p, pin, info, "ArmMassProps", b->step, r);
 }
 
-/* one plant record of a run of N steps: its state of its step, and the command in force over
- * it below N (none at N) */
-static hx_val_reason svc_val_record(const svc_peer *p, const hx_plant_record *m)
-{
-  hx_val_reason r = hx_validate_vehicle(&p->sc, &m->state);
-  if (r == HX_VAL_OK && m->has_command)
-    r = hx_validate_command(&p->sc, &m->command);
-  if (r != HX_VAL_OK)
-    return r;
-  if (m->step < 0 || m->step > p->steps || m->state.step != m->step ||
-      m->has_command != (m->step < p->steps))
-    return HX_VAL_RANGE;
-  if (m->has_command && !(m->command.step <= m->step && m->step < m->command.step + m->command.hold_steps))
-    return HX_VAL_RANGE;
-  return HX_VAL_OK;
-}
-
 int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
                      const dds_sample_info_t *info, int64_t expect, int64_t last,
                      hx_plant_record *out, uint32_t *n)
@@ -151,7 +134,7 @@ int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
     r = svc_val_length(*n);
   for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
     svc_record_from(&b->records._buffer[j], &out[j]);
-    r = svc_val_record(p, &out[j]);
+    r = hx_validate_record(&p->sc, &out[j]);
   }
   if (r == HX_VAL_OK && b->step != out[0].step)
     r = HX_VAL_RANGE;

@@ -10,6 +10,12 @@
  *   step k: controller update on the state at t_k where a command starts ->
  *   arm mass properties of k -> plant step k -> the log records due (the
  *   plant's, and the arm's from the state at t_k) -> the next state.
+ * Every sample passed is validated as the service taking it validates it
+ * (hx_validate: the controller's states, the plant's commands and mass
+ * properties, the arm's and the logger's records) and counted into
+ * summary.json's "rejected"; a rejected one ends the run, since in process no
+ * other comes (over DDS the step deadline would), with the reason
+ * "PARTICIPANT: step K: no valid TOPIC (COUNTS)".
  * So its state.csv, arm.csv and command.csv are byte-identical to a
  * distributed run of the same scenario; summary.json differs only in the
  * run id, the window and the wall-clock figures. No DDS, no threads.
@@ -19,6 +25,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include "hx_ctl.h"
 #include "hx_scenario.h"
 
 /* how a run in process ended */
@@ -36,5 +43,10 @@ typedef struct {
  * 0 when completed, -1 with res->reason when it failed (the files
  * then hold every complete row up to the failure and summary.json says "aborted") */
 int hx_cosim_run(const hx_scenario *sc, const char *run_id, const char *out_dir, hx_cosim_result *res);
+
+/* the same with the controller entry ctl (one of the table's, or a caller's own) in place of
+ * the scenario's controller.name */
+int hx_cosim_run_with(const hx_scenario *sc, const hx_ctl_entry *ctl, const char *run_id,
+                      const char *out_dir, hx_cosim_result *res);
 
 #endif

@@ -58,10 +58,18 @@ int hx_ctl_open(hx_ctl *c, const char *name, const hx_scenario *sc, char *err, s
   memset(c, 0, sizeof(*c));
   if (hx_ctl_check(name, err, errlen) < 0)
     return -1;
-  c->entry = hx_ctl_find(name);
+  return hx_ctl_open_entry(c, hx_ctl_find(name), sc, err, errlen);
+}
+
+int hx_ctl_open_entry(hx_ctl *c, const hx_ctl_entry *entry, const hx_scenario *sc, char *err,
+                      size_t errlen)
+{
+  memset(c, 0, sizeof(*c));
+  c->entry = entry;
   c->hold = hx_scenario_hold(sc);
-  if (!(c->state = calloc(1, c->entry->state_size ? c->entry->state_size : 1))) {
-    snprintf(err, errlen, "controller %s: out of memory", name);
+  if (!(c->state = calloc(1, entry->state_size ? entry->state_size : 1))) {
+    snprintf(err, errlen, "controller %s: out of memory", entry->name);
+    memset(c, 0, sizeof(*c));
     return -1;
   }
   if (c->entry->init(sc, c->state, err, errlen) < 0) {

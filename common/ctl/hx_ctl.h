@@ -72,6 +72,11 @@ int hx_ctl_check(const char *name, char *err, size_t errlen);
  * step 0; 0, or -1 with the reason in err (an unknown name as hx_ctl_check; c is then closed) */
 int hx_ctl_open(hx_ctl *c, const char *name, const hx_scenario *sc, char *err, size_t errlen);
 
+/* the same with an entry given directly (one of the table's, or a caller's own that keeps the
+ * entry's contract); 0, or -1 with the reason in err (c is then closed) */
+int hx_ctl_open_entry(hx_ctl *c, const hx_ctl_entry *entry, const hx_scenario *sc, char *err,
+                      size_t errlen);
+
 /* answer the state s at t_k, k = c->next, with the command for steps k..k+P-1, given the arm's
  * mass properties mp of step k; a state of another step is refused and changes nothing; 0, or
  * -1 with the reason in err */

@@ -112,8 +112,8 @@ void hx_records_plant(const hx_scenario *sc, hx_records *rec, const hx_plant_rec
 void hx_records_arm(const hx_scenario *sc, hx_records *rec, const hx_arm_msg *a);
 /* write every buffered row out; 0, or -1 if any write failed */
 int hx_records_flush(hx_records *rec);
-/* the five services of a run in rejected[], nothing counted (the in-process runner: nothing
- * crosses a network there) */
+/* the five services of a run in rejected[] (plant, arm, controller, logger, clock), nothing
+ * counted yet (the in-process runner then lays its participants' counts over them) */
 void hx_records_services(hx_run_summary *sum);
 
 /* write summary.json (to a temporary name, renamed into place); 0 or -1 */

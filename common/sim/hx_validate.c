@@ -126,6 +126,21 @@ hx_val_reason hx_validate_arm(const hx_scenario *sc, const hx_arm_msg *arm)
   return arm->n_joints == sc->arm.n_joints ? HX_VAL_OK : HX_VAL_RANGE;
 }
 
+hx_val_reason hx_validate_record(const hx_scenario *sc, const hx_plant_record *m)
+{
+  hx_val_reason r = hx_validate_vehicle(sc, &m->state);
+  if (r == HX_VAL_OK && m->has_command)
+    r = hx_validate_command(sc, &m->command);
+  if (r != HX_VAL_OK)
+    return r;
+  if (m->step < 0 || m->step > sc->steps || m->state.step != m->step ||
+      m->has_command != (m->step < sc->steps))
+    return HX_VAL_RANGE;
+  if (m->has_command && !(m->command.step <= m->step && m->step < m->command.step + m->command.hold_steps))
+    return HX_VAL_RANGE;
+  return HX_VAL_OK;
+}
+
 void hx_val_count(hx_val_counts *c, hx_val_reason r)
 {
   if (r == HX_VAL_OK)

@@ -59,6 +59,11 @@ hx_val_reason hx_validate_massprops(const hx_massprops *mp);
  * n_joints = the arm's */
 hx_val_reason hx_validate_arm(const hx_scenario *sc, const hx_arm_msg *arm);
 
+/* one plant record (PlantRecords, for the arm and the logger) of a run of sc->steps steps: its
+ * state as hx_validate_vehicle, of its step; below the last step the command in force over it,
+ * valid (hx_validate_command) and holding over that step; at the last step none */
+hx_val_reason hx_validate_record(const hx_scenario *sc, const hx_plant_record *rec);
+
 /* count one verdict */
 void hx_val_count(hx_val_counts *c, hx_val_reason r);
 
