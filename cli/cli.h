@@ -8,6 +8,16 @@
 
 #define CLI_MAX_SETS 64
 
+/* the exit status of every subcommand, one meaning each (docs/running.md, "Exit status") */
+enum {
+  CLI_EXIT_OK = 0,      /* done: the run completed, the files written */
+  CLI_EXIT_INPUT = 1,   /* bad input or a setup failure: a file or value read is wrong, nothing ran */
+  CLI_EXIT_ABORT = 2,   /* a run started and did not complete (the reason is on stderr) */
+  CLI_EXIT_SIGNAL = 3,  /* interrupted by SIGINT or SIGTERM */
+  CLI_EXIT_USAGE = 4    /* the command line is wrong: unknown command or option, a bad option
+                         * value, options that exclude each other; nothing was started */
+};
+
 /* a subcommand: its entry point gets argv from the subcommand's own name on */
 typedef struct {
   const char *name;      /* as typed after `hexsim` */
@@ -45,6 +55,11 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
+
+/* the run's controller: name (--controller, NULL: the scenario's controller.name) checked against
+ * the controller table and put in sc->controller; 0, or -1 after "unknown controller 'NAME'
+ * (known: ...)" naming the option or the scenario's key */
+int cli_controller(const char *cmd, hx_scenario *sc, const char *name);
 
 /* the last non-empty line of a file (at most len - 1 characters of it), or "" */
 void cli_last_line(const char *path, char *line, size_t len);

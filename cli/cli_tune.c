@@ -1,8 +1,7 @@
 /* cli_tune: `hexsim tune`, Ziegler-Nichols closed-loop tuning of one loop of a scenario
- * (MODEL.md section 6; the search is common/study/hx_tune.c).
+ * (docs/model.md §6; the search is common/study/hx_tune.c).
  */
 #include "cli.h"
-#include "hx_ctlsim.h"
 #include "hx_math.h"
 #include "hx_tune.h"
 
@@ -33,7 +32,7 @@ static void usage(FILE *out)
           "usage: hexsim tune SCENARIO --loop altitude|roll|pitch|yaw [--rule p|pi|pid]\n"
           "                   [--out OVERLAY.yaml] [--step S] [--range KMIN,KMAX] [--set KEY=VALUE]...\n"
           "\n"
-          "Ziegler-Nichols closed-loop tuning (MODEL.md section 6), automated: run the scenario in\n"
+          "Ziegler-Nichols closed-loop tuning (docs/model.md §6), automated: run the scenario in\n"
           "process with the loop P-only (T_i = T_d = 0; the other loops keep their gains) after a\n"
           "small step of its reference, classify the error's oscillation (decaying, sustained,\n"
           "growing: the peak-to-peak amplitude ratio per cycle after the transient), bracket the\n"
@@ -51,7 +50,7 @@ static void usage(FILE *out)
           "  --range A,B      gain magnitudes searched (default |k_c| / 1e4 .. |k_c| x 1e4)\n"
           "  --set KEY=VALUE  override a scenario key (repeatable), e.g. run.duration=60; each\n"
           "                   run lasts run.duration, which must show a few cycles at K_u\n"
-          "Exit status: 0 tuned, 1 refused or the scenario failed, 2 usage error.\n");
+          "Exit status: 0 tuned, 1 refused or the scenario failed, 4 usage error.\n");
 }
 
 /* the loop named text, or -1 */
@@ -203,7 +202,7 @@ static int write_overlay(const tune_opts *o, double kc, double ti, double td, co
       fclose(f);
     return -1;
   }
-  fprintf(f, "# Ziegler-Nichols tuning of the %s loop by `hexsim tune` (MODEL.md section 6):\n"
+  fprintf(f, "# Ziegler-Nichols tuning of the %s loop by `hexsim tune` (docs/model.md §6):\n"
              "# K_u = %.6g, T_u = %.6g s, rule %s.\n",
           hx_loop_name(o->loop), r->ku, r->tu, o->rule == 'p' ? "p" : o->rule == 'i' ? "pi" : "pid");
   for (int i = 0; i < o->sets.n; i++)
@@ -254,11 +253,16 @@ int cli_tune_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc, NULL) != 0)
     return 1;
+  if (strcmp(sc.controller, "pid") != 0) {
+    cli_error(CMD, "%s: controller.name: '%s': hexsim tune tunes the pid controller's four loops "
+              "only (try --set controller.name=pid)", o.scenario, sc.controller);
+    return 1;
+  }
   hx_tune_cfg cfg;
   hx_tune_scenario ts;
   hx_tune_result res;

@@ -34,6 +34,7 @@ _Static_assert(sizeof(hx_coupling) == sizeof(int), "enum size");
 _Static_assert(sizeof(hx_hold) == sizeof(int), "enum size");
 _Static_assert(sizeof(hx_integ_kind) == sizeof(int), "enum size");
 _Static_assert(sizeof(hx_traj_kind) == sizeof(int), "enum size");
+_Static_assert(sizeof(hx_ol_kind) == sizeof(int), "enum size");
 
 /* ------------------------------------------------------------ trajectories */
 
@@ -622,6 +623,15 @@ static const hx_yfield init_f[] = {
 };
 static const hx_ytable init_tab = HX_YTABLE(init_f, NULL, NULL);
 
+/* openloop: the open-loop controller's channels and its table of deviations (a path, resolved
+ * against the file that names it by resolve_paths) */
+static const char *const ol_kind_names[] = {"rotor", "virtual", "wrench", NULL};
+static const hx_yfield openloop_f[] = {
+  HX_YOPT("kind", HX_FT_ENUM, hx_scenario, openloop_kind, HX_CK_NONE, HX_OL_ROTOR, .names = ol_kind_names),
+  HX_YOPT("table", HX_FT_STR, hx_scenario, openloop_table, HX_CK_NONE, 0, .cap = HX_PATH_MAX),
+};
+static const hx_ytable openloop_tab = HX_YTABLE(openloop_f, NULL, NULL);
+
 /* a mapping that only groups keys: its fields' offsets are from the scenario itself */
 #define GROUP(k, t) {.key = (k), .type = HX_FT_SUB, .off = 0, .req = 1, .sub = (t)}
 static const hx_yfield root_f[] = {
@@ -638,6 +648,7 @@ static const hx_yfield root_f[] = {
   {.key = "settling_band", .type = HX_FT_SUB, .off = 0, .sub = &band_tab},
   GROUP("initial", &init_tab),
   {.key = "cascade", .type = HX_FT_CUSTOM, .off = 0, .custom = read_cascade},
+  {.key = "openloop", .type = HX_FT_SUB, .off = 0, .sub = &openloop_tab},
 };
 
 /* absent north / east references hold the initial position */
@@ -656,6 +667,26 @@ static int check_root(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, v
 static const hx_ytable root_tab = HX_YTABLE(root_f, NULL, check_root);
 
 /* ----------------------------------------------------------- entry points */
+
+/* keys naming a file, relative to the file that names them: openloop.table (a setting's stays
+ * relative to the working directory); 0 or -1 */
+static int resolve_paths(hx_yld *ld, hx_ynode *root)
+{
+  hx_ynode *ol = hx_ymap_get(root, "openloop");
+  hx_ynode *t = ol && ol->kind == HX_YMAP ? hx_ymap_get(ol, "table") : NULL;
+  if (!t || t->kind != HX_YSCALAR || !t->text[0] || strcmp(ld->src[t->src], HX_YSET_SOURCE) == 0) {
+    return 0;
+  }
+  t->text = hx_ypath_beside(ld, ld->src[t->src], t->text);
+  return t->text ? 0 : -1;
+}
+
+/* file + bases + settings -> one merged tree with its file paths resolved, or NULL */
+static hx_ynode *load_tree(hx_yld *ld, const char *path, const char *const *sets, int nsets)
+{
+  hx_ynode *root = hx_yload_tree(ld, path, sets, nsets);
+  return root && resolve_paths(ld, root) == 0 ? root : NULL;
+}
 
 /* the scenario from a merged tree */
 static int read_scenario(hx_yld *ld, hx_ynode *root, const char *path, hx_scenario *sc)
@@ -677,7 +708,7 @@ int hx_scenario_load(const char *path, const char *const *sets, int nsets, hx_sc
 {
   hx_yld ld;
   hx_yld_init(&ld, err, errlen);
-  hx_ynode *root = hx_yload_tree(&ld, path, sets, nsets);
+  hx_ynode *root = load_tree(&ld, path, sets, nsets);
   int rc = root ? read_scenario(&ld, root, path, sc) : -1;
   hx_yld_free(&ld);
   return rc;
@@ -712,7 +743,7 @@ char *hx_scenario_flatten(const char *path, const char *const *sets, int nsets, 
   hx_yld ld;
   hx_yld_init(&ld, err, errlen);
   hx_scenario *sc = malloc(sizeof(*sc));
-  hx_ynode *root = sc ? hx_yload_tree(&ld, path, sets, nsets) : NULL;
+  hx_ynode *root = sc ? load_tree(&ld, path, sets, nsets) : NULL;
   char *text = NULL;
   // only a valid scenario is flattened, so a receiving host never sees a text that fails
   if (root && read_scenario(&ld, root, path, sc) == 0) {

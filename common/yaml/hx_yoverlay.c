@@ -109,8 +109,7 @@ typedef struct {
   char *real[HX_YBASE_DEPTH + 1];    /* each canonical (realpath), malloc'd */
 } hx_chain;
 
-/* path of a base file: relative to the directory of the file that names it */
-static char *base_path(hx_yld *ld, const char *file, const char *base)
+char *hx_ypath_beside(hx_yld *ld, const char *file, const char *base)
 {
   const char *slash = strrchr(file, '/');
   if (base[0] == '/' || !slash) {
@@ -153,7 +152,7 @@ static hx_ynode *load_base(hx_yld *ld, const char *path, hx_ynode *root, hx_chai
   if (ch->n > HX_YBASE_DEPTH) {
     return hx_yerr_at(ld, b->src, bline, "base", "more than %d nested bases", HX_YBASE_DEPTH), NULL;
   }
-  char *bpath = base_path(ld, path, b->text);
+  char *bpath = hx_ypath_beside(ld, path, b->text);
   hx_ynode *under = bpath ? load_chain(ld, bpath, ch, b->src, b->line) : NULL;
   if (!under) {
     return NULL;
@@ -275,7 +274,7 @@ static int set_place(hx_yld *ld, hx_ynode *root, const hx_ykey_seg *seg, int nse
 /* lay one KEY=VALUE setting (number k, 1-based) over the tree; its source is "--set", its line k */
 static int set_apply(hx_yld *ld, hx_ynode *root, const char *set, int k)
 {
-  int src = hx_yld_add_src(ld, "--set");
+  int src = hx_yld_add_src(ld, HX_YSET_SOURCE);
   if (src < 0) {
     return -1;
   }

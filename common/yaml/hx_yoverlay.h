@@ -12,6 +12,7 @@
 #include "hx_ytree.h"
 
 #define HX_YBASE_DEPTH 16     /* longest chain of base files */
+#define HX_YSET_SOURCE "--set" /* the source name of every KEY=VALUE setting */
 
 /* file + bases + settings -> one merged tree whose root is a mapping, or NULL with a message */
 hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, int nsets);
@@ -19,5 +20,9 @@ hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, i
 /* one file (no `base:` handling, no settings) -> a tree whose root is a mapping, or NULL with a
  * message */
 hx_ynode *hx_yload_file(hx_yld *ld, const char *path);
+
+/* a path named in `file`, relative to file's directory (absolute paths as they are), in the
+ * loader's pool; NULL with a message when out of memory */
+char *hx_ypath_beside(hx_yld *ld, const char *file, const char *path);
 
 #endif
