@@ -109,6 +109,7 @@ typedef struct {
   char *real[HX_YBASE_DEPTH + 1];    /* each canonical (realpath), malloc'd */
 } hx_chain;
 
+/* a path named in `file`, relative to its directory */
 char *hx_ypath_beside(hx_yld *ld, const char *file, const char *base)
 {
   const char *slash = strrchr(file, '/');
