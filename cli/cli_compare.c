@@ -46,6 +46,7 @@ typedef struct {
   int window_given;                         /* 1: --window */
   double window[2];                         /* s, --window T0,T1 */
   int quiet;                                /* --quiet: no progress */
+  int inprocess;                            /* --inprocess: each run in one process, no DDS */
   char command[2048];                       /* the command line, for the table's heading */
 } cmp_opts;
 
@@ -68,7 +69,7 @@ static void usage(FILE *out)
   fprintf(out,
           "usage: hexsim compare SCENARIO [--controllers LIST] [--out DIR] [--set KEY=VALUE]...\n"
           "                      [--window T0,T1] [--dds-config FILE] [--domain N] [--run-id ID]\n"
-          "                      [--quiet]\n"
+          "                      [--inprocess] [--quiet]\n"
           "\n"
           "Run SCENARIO once per controller, each a whole `hexsim run` (separate processes over\n"
           "Cyclone DDS, loopback-only unless --dds-config says otherwise), and compare them:\n"
@@ -91,6 +92,9 @@ static void usage(FILE *out)
           "  --dds-config FILE   Cyclone DDS configuration, passed to every run\n"
           "  --domain N          DDS domain id, passed to every run\n"
           "  --run-id ID         prefix of the runs' ids (default cmpPID); run NAME is ID-NAME\n"
+          "  --inprocess         each run as `hexsim run --inprocess` (one process, no DDS: the\n"
+          "                      same controllers and byte-identical files); excludes --dds-config\n"
+          "                      and --domain\n"
           "  --quiet             no progress on stderr\n"
           "\n"
           "Exit status: 0 if every run completed and the table is written; 1 for bad input or a\n"
@@ -161,6 +165,7 @@ static int parse_option(int ch, const char *arg, void *ctx)
   case 'd': o->domain = arg; return 0;
   case 'r': snprintf(o->run_id, sizeof o->run_id, "%s", arg); return 0;
   case 'q': o->quiet = 1; return 0;
+  case 'i': o->inprocess = 1; return 0;
   case 'h': return 1;
   default: return -1;
   }
@@ -174,6 +179,7 @@ static int parse_args(int argc, char **argv, cmp_opts *o)
     {"set", required_argument, NULL, 'S'},         {"window", required_argument, NULL, 'w'},
     {"dds-config", required_argument, NULL, 'D'},  {"domain", required_argument, NULL, 'd'},
     {"run-id", required_argument, NULL, 'r'},      {"quiet", no_argument, NULL, 'q'},
+    {"inprocess", no_argument, NULL, 'i'},
     {"help", no_argument, NULL, 'h'},              {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   record_command(argc, argv, o);
@@ -182,6 +188,10 @@ static int parse_args(int argc, char **argv, cmp_opts *o)
   int rc = cli_getopt(CMD, argc, argv, longopts, parse_option, o, 1, &o->scenario);
   if (rc != 0)
     return rc;
+  if (o->inprocess && (o->dds_config || o->domain)) {
+    cli_error(CMD, "--inprocess excludes --dds-config and --domain");
+    return -1;
+  }
   return 0;
 }
 
@@ -196,8 +206,8 @@ static int massprops_variant(const char *name, char *base, size_t len)
   return yes;
 }
 
-/* fail unless every controller is the table's (NAME-massprops: only the cascade's) and its
- * executable is there, before anything runs */
+/* fail unless every controller is the table's (NAME-massprops: only the cascade's) and, over
+ * DDS, its executable is there, before anything runs */
 static int check_controllers(const cmp_opts *o)
 {
   for (int i = 0; i < o->n; i++) {
@@ -213,7 +223,7 @@ static int check_controllers(const cmp_opts *o)
       return -1;
     }
     snprintf(exe, sizeof exe, "hexsim-controller-%s", base);
-    if (cli_proc_find(exe, path, sizeof path) != 0) {
+    if (!o->inprocess && cli_proc_find(exe, path, sizeof path) != 0) {
       cli_error(CMD, "--controllers: no executable %s next to hexsim", exe);
       return -1;
     }
@@ -255,6 +265,8 @@ static void run_args(const cmp_opts *o, int i, cli_proc *p, char buf[][PATH_MAX]
     cli_proc_arg(p, "--domain");
     cli_proc_arg(p, (char *)o->domain);
   }
+  if (o->inprocess)
+    cli_proc_arg(p, "--inprocess");
   cli_proc_arg(p, "--no-report");
   cli_proc_arg(p, "--quiet");
 }
@@ -437,11 +449,12 @@ static int write_html(const cmp_opts *o, const hx_scenario *sc, const hx_compare
              "table{border-collapse:collapse}td,th{border:1px solid #999;padding:.3em .6em}"
              "td.n{text-align:right}</style></head><body>\n<h1>Controller comparison: %s</h1>\n"
              "<p>Scenario %s, %g s to %g s (%ld logged states); each controller ran as a "
-             "<code>hexsim run</code> over Cyclone DDS.</p>\n<table>\n<tr><th>controller</th>"
+             "<code>hexsim run</code> %s.</p>\n<table>\n<tr><th>controller</th>"
              "<th>position RMSE (m)</th><th>altitude RMSE (m)</th><th>max attitude error (deg)"
              "</th><th>control effort (s)</th><th>saturation time (s)</th><th>ratio</th>"
              "<th>what it is</th></tr>\n",
-          sc->name, sc->name, o->scenario, cfg->t0, cfg->t1, r[0].m.n_state);
+          sc->name, sc->name, o->scenario, cfg->t0, cfg->t1, r[0].m.n_state,
+          o->inprocess ? "in one process (<code>--inprocess</code>)" : "over Cyclone DDS");
   for (int i = 0; i < o->n; i++) {
     int j = plain_of(o, i);
     char ratio[64] = "";
@@ -476,9 +489,10 @@ static int write_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_c
   }
   fprintf(f, "# Controller comparison: %s\n\n", sc->name);
   fprintf(f, "Generated by `%s`; not to be edited by hand.\n\n", o->command);
-  fprintf(f, "Scenario `%s`: %s. Each controller ran the scenario as a `hexsim run` (separate "
-             "processes over Cyclone DDS); %ld steps of %g s, %g s simulated.\n\n",
-          o->scenario, sc->description, sc->steps, sc->dt, sc->duration);
+  fprintf(f, "Scenario `%s`: %s. Each controller ran the scenario as a `hexsim run` (%s); %ld "
+             "steps of %g s, %g s simulated.\n\n", o->scenario, sc->description,
+          o->inprocess ? "in one process, `--inprocess`" : "separate processes over Cyclone DDS",
+          sc->steps, sc->dt, sc->duration);
   fprintf(f, "Window: %g s to %g s (%s), %ld logged states.\n\n", cfg->t0, cfg->t1,
           o->window_given ? "--window" : "the arm's motion: first to last step at which a joint moves",
           r[0].m.n_state);

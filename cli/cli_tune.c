@@ -41,6 +41,8 @@ static void usage(FILE *out)
           "the sign of the scenario's k_c. Then the rule's gains:\n"
           "  p: k_c = 0.5 K_u;  pi: 0.45 K_u, T_i = T_u/1.2;  pid: 0.6 K_u, T_i = T_u/2, T_d = T_u/8.\n"
           "When no gain in the range gives a sustained oscillation (no -180 deg phase) it refuses.\n"
+          "It tunes the pid controller (the controller table's entry pid): a scenario naming\n"
+          "another controller.name is refused.\n"
           "\n"
           "  --loop L         the loop to tune\n"
           "  --rule R         p, pi or pid (default pid)\n"

@@ -2,7 +2,8 @@
 # `hexsim tune`: Ziegler-Nichols on the manipulator's altitude loop (shortened with --set: RK4 at
 # 10 ms, the controller at 20 Hz, 150 s runs to see some cycles of the slow oscillation) finds a
 # K_u, prints the Table 5 form, and writes an overlay that loads; a gain range where the loop is
-# unstable at every gain is refused with a message and a non-zero exit.
+# unstable at every gain is refused with a message and a non-zero exit; so is a scenario whose
+# controller is not pid.
 set -u
 : "${HEXSIM:?HEXSIM must name the hexsim binary}"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -31,6 +32,16 @@ grep -q "cannot tune the pitch loop: the loop is unstable at every gain down to 
 "$HEXSIM" tune "$ROOT/scenarios/manipulator.yaml" > /dev/null 2> "$TMP/err"; rc=$?
 [ "$rc" -eq 2 ] && grep -q -- "--loop is required" "$TMP/err" || fail "a missing --loop is not a usage error"
 "$HEXSIM" tune --help | grep -q "usage: hexsim tune" || fail "tune --help printed no usage"
+
+# it tunes the pid entry of the controller table: another controller, or an unknown one, is refused
+"$HEXSIM" tune "$ROOT/scenarios/manipulator.yaml" --loop altitude --set controller.name=cascade \
+  > /dev/null 2> "$TMP/err"; rc=$?
+[ "$rc" -eq 1 ] && grep -q "controller.name: 'cascade': hexsim tune tunes the pid controller" "$TMP/err" \
+  || { cat "$TMP/err" >&2; fail "tuning a cascade scenario: exit $rc"; }
+"$HEXSIM" tune "$ROOT/scenarios/manipulator.yaml" --loop altitude --set controller.name=pdi \
+  > /dev/null 2> "$TMP/err"; rc=$?
+[ "$rc" -eq 1 ] && grep -q "unknown controller 'pdi' (known: pid, cascade, openloop, template" "$TMP/err" \
+  || { cat "$TMP/err" >&2; fail "tuning an unknown controller: exit $rc"; }
 
 [ "$FAILED" -eq 0 ] && echo PASS
 exit "$FAILED"

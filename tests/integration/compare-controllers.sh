@@ -2,7 +2,8 @@
 # `hexsim compare` runs scenarios/controllers-arm-disturbance.yaml once per controller (pid,
 # cascade, cascade-massprops), each a real `hexsim run` over Cyclone DDS, and tabulates the
 # figures: the mass-property-aware cascade must at least halve the plain cascade's position
-# RMSE during the arm's motion (issue 5). Also: a bad setting is refused with its key.
+# RMSE during the arm's motion. Also: --inprocess gives the same table; a bad setting is
+# refused with its key, an unknown controller with the known names.
 source "$(dirname "$0")/lib.sh"
 
 out=$TMP/cmp
@@ -30,6 +31,18 @@ echo "position RMSE during arm motion: cascade $plain m, cascade-massprops $awar
 awk -v a="$aware" -v p="$plain" 'BEGIN { exit !(a > 0 && p > 0 && a <= 0.5 * p) }' ||
   fail "cascade-massprops RMSE $aware m is not <= 0.5 x cascade's $plain m"
 [ "$(awk -F, 'NR > 1' "$out/comparison.csv" | wc -l)" -eq 3 ] || fail "comparison.csv: not 3 rows"
+
+# --inprocess: the same controllers from the same table in one process, the same figures
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --inprocess --out "$TMP/cmp-in" \
+  --quiet > /dev/null 2> "$TMP/compare-in.stderr" || { fail "compare --inprocess failed"; cat "$TMP/compare-in.stderr" >&2; }
+cmp -s "$out/comparison.csv" "$TMP/cmp-in/comparison.csv" ||
+  fail "compare --inprocess: comparison.csv differs from the distributed runs'"
+grep -q 'in one process' "$TMP/cmp-in/comparison.md" || fail "compare --inprocess: comparison.md does not say so"
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --inprocess --domain 3 \
+  --out "$TMP/bad3" > /dev/null 2>&1 && fail "compare --inprocess --domain accepted"
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --controllers pid-massprops \
+  --out "$TMP/bad4" > /dev/null 2> "$TMP/bad4.stderr" && fail "compare accepted pid-massprops"
+grep -q "only the cascade takes the arm's mass properties" "$TMP/bad4.stderr" || fail "pid-massprops: $(cat "$TMP/bad4.stderr")"
 
 # a bad key is refused before anything runs, naming the setting and the key
 "$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --out "$TMP/bad" \
