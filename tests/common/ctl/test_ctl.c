@@ -11,7 +11,8 @@
  *   commands differ; the cascade with use_massprops differs from the one without.
  * - Open loop: rotor and virtual hold the hover trim (rotor speeds equal to hx_ctl_trim's); the
  *   scenario's `openloop.table` (a path relative to the scenario file) adds its deviations; a
- *   table that cannot be read is refused with its key.
+ *   table that cannot be read is refused with its key; a bad kind or key in `openloop:` is
+ *   refused on loading with its file, line and key.
  */
 #include <math.h>
 #include <stdio.h>
@@ -223,6 +224,17 @@ static void test_openloop_table(const hx_vehicle_msg *s0)
     CHECK(hx_scenario_load(path, &set, 1, &sc, err, sizeof(err)) == 0);
     CHECK(strcmp(sc.openloop_table, "x/t.txt") == 0);
   }
+  /* a kind of no controller, an unknown key: refused with the file, line and key */
+  CHECK((f = fopen(path, "w")) != NULL);
+  fprintf(f, "base: %s\nopenloop:\n  kind: sideways\n", base);
+  fclose(f);
+  CHECK(hx_scenario_load(path, NULL, 0, &sc, err, sizeof(err)) < 0);
+  CHECK(strstr(err, "s.yaml:3: openloop.kind: ") != NULL && strstr(err, "sideways") != NULL);
+  CHECK((f = fopen(path, "w")) != NULL);
+  fprintf(f, "base: %s\nopenloop:\n  tabel: x.txt\n", base);
+  fclose(f);
+  CHECK(hx_scenario_load(path, NULL, 0, &sc, err, sizeof(err)) < 0);
+  CHECK(strstr(err, "s.yaml:3: openloop.tabel: unknown key") != NULL);
   unlink(table);
   unlink(path);
   rmdir(dir);
