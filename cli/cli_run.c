@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "cli_proc.h"
 #include "hx_cosim.h"
+#include "hx_ctl.h"
 #include "hx_scenario.h"
 #include "svc.h"
 
@@ -75,6 +76,7 @@ static void run_on_signal(int sig)
 /* print the usage of the subcommand */
 static void usage(FILE *out)
 {
+  char names[256];
   fprintf(out,
           "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
           "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
@@ -102,7 +104,8 @@ static void usage(FILE *out)
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"
-          "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
+          "  --controller NAME    controller to run, in process or not: a name of the controller\n"
+          "                       table (below; default: the scenario's controller.name)\n"
           "  --controller-cmd C   run the command C (split into words as by the shell, without\n"
           "                       substitutions) as the controller, with the standard service\n"
           "                       arguments appended: a controller in any language\n"
@@ -115,6 +118,8 @@ static void usage(FILE *out)
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
           "was aborted (the reason names the participant); 3 if interrupted.\n");
+  hx_ctl_names(names, sizeof names);
+  fprintf(out, "\nControllers: %s (docs/controllers.md).\n", names);
 }
 
 /* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */
