@@ -46,10 +46,14 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 
-/* the run's controller: name (--controller, NULL: the scenario's controller.name) checked against
- * the controller table and put in sc->controller; 0, or -1 after "unknown controller 'NAME'
- * (known: ...)" naming the option or the scenario's key */
-int cli_controller(const char *cmd, hx_scenario *sc, const char *name);
+/* 0 if the scenario's controller.name is an entry of the controller table, else -1 after
+ * "FILE: controller.name: unknown controller 'NAME' (known: ...)" */
+int cli_controller(const char *cmd, const hx_scenario *sc);
+
+/* --controller NAME: 0 if NAME is an entry of the controller table, added to sets as
+ * controller.name=NAME (so that the scenario every runner and service loads names it); else -1
+ * after "--controller: unknown controller 'NAME' (known: ...)" (one use per process) */
+int cli_controller_option(const char *cmd, const char *name, cli_sets *sets);
 
 /* the last non-empty line of a file (at most len - 1 characters of it), or "" */
 void cli_last_line(const char *path, char *line, size_t len);

@@ -166,19 +166,25 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 }
 
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
-int cli_controller(const char *cmd, hx_scenario *sc, const char *name)
+int cli_controller(const char *cmd, const hx_scenario *sc)
 {
   char err[512];
-  if (hx_ctl_check(name ? name : sc->controller, err, sizeof err) == 0) {
-    if (name)
-      snprintf(sc->controller, sizeof sc->controller, "%s", name);
+  if (hx_ctl_check(sc->controller, err, sizeof err) == 0)
     return 0;
-  }
-  if (name)
-    cli_error(cmd, "--controller: %s", err);
-  else
-    cli_error(cmd, "%s: controller.name: %s", sc->path, err);
+  cli_error(cmd, "%s: controller.name: %s", sc->path, err);
   return -1;
+}
+
+int cli_controller_option(const char *cmd, const char *name, cli_sets *sets)
+{
+  static char set[HX_NAME_MAX + 32];
+  char err[512];
+  if (hx_ctl_check(name, err, sizeof err) != 0) {
+    cli_error(cmd, "--controller: %s", err);
+    return -1;
+  }
+  snprintf(set, sizeof set, "controller.name=%s", name);
+  return cli_sets_add(sets, cmd, set);
 }
 
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc)

@@ -726,11 +726,13 @@ int cli_run_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return 1;
   /* the controller named (--controller, else the scenario's) must be a table entry, in process
    * or not, before anything starts; a --controller-cmd program is the user's own */
-  if (!o.controller_cmd && cli_controller(CMD, &sc, o.controller) != 0)
+  if (o.controller && cli_controller_option(CMD, o.controller, &o.sets) != 0)
+    return 1;
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+    return 1;
+  if (!o.controller_cmd && cli_controller(CMD, &sc) != 0)
     return 1;
   if (!o.run_id[0])
     default_run_id(o.run_id, sizeof o.run_id, sc.name);

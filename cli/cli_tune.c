@@ -258,7 +258,7 @@ int cli_tune_main(int argc, char **argv)
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc, NULL) != 0)
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc) != 0)
     return 1;
   if (strcmp(sc.controller, "pid") != 0) {
     cli_error(CMD, "%s: controller.name: '%s': hexsim tune tunes the pid controller's four loops "

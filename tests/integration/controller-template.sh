@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The template controller (services/controller_template.c) drops in with
+# The template controller (common/ctl/hx_ctl_template.c, its main services/controller_template.c) drops in with
 # --controller template: a short hover-arm run completes with it.
 source "$(dirname "$0")/lib.sh"
 
