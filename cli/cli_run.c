@@ -76,7 +76,6 @@ static void run_on_signal(int sig)
 /* print the usage of the subcommand */
 static void usage(FILE *out)
 {
-  char names[256];
   fprintf(out,
           "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
           "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
@@ -118,8 +117,9 @@ static void usage(FILE *out)
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
           "was aborted (the reason names the participant); 3 if interrupted.\n");
-  hx_ctl_names(names, sizeof names);
-  fprintf(out, "\nControllers: %s (docs/controllers.md).\n", names);
+  fprintf(out, "\nControllers (the controller table, docs/controllers.md):\n");
+  for (int i = 0; i < hx_ctl_count(); i++)
+    fprintf(out, "  %-20s %s\n", hx_ctl_at(i)->name, hx_ctl_at(i)->summary);
 }
 
 /* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */

@@ -29,7 +29,7 @@
 /* one controller: what the table holds for it */
 typedef struct {
   const char *name;        /* as in `controller.name`, --controller NAME, hexsim-controller-NAME */
-  const char *summary;     /* one line saying what it does */
+  const char *summary;     /* what it does, in at most 56 characters (for listings) */
   size_t state_size;       /* bytes of its state (zeroed before init) */
   /* prepare the state from the scenario; 0, or -1 with the reason in err */
   int (*init)(const hx_scenario *sc, void *state, char *err, size_t errlen);

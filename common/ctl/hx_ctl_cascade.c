@@ -72,8 +72,7 @@ static int cascade_step(const hx_scenario *sc, void *state, const hx_vehicle_msg
 
 const hx_ctl_entry hx_ctl_cascade = {
   .name = "cascade",
-  .summary = "position, attitude, rate, allocation; the arm's mass properties fed forward with "
-             "cascade.use_massprops",
+  .summary = "position, attitude, rate, allocation (cascade: section)",
   .state_size = sizeof(cascade_state),
   .init = cascade_init,
   .step = cascade_step,

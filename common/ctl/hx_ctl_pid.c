@@ -58,7 +58,7 @@ static int pid_step(const hx_scenario *sc, void *state, const hx_vehicle_msg *s,
 
 const hx_ctl_entry hx_ctl_pid = {
   .name = "pid",
-  .summary = "the paper's four PIDs (altitude, roll, pitch, yaw), the scenario's gains",
+  .summary = "the paper's four PIDs: altitude, roll, pitch, yaw",
   .state_size = sizeof(pid_state),
   .init = pid_init,
   .step = pid_step,

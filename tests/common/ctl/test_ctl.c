@@ -67,6 +67,7 @@ static void test_names(void)
     CHECK(hx_ctl_find(want[i]) && strcmp(hx_ctl_find(want[i])->name, want[i]) == 0);
   for (int i = 0; i < hx_ctl_count(); i++) {
     CHECK(hx_ctl_at(i)->init && hx_ctl_at(i)->step && hx_ctl_at(i)->summary);
+    CHECK(hx_ctl_at(i)->summary && strlen(hx_ctl_at(i)->summary) <= 56);
     for (int j = i + 1; j < hx_ctl_count(); j++)
       CHECK(strcmp(hx_ctl_at(i)->name, hx_ctl_at(j)->name) != 0);
   }
