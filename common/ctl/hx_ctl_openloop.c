@@ -101,7 +101,7 @@ static int openloop_step(const hx_scenario *sc, void *state, const hx_vehicle_ms
 
 const hx_ctl_entry hx_ctl_openloop = {
   .name = "openloop",
-  .summary = "hover trim plus a table of deviations (openloop: section)",
+  .summary = "the hover trim plus deviations (openloop: section)",
   .state_size = sizeof(openloop_state),
   .init = openloop_init,
   .step = openloop_step,
