@@ -4,8 +4,12 @@
  * acknowledgement, and ends the run: completed when everyone acknowledged the
  * last step; aborted when a participant fails, leaves or loses liveliness, or
  * when nobody advances within the step deadline. docs/protocol.md. */
-#include "svc.h"
+#include "svc_dds.h"
+#include "svc_mem.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -394,7 +398,7 @@ static void clk_startup_expired(clk *c)
   if (absent[0])
     snprintf(absent + strlen(absent), sizeof(absent) - strlen(absent), " never appeared");
   clk_waits(c, stuck, absent, sizeof(absent));
-  snprintf(msg, sizeof(msg), "start-up: not ready within %g s: %s", c->args->startup_timeout,
+  snprintf(msg, sizeof(msg), "start-up: not ready after %.1f s: %s", svc_now() - c->t_open,
            absent[0] ? absent : missing);
   clk_abort(c, j >= 0 ? c->name[j] : "", msg);
 }

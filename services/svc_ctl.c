@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hx_armsim.h"
+#include "svc_msg.h"
 
 #define SVC_CTL_MAX_OPTS 8   /* service options one controller takes */
 
@@ -44,7 +45,7 @@ static void svc_ctl_pump(void *arg)
   int64_t d = next - 1 < c->peer.steps - 1 ? next - 1 : c->peer.steps - 1;
   if (d > c->peer.done)
     svc_peer_done(&c->peer, d);
-  if (hx_val_rejected_total(&c->peer.val_wait) > 0 && next < c->peer.steps)
+  if (svc_peer_rejected_since_done(&c->peer) && next < c->peer.steps)
     svc_peer_wait_for(&c->peer, "plant", "VehicleState", next);
 }
 

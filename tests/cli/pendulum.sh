@@ -37,9 +37,9 @@ expect_error() {
   [ "$rc" -eq "$want_rc" ] || fail "'pendulum $*' exited $rc, expected $want_rc"
   grep -qF -- "$want_msg" "$TMP/err" || { fail "'pendulum $*' did not say: $want_msg"; cat "$TMP/err" >&2; }
 }
-expect_error 2 "--period is required" --mass 2 --distance 0.5
-expect_error 2 "--mass takes a number > 0 (got '-2')" --mass -2 --distance 0.5 --period 1
-expect_error 2 "--axis takes x, y or z (got 'w')" --mass 2 --distance 0.5 --period 1 --axis w
+expect_error 4 "--period is required" --mass 2 --distance 0.5
+expect_error 4 "--mass takes a number > 0 (got '-2')" --mass -2 --distance 0.5 --period 1
+expect_error 4 "--axis takes x, y or z (got 'w')" --mass 2 --distance 0.5 --period 1 --axis w
 expect_error 1 "shorter than 1.41" --mass 2 --distance 0.5 --period 1.0
 "$HEXSIM" pendulum --help | grep -q "usage: hexsim pendulum" || fail "pendulum --help printed no usage"
 
