@@ -9,6 +9,7 @@
 #include "cli_proc.h"
 #include "hexsim.h"
 #include "hx_cosim.h"
+#include "hx_ctl.h"
 #include "hx_scenario.h"
 #include "svc_args.h"
 #include "svc_dds.h"
@@ -106,7 +107,8 @@ static void usage(FILE *out)
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"
-          "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
+          "  --controller NAME    controller to run, in process or not: a name of the controller\n"
+          "                       table (below; default: the scenario's controller.name)\n"
           "  --controller-cmd C   run the command C (split into words as by the shell, without\n"
           "                       substitutions) as the controller, with the standard service\n"
           "                       arguments appended: a controller in any language\n"
@@ -120,6 +122,9 @@ static void usage(FILE *out)
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
           "was aborted (the reason names the participant); 3 if interrupted; 4 for a usage error\n"
           "(nothing started).\n");
+  fprintf(out, "\nControllers (the controller table, docs/controllers.md):\n");
+  for (int i = 0; i < hx_ctl_count(); i++)
+    fprintf(out, "  %-20s %s\n", hx_ctl_at(i)->name, hx_ctl_at(i)->summary);
 }
 
 /* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */
@@ -765,11 +770,13 @@ int cli_run_main(int argc, char **argv)
     return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return CLI_EXIT_INPUT;
   /* the controller named (--controller, else the scenario's) must be a table entry, in process
    * or not, before anything starts; a --controller-cmd program is the user's own */
-  if (!o.controller_cmd && cli_controller(CMD, &sc, o.controller) != 0)
+  if (o.controller && cli_controller_option(CMD, o.controller, &o.sets) != 0)
+    return CLI_EXIT_INPUT;
+  if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+    return CLI_EXIT_INPUT;
+  if (!o.controller_cmd && cli_controller(CMD, &sc) != 0)
     return CLI_EXIT_INPUT;
   if (o.run_id_arg)
     snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */

@@ -41,6 +41,8 @@ static void usage(FILE *out)
           "the sign of the scenario's k_c. Then the rule's gains:\n"
           "  p: k_c = 0.5 K_u;  pi: 0.45 K_u, T_i = T_u/1.2;  pid: 0.6 K_u, T_i = T_u/2, T_d = T_u/8.\n"
           "When no gain in the range gives a sustained oscillation (no -180 deg phase) it refuses.\n"
+          "It tunes the pid controller (the controller table's entry pid): a scenario naming\n"
+          "another controller.name is refused.\n"
           "\n"
           "  --loop L         the loop to tune\n"
           "  --rule R         p, pi or pid (default pid)\n"
@@ -256,12 +258,12 @@ int cli_tune_main(int argc, char **argv)
     return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc, NULL) != 0)
-    return 1;
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc) != 0)
+    return CLI_EXIT_INPUT;
   if (strcmp(sc.controller, "pid") != 0) {
     cli_error(CMD, "%s: controller.name: '%s': hexsim tune tunes the pid controller's four loops "
               "only (try --set controller.name=pid)", o.scenario, sc.controller);
-    return 1;
+    return CLI_EXIT_INPUT;
   }
   hx_tune_cfg cfg;
   hx_tune_scenario ts;
