@@ -1,8 +1,7 @@
 /* cli_tune: `hexsim tune`, Ziegler-Nichols closed-loop tuning of one loop of a scenario
- * (MODEL.md section 6; the search is common/study/hx_tune.c).
+ * (docs/model.md §6; the search is common/study/hx_tune.c).
  */
 #include "cli.h"
-#include "hx_ctlsim.h"
 #include "hx_math.h"
 #include "hx_tune.h"
 
@@ -33,7 +32,7 @@ static void usage(FILE *out)
           "usage: hexsim tune SCENARIO --loop altitude|roll|pitch|yaw [--rule p|pi|pid]\n"
           "                   [--out OVERLAY.yaml] [--step S] [--range KMIN,KMAX] [--set KEY=VALUE]...\n"
           "\n"
-          "Ziegler-Nichols closed-loop tuning (MODEL.md section 6), automated: run the scenario in\n"
+          "Ziegler-Nichols closed-loop tuning (docs/model.md §6), automated: run the scenario in\n"
           "process with the loop P-only (T_i = T_d = 0; the other loops keep their gains) after a\n"
           "small step of its reference, classify the error's oscillation (decaying, sustained,\n"
           "growing: the peak-to-peak amplitude ratio per cycle after the transient), bracket the\n"
@@ -42,6 +41,8 @@ static void usage(FILE *out)
           "the sign of the scenario's k_c. Then the rule's gains:\n"
           "  p: k_c = 0.5 K_u;  pi: 0.45 K_u, T_i = T_u/1.2;  pid: 0.6 K_u, T_i = T_u/2, T_d = T_u/8.\n"
           "When no gain in the range gives a sustained oscillation (no -180 deg phase) it refuses.\n"
+          "It tunes the pid controller (the controller table's entry pid): a scenario naming\n"
+          "another controller.name is refused.\n"
           "\n"
           "  --loop L         the loop to tune\n"
           "  --rule R         p, pi or pid (default pid)\n"
@@ -203,7 +204,7 @@ static int write_overlay(const tune_opts *o, double kc, double ti, double td, co
       fclose(f);
     return -1;
   }
-  fprintf(f, "# Ziegler-Nichols tuning of the %s loop by `hexsim tune` (MODEL.md section 6):\n"
+  fprintf(f, "# Ziegler-Nichols tuning of the %s loop by `hexsim tune` (docs/model.md §6):\n"
              "# K_u = %.6g, T_u = %.6g s, rule %s.\n",
           hx_loop_name(o->loop), r->ku, r->tu, o->rule == 'p' ? "p" : o->rule == 'i' ? "pi" : "pid");
   for (int i = 0; i < o->sets.n; i++)
@@ -257,8 +258,13 @@ int cli_tune_main(int argc, char **argv)
     return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return 1;
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc) != 0)
+    return CLI_EXIT_INPUT;
+  if (strcmp(sc.controller, "pid") != 0) {
+    cli_error(CMD, "%s: controller.name: '%s': hexsim tune tunes the pid controller's four loops "
+              "only (try --set controller.name=pid)", o.scenario, sc.controller);
+    return CLI_EXIT_INPUT;
+  }
   hx_tune_cfg cfg;
   hx_tune_scenario ts;
   hx_tune_result res;

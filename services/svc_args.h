@@ -3,7 +3,7 @@
  * SIGINT/SIGTERM (the only global), monotonic time and the log.
  *
  * A service is a thin adapter over Cyclone DDS: it takes samples, validates them (svc_val),
- * calls its participant's functions in common/ (hx_plantsim, hx_armsim, hx_ctlsim, hx_records)
+ * calls its participant's functions in common/ (hx_plantsim, hx_armsim, hx_ctl, hx_records)
  * and writes what they return. All its state sits in its own context struct, handed to the
  * Cyclone listeners by argument. Step work runs in the listeners (on Cyclone's receive thread)
  * under the peer's lock (svc_peer); the main thread only waits, watches the clock and handles

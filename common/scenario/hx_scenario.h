@@ -18,6 +18,7 @@
 #include "hx_cascade_keys.h"
 #include "hx_dyn.h"
 #include "hx_integ.h"
+#include "hx_openloop.h"
 #include "hx_pid.h"
 #include "hx_traj.h"
 
@@ -54,6 +55,10 @@ typedef struct {
 
   int n_cascade;                    /* keys in the `cascade:` section (0: none) */
   hx_cascade_setting cascade[HX_CASC_MAX_SETTINGS]; /* the cascade controller's settings, in file order */
+
+  hx_ol_kind openloop_kind;         /* the open-loop controller's channels (`openloop.kind`) */
+  char openloop_table[HX_PATH_MAX]; /* its table of deviations from the hover trim: a path
+                                     * relative to the working directory ("" none) */
 } hx_scenario;
 
 /* base steps each controller command holds for: the scenario's controller period, at least 1 */
@@ -67,6 +72,12 @@ int hx_scenario_load(const char *path, const char *const *sets, int nsets, hx_sc
 /* the same from YAML text in memory; `name` stands for the file in messages; a `base:` key is an error */
 int hx_scenario_load_string(const char *text, size_t len, const char *name, hx_scenario *sc,
                             char *err, size_t errlen);
+
+/* the `cascade:` section of a YAML text (`name` stands for the file in messages), read and checked
+ * as a scenario's; set gets its keys in file order (at most HX_CASC_MAX_SETTINGS), *n how many (0:
+ * no section); returns 0, or -1 with "name:line: cascade.key: message" in err */
+int hx_scenario_load_cascade(const char *text, size_t len, const char *name, hx_cascade_setting *set,
+                             int *n, char *err, size_t errlen);
 
 /* one self-contained YAML text of a file with its bases and settings merged (malloc'd, caller frees);
  * loading it with hx_scenario_load_string gives the same scenario; NULL with a message in err */

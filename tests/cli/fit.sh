@@ -84,7 +84,7 @@ line=$(grep -n '^tables:' "$TMP/no-jyy.yaml" | cut -d: -f1)
 expect_error 1 "$TMP/no-jyy.yaml:$line: tables.Jyy: missing key" scenarios/manipulator.yaml --tables "$TMP/no-jyy.yaml"
 sed 's/^  Jzz: {max:/  Jzz: {maxi:/' scenarios/paper-tables.yaml > "$TMP/typo.yaml"
 line=$(grep -n 'maxi:' "$TMP/typo.yaml" | cut -d: -f1)
-expect_error 1 "$TMP/typo.yaml:$line: tables.Jzz: unknown key maxi (valid keys: max, min, weight)" \
+expect_error 1 "$TMP/typo.yaml:$line: tables.Jzz.maxi: unknown key (valid keys: max, min, weight)" \
   scenarios/manipulator.yaml --tables "$TMP/typo.yaml"
 sed 's/"airframe.size\[0\]"/"airframe.sizes[0]"/' scenarios/paper-tables.yaml > "$TMP/badkey.yaml"
 expect_error 1 "parameter box_x: 'airframe.sizes[0]' is not a number in scenarios/manipulator.yaml" \
@@ -94,8 +94,8 @@ line=$(grep -n 'range: \[3, 0.1\]' "$TMP/range.yaml" | head -1 | cut -d: -f1)
 expect_error 1 "$TMP/range.yaml:$line: parameters[3].range: expected [lo, hi] with lo < hi" \
   scenarios/manipulator.yaml --tables "$TMP/range.yaml"
 expect_error 1 "$TMP/none.yaml:0: (file): cannot read" scenarios/manipulator.yaml --tables "$TMP/none.yaml"
-expect_error 2 "--weight takes FIGURE=W" scenarios/manipulator.yaml --weight Q_B=1
-expect_error 2 "--inertia-about takes cg or o" scenarios/manipulator.yaml --inertia-about x
+expect_error 4 "--weight takes FIGURE=W" scenarios/manipulator.yaml --weight Q_B=1
+expect_error 4 "--inertia-about takes cg or o" scenarios/manipulator.yaml --inertia-about x
 "$HEXSIM" fit-geometry --help | grep -q "usage: hexsim fit-geometry SCENARIO" || fail "fit-geometry --help printed no usage"
 
 [ "$FAILED" -eq 0 ] && echo PASS

@@ -30,7 +30,6 @@
 #include <string.h>
 
 #include "hexsim.h"
-#include "hx_ctlsim.h"
 #include "svc_dds.h"
 #include "svc_peer.h"
 
