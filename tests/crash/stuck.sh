@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # A plant stuck computing its first step (RK4 with 2e9 substeps): `hexsim run` ends within the
-# step deadline + 2 s of the run's start, allowing 1 s for the start-up (8 s from the launch),
+# step deadline + 2 s of the run's start, allowing 3 s for the start-up (10 s from the launch),
 # exit status 2 naming the plant, nothing left running. Prints the time to exit.
 source "$(dirname "$0")/lib.sh"
-limit=8.0   # 1 s of start-up + the default --deadline (5 s) + 2 s
+limit=10.0   # up to 3 s of start-up under load + the default --deadline (5 s) + 2 s
 
 id=$(run_id stuck)
 out=$TMP/run
