@@ -56,9 +56,14 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 
+/* print "FILE:LINE: KEY: msg" for a key of a loaded scenario, at the file (or --set setting) and
+ * line its value came from (the scenario loaded again from sc->path with sets; line 0 when the
+ * key is absent) */
+void cli_key_error(const hx_scenario *sc, const cli_sets *sets, const char *key, const char *msg);
+
 /* 0 if the scenario's controller.name is an entry of the controller table, else -1 after
- * "FILE: controller.name: unknown controller 'NAME' (known: ...)" */
-int cli_controller(const char *cmd, const hx_scenario *sc);
+ * "FILE:LINE: controller.name: unknown controller 'NAME' (known: ...)" */
+int cli_controller(const hx_scenario *sc, const cli_sets *sets);
 
 /* --controller NAME: 0 if NAME is an entry of the controller table, added to sets as
  * controller.name=NAME (so that the scenario every runner and service loads names it); else -1

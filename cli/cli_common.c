@@ -1,6 +1,7 @@
 /* cli_common: argument, file and gnuplot helpers shared by the subcommands. */
 #include "cli.h"
 #include "hx_ctl.h"
+#include "hx_yoverlay.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -166,12 +167,27 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 }
 
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
-int cli_controller(const char *cmd, const hx_scenario *sc)
+void cli_key_error(const hx_scenario *sc, const cli_sets *sets, const char *key, const char *msg)
+{
+  char out[1024] = "";
+  hx_yld ld;
+  hx_yld_init(&ld, out, sizeof out);
+  hx_ynode *root = hx_yload_tree(&ld, sc->path, sets->item, sets->n);
+  hx_ynode *n = root ? hx_yat_path(root, key) : NULL;
+  if (n)
+    hx_yerr_at(&ld, n->src, n->line, key, "%s", msg);
+  else
+    snprintf(out, sizeof out, "%s:0: %s: %s", sc->path, key, msg);
+  fprintf(stderr, "%s\n", out);
+  hx_yld_free(&ld);
+}
+
+int cli_controller(const hx_scenario *sc, const cli_sets *sets)
 {
   char err[512];
   if (hx_ctl_check(sc->controller, err, sizeof err) == 0)
     return 0;
-  cli_error(cmd, "%s: controller.name: %s", sc->path, err);
+  cli_key_error(sc, sets, "controller.name", err);
   return -1;
 }
 

@@ -805,7 +805,7 @@ int cli_run_main(int argc, char **argv)
     return CLI_EXIT_INPUT;
   if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return CLI_EXIT_INPUT;
-  if (!o.controller_cmd && cli_controller(CMD, &sc) != 0)
+  if (!o.controller_cmd && cli_controller(&sc, &o.sets) != 0)
     return CLI_EXIT_INPUT;
   if (o.run_id_arg)
     snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */

@@ -258,11 +258,13 @@ int cli_tune_main(int argc, char **argv)
     return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(CMD, &sc) != 0)
+  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0 || cli_controller(&sc, &o.sets) != 0)
     return CLI_EXIT_INPUT;
   if (strcmp(sc.controller, "pid") != 0) {
-    cli_error(CMD, "%s: controller.name: '%s': hexsim tune tunes the pid controller's four loops "
-              "only (try --set controller.name=pid)", o.scenario, sc.controller);
+    char msg[160];
+    snprintf(msg, sizeof msg, "'%s': hexsim tune tunes the pid controller's four loops only "
+             "(try --set controller.name=pid)", sc.controller);
+    cli_key_error(&sc, &o.sets, "controller.name", msg);
     return CLI_EXIT_INPUT;
   }
   hx_tune_cfg cfg;

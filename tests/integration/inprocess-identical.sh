@@ -96,4 +96,9 @@ for mode in --inprocess ""; do
     rm -rf "$TMP/unknown"
   done
 done
+# the scenario's own key: named with its file and line
+printf 'base: %s/scenarios/hover-arm.yaml\ncontroller:\n  name: nope\n' "$ROOT" > "$TMP/nope.yaml"
+"$HEXSIM" run --inprocess --quiet --no-report "$TMP/nope.yaml" --out "$TMP/unknown" > /dev/null 2> "$TMP/err-nope"
+grep -q "^$TMP/nope.yaml:3: controller.name: unknown controller 'nope' (known: pid," "$TMP/err-nope" \
+  || { fail "an unknown controller.name in a file: not named FILE:LINE: KEY"; cat "$TMP/err-nope" >&2; }
 finish
