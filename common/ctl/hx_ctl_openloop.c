@@ -6,38 +6,19 @@
  * at step 0's arm pose in that kind (hx_ctl_trim), held with nothing else given;
  * `openloop.table` adds a table of deviations from it (rows "t v_1 .. v_n" in the kind's units,
  * held between rows and outside them; hx_openloop_parse_table). The state is ignored. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "hx_ctl.h"
 #include "hx_openloop.h"
-
-#define TABLE_MAX (1 << 20)   /* bytes, largest table file */
+#include "hx_yoverlay.h"
 
 /* the script */
 typedef struct {
   hx_openloop_cfg cfg;           /* channels, base and table */
 } openloop_state;
-
-/* read a whole file into a new NUL-terminated buffer (caller frees); NULL on failure */
-static char *read_text(const char *path, size_t *len)
-{
-  FILE *f = fopen(path, "rb");
-  char *buf = f ? malloc(TABLE_MAX + 1) : NULL;
-  if (buf) {
-    *len = fread(buf, 1, TABLE_MAX + 1, f);
-    if (*len > TABLE_MAX || ferror(f)) {
-      free(buf);
-      buf = NULL;
-    } else {
-      buf[*len] = '\0';
-    }
-  }
-  if (f)
-    fclose(f);
-  return buf;
-}
 
 /* the hover trim in the script's kind: rotor speeds, virtual inputs, or the wrench they make
  * (thrust N up along -z_B, moment about O) */
@@ -61,11 +42,11 @@ static void trim_base(hx_openloop_cfg *cfg, const hx_rotor_cfg *rotor, const dou
 static int load_table(const char *path, hx_openloop_cfg *cfg, char *err, size_t errlen)
 {
   size_t len;
-  char *text = read_text(path, &len);
+  char why[160];
+  char *text = hx_yread_text(path, &len, why, sizeof why);
   int rc;
   if (!text) {
-    snprintf(err, errlen, "openloop.table %s: cannot read it (or larger than %d bytes)", path,
-             TABLE_MAX);
+    snprintf(err, errlen, "openloop.table %s: %s", path, why[0] ? why : strerror(errno));
     return -1;
   }
   rc = hx_openloop_parse_table(cfg, text, len, path, err, errlen);

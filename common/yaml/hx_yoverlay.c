@@ -63,9 +63,7 @@ static char *read_all(int fd, size_t hint, size_t *len, char *why, size_t whylen
   return buf;
 }
 
-/* the whole of a regular file of at most HX_YTEXT_MAX bytes as a NUL-terminated malloc'd string;
- * NULL with errno set (why empty), or NULL with the limit it breaks in why */
-static char *read_file(const char *path, size_t *len, char *why, size_t whylen)
+char *hx_yread_text(const char *path, size_t *len, char *why, size_t whylen)
 {
   why[0] = '\0';
   // O_NONBLOCK: opening a FIFO must not wait for a writer (fstat then refuses it)
@@ -182,7 +180,7 @@ static hx_ynode *load_chain(hx_yld *ld, const char *path, hx_chain *ch, int from
 {
   size_t len = 0;
   char why[HX_YMSG_MAX / 2];
-  char *text = read_file(path, &len, why, sizeof(why));
+  char *text = hx_yread_text(path, &len, why, sizeof(why));
   if (!text && from_src < 0) {
     return file_error(ld, path, why), NULL;
   }
@@ -328,7 +326,7 @@ hx_ynode *hx_yload_file(hx_yld *ld, const char *path)
 {
   size_t len = 0;
   char why[HX_YMSG_MAX / 2];
-  char *text = read_file(path, &len, why, sizeof(why));
+  char *text = hx_yread_text(path, &len, why, sizeof(why));
   if (!text) {
     return file_error(ld, path, why), NULL;
   }

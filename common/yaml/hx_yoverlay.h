@@ -21,6 +21,11 @@ hx_ynode *hx_yload_tree(hx_yld *ld, const char *path, const char *const *sets, i
  * message */
 hx_ynode *hx_yload_file(hx_yld *ld, const char *path);
 
+/* the whole of a regular file of at most HX_YTEXT_MAX bytes as a NUL-terminated malloc'd string
+ * (caller frees), its length in len; NULL with errno set (why empty), or NULL with what it breaks
+ * in why (not a regular file, too large): a FIFO or a device is refused without waiting */
+char *hx_yread_text(const char *path, size_t *len, char *why, size_t whylen);
+
 /* a path named in `file`, relative to file's directory (absolute paths as they are), in the
  * loader's pool; NULL with a message when out of memory */
 char *hx_ypath_beside(hx_yld *ld, const char *file, const char *path);
