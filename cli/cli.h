@@ -78,6 +78,15 @@ int cli_tune_main(int argc, char **argv);
 /* the compare subcommand */
 int cli_compare_main(int argc, char **argv);
 
+/* the sweep subcommand */
+int cli_sweep_main(int argc, char **argv);
+
+/* the maps (DIR/maps/, PNG and SVG, by gnuplot) and DIR/sweep.html of a sweep's DIR/sweep.csv,
+ * over the swept keys map ("KX,KY"; NULL: the first two); doc (NULL: none): also a Markdown page
+ * with the maps beside it, naming the command (args[0..nargs), after `hexsim sweep`) that made
+ * it. 0, or -1 with a message */
+int cli_sweep_report(const char *dir, const char *map, const char *doc, char *const *args, int nargs);
+
 /* the security subcommand */
 int cli_security_main(int argc, char **argv);
 

@@ -1625,13 +1625,13 @@ static int check_solid(hx_ld *ld, const hx_node *map, const hx_node *parent, voi
   return b->shape == HX_SHAPE_INERTIA ? check_inertia(ld, map, parent, b->inertia) : 0;
 }
 
-#define SOLID_FIELDS \
-  REQ("mass", FT_NUM, hx_body_cfg, mass, CK_POS), \
+#define SOLID_FIELDS(mass_check) \
+  REQ("mass", FT_NUM, hx_body_cfg, mass, mass_check), \
   REQ("shape", FT_ENUM, hx_body_cfg, shape, CK_NONE, .names = shape_names), \
   OPT("size", FT_SIZE, hx_body_cfg, size, CK_NONE, 0), \
   OPT("inertia", FT_MAT3, hx_body_cfg, inertia, CK_NONE, 0)
 
-static const hx_field airframe_f[] = {SOLID_FIELDS};
+static const hx_field airframe_f[] = {SOLID_FIELDS(CK_POS)};
 static const hx_table airframe_tab = TABLE(airframe_f, NULL, check_solid);
 
 /* the airframe: mass and a solid (or an explicit inertia) about O */
@@ -1688,7 +1688,7 @@ static const hx_field body_f[] = {
   REQ("frame", FT_INT, hx_body_cfg, frame, CK_NONNEG),
   REQ("pos", FT_VEC3, hx_body_cfg, pos, CK_NONE),
   OPT("rot", FT_EULER, hx_body_cfg, rot, CK_NONE, 0),
-  SOLID_FIELDS,
+  SOLID_FIELDS(CK_NONNEG),  /* an arm body may weigh nothing: a payload of 0 kg */
 };
 static const hx_table body_tab = TABLE(body_f, NULL, check_solid);
 
@@ -1843,6 +1843,7 @@ static const hx_field run_f[] = {
   REQ("duration", FT_NUM, hx_scenario, duration, CK_POS),
   REQ("log_every", FT_INT, hx_scenario, log_every, CK_GE1),
   OPT("seed", FT_UINT, hx_scenario, seed, CK_NONE, 1),
+  OPT("arm_speed", FT_NUM, hx_scenario, arm_speed, CK_POS, 1),
 };
 static const hx_table run_tab = TABLE(run_f, NULL, check_run);
 
@@ -1886,6 +1887,8 @@ static int read_motion(hx_ld *ld, hx_node *n, const hx_node *parent, void *base)
     hx_node *t = map_get(n, sc->arm.joint[j].name);
     size_t mark = key_push(ld, sc->arm.joint[j].name);
     int rc = read_traj(ld, t, n, &sc->joint[j], hx_deg2rad(1));
+    if (rc == 0)
+      hx_traj_time_scale(&sc->joint[j], sc->arm_speed);
     rc = rc < 0 ? -1 : check_motion_limits(ld, t, sc, j);
     key_pop(ld, mark);
     if (rc < 0) {
@@ -2037,6 +2040,27 @@ static const hx_field init_f[] = {
 };
 static const hx_table init_tab = TABLE(init_f, NULL, NULL);
 
+/* ----------------------------------------------------------- envelope */
+
+/* an envelope names at least one limit; absent: none */
+static int check_envelope(hx_ld *ld, const hx_node *map, const hx_node *parent, void *base)
+{
+  hx_envelope *env = base;
+  (void)parent;
+  env->set = map != NULL;
+  if (map && map->n == 0) {
+    return ld_fail(ld, map, "give at least one of max_tilt_deg, max_position_error_m, max_saturation_s");
+  }
+  return 0;
+}
+
+static const hx_field envelope_f[] = {
+  OPT("max_tilt_deg", FT_ANG, hx_envelope, max_tilt, CK_POS, INFINITY),
+  OPT("max_position_error_m", FT_NUM, hx_envelope, max_pos_err, CK_POS, INFINITY),
+  OPT("max_saturation_s", FT_NUM, hx_envelope, max_sat, CK_NONNEG, INFINITY),
+};
+static const hx_table envelope_tab = TABLE(envelope_f, NULL, check_envelope);
+
 /* a mapping that only groups keys: its fields' offsets are from the scenario itself */
 #define GROUP(k, t) {.key = (k), .type = FT_SUB, .off = 0, .req = 1, .sub = (t)}
 static const hx_field root_f[] = {
@@ -2053,6 +2077,7 @@ static const hx_field root_f[] = {
   {.key = "settling_band", .type = FT_SUB, .off = 0, .sub = &band_tab},
   GROUP("initial", &init_tab),
   {.key = "cascade", .type = FT_CUSTOM, .off = 0, .custom = read_cascade},
+  {.key = "envelope", .type = FT_SUB, .off = offsetof(hx_scenario, envelope), .sub = &envelope_tab},
 };
 
 /* absent north / east references hold the initial position */

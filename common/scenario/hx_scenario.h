@@ -23,6 +23,15 @@
 
 #define HX_PATH_MAX 512
 #define HX_TEXT_MAX 256
+
+/* the stability envelope: the limits a run must stay within to pass (a limit absent: +inf) */
+typedef struct {
+  int set;                          /* 1 if the scenario has an `envelope:` section */
+  double max_tilt;                  /* rad, largest tilt of z_B from the vertical, > 0 */
+  double max_pos_err;               /* m, largest distance of O from its reference, > 0 */
+  double max_sat;                   /* s, longest total time with a rotor command at a limit, >= 0 */
+} hx_envelope;
+
 typedef struct {
   char path[HX_PATH_MAX];           /* file it was loaded from ("<string>" for text) */
   char name[HX_NAME_MAX * 2];       /* short name */
@@ -36,6 +45,7 @@ typedef struct {
   double duration;                  /* s, simulated time, > 0 */
   long steps;                       /* number of base steps, round(duration / dt) */
   int log_every;                    /* logger decimation, base steps per logged row, >= 1 */
+  double arm_speed;                 /* 1, factor on the speed of the arm's motion (1: as written), > 0 */
 
   hx_traj joint[HX_MAX_JOINTS];     /* rad, prescribed motion of each joint (arm.n_joints of them) */
 
@@ -54,6 +64,7 @@ typedef struct {
 
   int n_cascade;                    /* keys in the `cascade:` section (0: none) */
   hx_cascade_setting cascade[HX_CASC_MAX_SETTINGS]; /* the cascade controller's settings, in file order */
+  hx_envelope envelope;             /* the pass criterion of a sweep's points */
 } hx_scenario;
 
 /* base steps each controller command holds for: the scenario's controller period, at least 1 */

@@ -282,3 +282,16 @@ const char *hx_traj_kind_name(hx_traj_kind kind)
   }
   return "unknown";
 }
+
+void hx_traj_time_scale(hx_traj *tr, double speed)
+{
+  // f(speed t) of a function of tau = t - t0: its start at t0 / speed, every time in it divided
+  // by speed and every frequency multiplied by it
+  tr->t0 /= speed;
+  tr->freq *= speed;
+  tr->rise /= speed;
+  for (int i = 0; i < tr->n; i++)
+    tr->t[i] /= speed;
+  for (int k = 0; k < HX_TRAJ_RANDOM_TERMS; k++)
+    tr->r_freq[k] *= speed;
+}

@@ -47,6 +47,11 @@ void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vd
  * random: the guaranteed bounds mid +- sum |r_amp|, within [lo, hi] */
 void hx_traj_bounds(const hx_traj *tr, double t_begin, double t_end, double *lo, double *hi);
 
+/* the same motion run `speed` times as fast (speed > 0): afterwards it gives at t what it gave
+ * at speed * t, its rate times speed and its acceleration times speed^2; every kind, the random
+ * kind after hx_traj_prepare */
+void hx_traj_time_scale(hx_traj *tr, double speed);
+
 /* name of a kind ("const", "sine", "steps", "waypoints", "random") */
 const char *hx_traj_kind_name(hx_traj_kind kind);
 

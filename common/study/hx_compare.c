@@ -35,10 +35,16 @@ void hx_compare_state(const hx_compare_cfg *cfg, hx_compare_acc *acc, double t, 
   for (int i = 0; i < 4; i++)
     dot += q[i] * q_ref[i];
   double att = 2.0 * acos(fmin(fabs(dot), 1.0));
+  double alt_err = fabs(pos[2] - pos_ref[2]);
+  double tilt = acos(fmax(-1.0, fmin(1.0, 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]))));
   acc->sum_pos2 += e2;
-  acc->sum_alt2 += (pos[2] - pos_ref[2]) * (pos[2] - pos_ref[2]);
+  acc->sum_alt2 += alt_err * alt_err;
+  acc->sum_att2 += att * att;
   acc->n_state++;
   acc->att_max = fmax(acc->att_max, att);
+  acc->pos_max = fmax(acc->pos_max, sqrt(e2));
+  acc->alt_max = fmax(acc->alt_max, alt_err);
+  acc->tilt_max = fmax(acc->tilt_max, tilt);
 }
 
 /* effort and saturation of the held command over [its start, t], clipped to the window */
@@ -75,6 +81,10 @@ void hx_compare_finish(const hx_compare_cfg *cfg, const hx_compare_acc *acc, hx_
   m->pos_rmse = end.n_state ? sqrt(end.sum_pos2 / (double)end.n_state) : NAN;
   m->alt_rmse = end.n_state ? sqrt(end.sum_alt2 / (double)end.n_state) : NAN;
   m->att_max = end.n_state ? end.att_max : NAN;
+  m->att_rmse = end.n_state ? sqrt(end.sum_att2 / (double)end.n_state) : NAN;
+  m->pos_max = end.n_state ? end.pos_max : NAN;
+  m->alt_max = end.n_state ? end.alt_max : NAN;
+  m->tilt_max = end.n_state ? end.tilt_max : NAN;
   m->effort = end.effort;
   m->sat_time = end.sat_time;
 }

@@ -5,7 +5,10 @@
  *                   p_ref = (north, east, -altitude) of the scenario's references at the row's t;
  *                   and the same of the altitude alone;
  *   attitude error  the largest rotation angle 2 acos |<q, q_ref>| between the attitude and the
- *                   reference attitude (the scenario's roll, pitch and yaw references), rad;
+ *                   reference attitude (the scenario's roll, pitch and yaw references), rad,
+ *                   and its RMS over the states;
+ *   largest errors  the largest |p_O - p_ref| and the largest altitude error, m;
+ *   tilt            the largest angle between z_B and the vertical, acos(1 - 2 (q_x^2 + q_y^2)), rad;
  *   control effort  the integral over the window of sum_i (omega_i / omega_max)^2 of the rotor
  *                   commands, each held until the next one (s; hover of n rotors at speed w
  *                   for T s gives n (w / omega_max)^2 T);
@@ -35,6 +38,10 @@ typedef struct {
   double sum_alt2;           /* m^2, sum of the altitude errors squared */
   long n_state;              /* states in the window */
   double att_max;            /* rad, largest attitude error so far */
+  double sum_att2;           /* rad^2, sum of the attitude errors squared */
+  double pos_max;            /* m, largest |p - p_ref| so far */
+  double alt_max;            /* m, largest |altitude error| so far */
+  double tilt_max;           /* rad, largest tilt so far */
   double effort;             /* s, effort integral up to t_cmd */
   double sat_time;           /* s, saturation time up to t_cmd */
   int have_cmd;              /* 1 once a command arrived */
@@ -47,6 +54,10 @@ typedef struct {
   double pos_rmse;           /* m, 3-D position RMSE of O over the window */
   double alt_rmse;           /* m, altitude RMSE over the window */
   double att_max;            /* rad, largest attitude error over the window */
+  double att_rmse;           /* rad, RMS attitude error over the window */
+  double pos_max;            /* m, largest |p_O - p_ref| over the window */
+  double alt_max;            /* m, largest |altitude error| over the window */
+  double tilt_max;           /* rad, largest tilt of z_B from the vertical over the window */
   double effort;             /* s, control effort integral over the window */
   double sat_time;           /* s, time with a rotor command at a limit, within the window */
   long n_state;              /* states the RMSEs are over */

@@ -249,8 +249,32 @@ static void test_names(void)
   CHECK_STR(hx_traj_kind_name(HX_TRAJ_RANDOM), "random");
 }
 
+/* a motion run at speed s gives at t what the original gave at s t, rate times s, acceleration
+ * times s^2: every kind, with a start time t0 */
+static void test_time_scale(void)
+{
+  hx_traj kinds[] = {make_sine(), make_steps(0.5), make_waypoints(), make_random(7)};
+  const double speeds[] = {0.25, 1.0, 4.0};
+  for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+    for (size_t j = 0; j < sizeof speeds / sizeof speeds[0]; j++) {
+      double s = speeds[j];
+      hx_traj a = kinds[i], b = kinds[i];
+      a.t0 = b.t0 = 0.3;
+      hx_traj_time_scale(&b, s);
+      for (double t = 0; t < 12; t += 0.037) {
+        double v, vd, vdd, w, wd, wdd;
+        hx_traj_eval(&a, s * t, &v, &vd, &vdd);
+        hx_traj_eval(&b, t, &w, &wd, &wdd);
+        CHECK_REL(w, v, 1e-9, 1e-9);
+        CHECK_REL(wd, s * vd, 1e-8, 1e-8);
+        CHECK_REL(wdd, s * s * vdd, 1e-7, 1e-7);
+      }
+    }
+}
+
 int main(void)
 {
+  test_time_scale();
   test_derivatives();
   test_values();
   test_random();

@@ -6,7 +6,8 @@
  * position RMSE is sqrt(29 / 3), the altitude RMSE sqrt(4 / 3), the attitude error 30 deg.
  * Commands: (50, 50) from t = 0 (effort 0.5 per s), (100, 0) at t = 2 (both rotors at a limit,
  * effort 1 per s), (50, 50) at t = 2.5: effort 0.5 x 1 + 1 x 0.5 + 0.5 x 0.5 = 1.25 s over the
- * window, saturated 0.5 s. The same numbers come out of hx_compare_run over CSV files written
+ * window, saturated 0.5 s. The largest errors: 5 m of position, 2 m of altitude; the tilt 30 deg
+ * (the roll), the attitude RMS sqrt(30^2 / 3) deg. The same numbers come out of hx_compare_run over CSV files written
  * here in the format of a run's.
  */
 #include <math.h>
@@ -47,6 +48,10 @@ static void check_hand(const hx_compare_metrics *m)
   CHECK_NEAR(m->pos_rmse, sqrt(29.0 / 3.0), 1e-12);
   CHECK_NEAR(m->alt_rmse, sqrt(4.0 / 3.0), 1e-12);
   CHECK_NEAR(m->att_max, hx_deg2rad(30), 1e-9);
+  CHECK_NEAR(m->att_rmse, hx_deg2rad(30) / sqrt(3.0), 1e-9);
+  CHECK_NEAR(m->pos_max, 5.0, 1e-12);
+  CHECK_NEAR(m->alt_max, 2.0, 1e-12);
+  CHECK_NEAR(m->tilt_max, hx_deg2rad(30), 1e-7);
   CHECK_NEAR(m->effort, 1.25, 1e-12);
   CHECK_NEAR(m->sat_time, 0.5, 1e-12);
   CHECK(m->n_state == 3);
