@@ -49,6 +49,9 @@ int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 /* the last non-empty line of a file (at most len - 1 characters of it), or "" */
 void cli_last_line(const char *path, char *line, size_t len);
 
+/* mkdir -p path; 0, or -1 with a message */
+int cli_make_dirs(const char *cmd, const char *path);
+
 /* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
 int cli_gnuplot(const char *cmd, const char *dir, const char *script);
 

@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -172,4 +173,27 @@ int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc)
     return 0;
   fprintf(stderr, "%s\n", err);
   return 1;
+}
+
+/* mkdir -p path; 0, or -1 with a message */
+int cli_make_dirs(const char *cmd, const char *path)
+{
+  char buf[PATH_MAX];
+  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) {
+    cli_error(cmd, "path too long: %s", path);
+    return -1;
+  }
+  for (char *p = buf + 1;; p++) {
+    if (*p != '/' && *p != '\0')
+      continue;
+    char c = *p;
+    *p = '\0';
+    if (mkdir(buf, 0777) < 0 && errno != EEXIST) {
+      cli_error(cmd, "cannot create %s: %s", buf, strerror(errno));
+      return -1;
+    }
+    *p = c;
+    if (c == '\0')
+      return 0;
+  }
 }

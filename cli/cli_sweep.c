@@ -207,7 +207,6 @@ static int parse(int argc, char **argv, sweep_opts *o)
     return -1;
   }
   o->scenario = o->collect ? NULL : argv[optind];
-  o->command = argv;
   o->n_command = argc;
   if (o->resubmit && !o->collect) {
     cli_error(CMD, "--resubmit goes with --collect DIR");
@@ -221,26 +220,6 @@ static int parse(int argc, char **argv, sweep_opts *o)
 }
 
 /* ------------------------------------------------------------ files */
-
-/* mkdir -p; 0, or -1 with a message */
-static int make_dirs(const char *path)
-{
-  char buf[PATH_MAX];
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *p = buf + 1;; p++) {
-    if (*p == '/' || *p == '\0') {
-      char c = *p;
-      *p = '\0';
-      if (mkdir(buf, 0777) < 0 && errno != EEXIST) {
-        cli_error(CMD, "cannot create %s: %s", buf, strerror(errno));
-        return -1;
-      }
-      *p = c;
-      if (c == '\0')
-        return 0;
-    }
-  }
-}
 
 /* remove one entry of a tree (nftw) */
 static int remove_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
@@ -638,7 +617,7 @@ static int sweep_local(const sweep_opts *o)
   }
   rows_path(o, path, sizeof path);
   snprintf(line, sizeof line, "%s/runs", o->out);
-  if (make_dirs(line) < 0 || (o->task >= 0 && (snprintf(line, sizeof line, "%s/tasks", o->out), make_dirs(line) < 0)) ||
+  if (cli_make_dirs(CMD, line) < 0 || (o->task >= 0 && (snprintf(line, sizeof line, "%s/tasks", o->out), cli_make_dirs(CMD, line) < 0)) ||
       (o->task < 0 && write_envelope(o) < 0) || rows_read(&rs, path, o->spec, header) < 0) {
     rows_free(&rs);
     return 1;
@@ -906,12 +885,12 @@ static int sweep_slurm(const sweep_opts *o)
   }
   exe[l] = '\0';
   snprintf(sub, sizeof sub, "%s/slurm", o->out);
-  if (make_dirs(sub) < 0 || !realpath(o->out, out))
+  if (cli_make_dirs(CMD, sub) < 0 || !realpath(o->out, out))
     return 1;
   sweep_opts oo = *o;
   oo.out = out;
   snprintf(sub, sizeof sub, "%s/tasks", out);
-  if (make_dirs(sub) < 0 || write_envelope(&oo) < 0 || write_points(&oo, out) < 0 ||
+  if (cli_make_dirs(CMD, sub) < 0 || write_envelope(&oo) < 0 || write_points(&oo, out) < 0 ||
       write_job(&oo, exe, scen, out, tasks) < 0)
     return 1;
   snprintf(array, sizeof array, "0-%ld", tasks - 1);
@@ -1066,7 +1045,13 @@ int cli_sweep_main(int argc, char **argv)
   o.spec->seed = 1;
   long cores = sysconf(_SC_NPROCESSORS_ONLN);
   o.jobs = cores > 0 ? (cores > MAX_JOBS ? MAX_JOBS : cores) : 1;
+  // the arguments as typed, for the generated document (getopt_long reorders argv)
+  char **typed = calloc((size_t)argc + 1, sizeof *typed);
+  if (!typed)
+    return 1;
+  memcpy(typed, argv, (size_t)argc * sizeof *typed);
   int rc = parse(argc, argv, &o);
+  o.command = typed;
   if (rc == 0 && o.task >= 0 && (o.tasks < 1 || o.task >= o.tasks || !o.out)) {
     cli_error(CMD, "--task I needs --tasks N with I < N, and --out");
     rc = -1;
@@ -1091,5 +1076,6 @@ int cli_sweep_main(int argc, char **argv)
     rc = rc == 1 ? 0 : 2;
   }
   free(o.spec);
+  free(typed);
   return rc;
 }

@@ -393,9 +393,10 @@ static void doc_edge_table(FILE *f, const table *t, const limits *lim, const ctl
   (void)kx;
 }
 
-/* the margins of one controller as a table, x across, y down */
-static void doc_margin_table(FILE *f, const ctl_map *m, const char *kx, const char *ky, const char *const *xv,
-                             int nx, const char *const *yv, int ny)
+/* the margins of one controller as a table, x across, y down: each cell's worst point, in bold
+ * when the cell fails, its status when it did not complete */
+static void doc_margin_table(FILE *f, const table *t, const ctl_map *m, const char *kx, const char *ky,
+                             const char *const *xv, int nx, const char *const *yv, int ny)
 {
   fprintf(f, "| %s \\\\ %s |", ky, kx);
   for (int i = 0; i < nx; i++)
@@ -407,12 +408,10 @@ static void doc_margin_table(FILE *f, const ctl_map *m, const char *kx, const ch
   for (int j = 0; j < ny; j++) {
     fprintf(f, "| %s |", yv[j]);
     for (int i = 0; i < nx; i++) {
-      if (m->row[i][j] < 0)
-        fprintf(f, " |");
-      else if (m->z[i][j] >= MARGIN_CAP)
-        fprintf(f, " %s%.2f |", m->ok[i][j] ? "" : "**", m->z[i][j]);
-      else
-        fprintf(f, m->ok[i][j] ? " %.2f |" : " **%.2f** |", m->z[i][j]);
+      long r = m->row[i][j];
+      const char *text = r < 0 ? "" : strcmp(field(t, r, C_STATUS), "completed") != 0 ? field(t, r, C_STATUS)
+                                                                                    : field(t, r, C_MARGIN);
+      fprintf(f, r >= 0 && !m->ok[i][j] ? " **%s** |" : " %s |", text);
     }
     fprintf(f, "\n");
   }
@@ -431,8 +430,8 @@ static int write_doc(const char *dir, const char *doc, const table *t, const lim
     *dot = '\0';
   snprintf(sub, sizeof sub, "%s", base);
   snprintf(subname, sizeof subname, "%s", slash ? strrchr(base, '/') + 1 : base);
-  if (mkdir(sub, 0777) < 0 && errno != EEXIST)
-    return (cli_error(CMD, "cannot create %s: %s", sub, strerror(errno)), -1);
+  if (cli_make_dirs(CMD, sub) < 0)
+    return -1;
   for (int c = 0; c < n_ctl; c++)
     for (int e = 0; e < 2; e++) {
       file_name(maps[c].label, name, sizeof name);
@@ -459,10 +458,10 @@ static int write_doc(const char *dir, const char *doc, const table *t, const lim
   doc_edge_table(f, t, lim, maps, n_ctl, kx, ky, xv, nx, yv, ny);
   for (int c = 0; c < n_ctl; c++) {
     file_name(maps[c].label, name, sizeof name);
-    fprintf(f, "\n## %s\n\n![%s](%s/%s.png)\n\n([SVG](%s/%s.svg)) Margins, the failing points in bold "
-            "(%.0f: did not complete):\n\n", maps[c].label, maps[c].label, subname, name, subname, name,
+    fprintf(f, "\n## %s\n\n![%s](%s/%s.png)\n\n([SVG](%s/%s.svg)) Margins (the map's colours stop at %.0f), "
+            "the failing points in bold:\n\n", maps[c].label, maps[c].label, subname, name, subname, name,
             MARGIN_CAP);
-    doc_margin_table(f, &maps[c], kx, ky, xv, nx, yv, ny);
+    doc_margin_table(f, t, &maps[c], kx, ky, xv, nx, yv, ny);
   }
   if (fclose(f) != 0)
     return (cli_error(CMD, "cannot write %s", doc), -1);

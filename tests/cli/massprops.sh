@@ -53,7 +53,7 @@ expect_error() {
   [ "$rc" -eq "$want_rc" ] || fail "'$*' exited $rc, expected $want_rc"
   grep -qF -- "$want_msg" "$TMP/err" || { fail "'$*' did not say: $want_msg"; cat "$TMP/err" >&2; }
 }
-expect_error 1 "tests/bad/negative-mass.yaml:7: arm.bodies[2].mass: must be > 0 (got -0.78)" massprops tests/bad/negative-mass.yaml
+expect_error 1 "tests/bad/negative-mass.yaml:7: arm.bodies[2].mass: must be >= 0 (got -0.78)" massprops tests/bad/negative-mass.yaml
 expect_error 2 "joint theta2: 0 deg is outside its limits [-175, -5] deg" massprops scenarios/manipulator.yaml --q 0,0,0
 expect_error 2 "--q has 2 angles; scenarios/manipulator.yaml has 3 joints" massprops scenarios/manipulator.yaml --q 0,-5
 expect_error 2 "--numeric takes an integer from 1 to 16 (got '0')" massprops scenarios/manipulator.yaml --numeric=0

@@ -12,13 +12,14 @@ unit_tests = {
   'ctl' : {'ctlsim' : hx_ctl_dep},
   'cosim' : {'cosim' : hx_cosim_dep},
   'ident' : {'pendulum' : hx_ident_dep, 'fit' : hx_ident_dep},
-  'study' : {'tune' : hx_study_dep, 'compare' : hx_study_dep},
+  'study' : {'tune' : hx_study_dep, 'compare' : hx_study_dep, 'sweep' : hx_study_dep},
 }
 inc_unit = include_directories('.', '..')
 foreach layer, tests : unit_tests
   foreach name, dep : tests
     exe = executable('test_' + name, layer / 'test_' + name + '.c', dependencies : dep,
       include_directories : inc_unit)
-    test(name, exe, suite : 'unit', timeout : 300, workdir : meson.project_source_root())
+    test(name, exe, suite : name == 'sweep' ? ['unit', 'sweep'] : 'unit', timeout : 300,
+      workdir : meson.project_source_root())
   endforeach
 endforeach

@@ -264,7 +264,7 @@ static const bad_case bad_cases[] = {
   {"tests/bad/wrong-type.yaml", NULL, "tests/bad/wrong-type.yaml:4: run.dt: expected a number, got 'fast'"},
   {"tests/bad/quoted-number.yaml", NULL,
    "tests/bad/quoted-number.yaml:4: plant.gravity: expected a number, got the quoted string '9.806'"},
-  {"tests/bad/negative-mass.yaml", NULL, "tests/bad/negative-mass.yaml:7: arm.bodies[2].mass: must be > 0 (got -0.78)"},
+  {"tests/bad/negative-mass.yaml", NULL, "tests/bad/negative-mass.yaml:7: arm.bodies[2].mass: must be >= 0 (got -0.78)"},
   {"tests/bad/zero-mass.yaml", NULL, "tests/bad/zero-mass.yaml:4: airframe.mass: must be > 0 (got 0)"},
   {"tests/bad/asymmetric-inertia.yaml", NULL,
    "tests/bad/asymmetric-inertia.yaml:4: airframe.inertia: must be symmetric (asymmetry 0.140845)"},
@@ -315,14 +315,20 @@ static const bad_case bad_cases[] = {
   {"scenarios/manipulator.yaml", "run..dt=1",
    "--set:1: run..dt: malformed key: expected names joined by '.', each optionally followed by [index]"},
   {"scenarios/manipulator.yaml", "run.dtt=1",
-   "--set:1: run.dtt: unknown key (valid keys: dt, duration, log_every, seed)"},
+   "--set:1: run.dtt: unknown key (valid keys: dt, duration, log_every, seed, arm_speed)"},
   {"scenarios/manipulator.yaml", "arm.bodies[9].mass=1",
    "--set:1: arm.bodies[9].mass: index 9 out of range (4 items)"},
   {"scenarios/manipulator.yaml", "run.duration=long", "--set:1: run.duration: expected a number, got 'long'"},
   {"scenarios/manipulator.yaml", "run.duration=[1",
    "--set:1: run.duration: YAML syntax error: flow sequence without a closing bracket"},
-  {"scenarios/manipulator.yaml", "arm.bodies[3].mass=-7", "--set:1: arm.bodies[3].mass: must be > 0 (got -7)"},
+  {"scenarios/manipulator.yaml", "arm.bodies[3].mass=-7", "--set:1: arm.bodies[3].mass: must be >= 0 (got -7)"},
   {"scenarios/manipulator.yaml", "run[0]=1", "--set:1: run[0]: cannot index: not a sequence"},
+  // the arm's speed factor and the stability envelope
+  {"scenarios/manipulator.yaml", "run.arm_speed=0", "--set:1: run.arm_speed: must be > 0 (got 0)"},
+  {"scenarios/manipulator.yaml", "envelope.max_tilt_deg=-5", "--set:1: envelope.max_tilt_deg: must be > 0 (got -5)"},
+  {"scenarios/manipulator.yaml", "envelope.max_tilt=5",
+   "--set:1: envelope.max_tilt: unknown key (valid keys: max_tilt_deg, max_position_error_m, max_saturation_s)"},
+  {"scenarios/manipulator.yaml", "envelope=12", "--set:1: envelope: expected a mapping, got a scalar"},
   // the cascade's section and the horizontal references
   {"tests/bad/cascade-unknown-key.yaml", NULL,
    "tests/bad/cascade-unknown-key.yaml:5: cascade.rate_kpp: unknown key (valid keys: use_massprops, "
@@ -573,6 +579,30 @@ static void test_cascade_section(void)
   free(text);
 }
 
+/* run.arm_speed time-scales every joint's motion; the envelope's limits, absent ones infinite */
+static void test_speed_envelope(void)
+{
+  static hx_scenario sc, fast;
+  CHECK(load_ok("scenarios/envelope-payload-speed.yaml", NULL, 0, &sc) == 0);
+  CHECK(sc.arm_speed == 1);
+  CHECK(sc.envelope.set);
+  CHECK_NEAR(sc.envelope.max_tilt, hx_deg2rad(15), 1e-15);
+  CHECK(sc.envelope.max_pos_err == 5 && sc.envelope.max_sat == 0.5);
+  const char *sets[] = {"run.arm_speed=4", "arm.bodies[3].mass=0", "envelope={max_position_error_m: 2}"};
+  CHECK(load_ok("scenarios/envelope-payload-speed.yaml", sets, 3, &fast) == 0);
+  CHECK(fast.arm.body[3].mass == 0);
+  for (int j = 0; j < fast.arm.n_joints; j++) {
+    double q, qd, q4, qd4;
+    hx_traj_eval(&sc.joint[j], 4 * 1.3, &q, &qd, NULL);
+    hx_traj_eval(&fast.joint[j], 1.3, &q4, &qd4, NULL);
+    CHECK_NEAR(q4, q, 1e-12);
+    CHECK_NEAR(qd4, 4 * qd, 1e-11);
+  }
+  CHECK(fast.envelope.max_pos_err == 2 && fast.envelope.max_tilt == sc.envelope.max_tilt);
+  CHECK(load_ok("scenarios/hover-arm.yaml", NULL, 0, &sc) == 0);
+  CHECK(!sc.envelope.set && isinf(sc.envelope.max_tilt) && sc.arm_speed == 1);
+}
+
 static void test_string(void)
 {
   static hx_scenario sc;
@@ -626,6 +656,7 @@ static void test_flatten_long_quoted(void)
 
 int main(void)
 {
+  test_speed_envelope();
   test_shipped();
   test_paper_table7();
   test_manipulator();
