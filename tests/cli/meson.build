@@ -16,3 +16,6 @@ security_probe = executable('security_probe', 'security_probe.c', dependencies :
 test('cli-security', find_program('security.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path(), 'SECURITY_PROBE=' + security_probe.full_path()],
   depends : [hexsim, security_probe])
+# `hexsim sweep`: the grid in process on two cores, rows equal to lone runs, resume, refused points.
+test('cli-sweep', find_program('sweep.sh'), suite : ['cli', 'sweep'], timeout : 180,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
