@@ -959,8 +959,11 @@ static int collect(const sweep_opts *o, const char *dir)
   row_set rs;
   int rc = rows_init(&rs, n);
   for (long t = 0; rc == 0 && t < tasks; t++) {
+    struct stat st;
     snprintf(path, sizeof path, "%s/tasks/task-%ld.csv", dir, t);
-    rc = rows_read(&rs, path, NULL, NULL);
+    // a task that left no rows file (or something else there) failed: its points are missing below
+    if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
+      rc = rows_read(&rs, path, NULL, NULL);
   }
   if (rc == 0 && rs.header[0] && strncmp(rs.header, header, strlen(header) - strlen("status") - 1) != 0)
     rc = (cli_error(CMD, "%s: the tasks' rows have other columns than points.csv", dir), -1);

@@ -19,3 +19,7 @@ test('cli-security', find_program('security.sh'), suite : 'cli', timeout : 60,
 # `hexsim sweep`: the grid in process on two cores, rows equal to lone runs, resume, refused points.
 test('cli-sweep', find_program('sweep.sh'), suite : ['cli', 'sweep'], timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
+# `hexsim sweep --slurm`: a one-node Slurm cluster started and stopped by the test (root; skipped
+# without the packages), the job array collected equal to the local sweep, a failed task resubmitted.
+test('cli-sweep-slurm', find_program('sweep-slurm.sh'), suite : ['cli', 'sweep'], timeout : 300,
+  is_parallel : false, env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
