@@ -30,6 +30,7 @@
 #include <unistd.h>
 
 #define CMD "sweep"
+#define PATH_BUF (PATH_MAX + 64)   /* a folder given by the user and a file name in it */
 #define MAX_JOBS 256
 #define ROWS_NAME "sweep.csv"
 
@@ -336,7 +337,7 @@ static int rows_read(row_set *rs, const char *path, const hx_sweep_spec *sp, con
 /* write the set in point order (header first) to path, through a temporary file; 0 or -1 */
 static int rows_write(const row_set *rs, const char *path)
 {
-  char tmp[PATH_MAX];
+  char tmp[PATH_BUF];
   snprintf(tmp, sizeof tmp, "%s.tmp", path);
   FILE *f = fopen(tmp, "w");
   int bad = !f || fputs(rs->header, f) < 0;
@@ -409,7 +410,7 @@ static void child_run(const sweep_opts *o, long id, int fd)
   signal(SIGTERM, SIG_DFL);
   hx_sweep_point pt;
   hx_sweep_result res;
-  char dir[PATH_MAX], kept[PATH_MAX], row[HX_SWEEP_ROW_MAX];
+  char dir[PATH_BUF], kept[PATH_BUF], row[HX_SWEEP_ROW_MAX];
   hx_sweep_point_of(o->spec, id, &pt);
   // a folder of this process's own: a killed sweep's orphans never share one with a rerun
   snprintf(dir, sizeof dir, "%s/runs/%ld.%ld", o->out, id, (long)getpid());
@@ -570,7 +571,7 @@ static void summarize(const row_set *rs, long *complete, char *buf, size_t len)
 static int write_envelope(const sweep_opts *o)
 {
   hx_scenario *sc = malloc(sizeof *sc);
-  char path[PATH_MAX], err[1024];
+  char path[PATH_BUF], err[1024];
   if (!sc)
     return -1;
   int rc = hx_scenario_load(o->scenario, o->sets.item, o->sets.n, sc, err, sizeof err);
@@ -608,7 +609,7 @@ static void rows_path(const sweep_opts *o, char *path, size_t len)
 /* run the sweep (or the task's share) here; the exit status */
 static int sweep_local(const sweep_opts *o)
 {
-  char path[PATH_MAX], header[HX_SWEEP_ROW_MAX], line[256];
+  char path[PATH_BUF], header[HX_SWEEP_ROW_MAX], line[256];
   long n = hx_sweep_count(o->spec), n_todo, n_done, rows;
   row_set rs;
   if (hx_sweep_header(o->spec, header, sizeof header) < 0 || rows_init(&rs, n) < 0) {
@@ -674,7 +675,7 @@ static int print_row(const sweep_opts *o)
 {
   hx_scenario *sc = malloc(sizeof *sc);
   hx_sweep_result res;
-  char err[1024], buf[HX_SWEEP_ROW_MAX], path[PATH_MAX], status[64] = "";
+  char err[1024], buf[HX_SWEEP_ROW_MAX], path[PATH_BUF], status[64] = "";
   if (!sc || cli_load_scenario(o->scenario, &o->sets, sc) != 0) {
     free(sc);
     return 1;
@@ -770,7 +771,7 @@ static void sh_quote(FILE *f, const char *s)
 /* DIR/slurm/job.sh: one task of the array runs its share as `hexsim sweep --task I --tasks T` */
 static int write_job(const sweep_opts *o, const char *exe, const char *scen, const char *out, long tasks)
 {
-  char path[PATH_MAX];
+  char path[PATH_BUF];
   snprintf(path, sizeof path, "%s/slurm/job.sh", out);
   FILE *f = fopen(path, "w");
   if (!f) {
@@ -811,7 +812,7 @@ static int write_job(const sweep_opts *o, const char *exe, const char *scen, con
 /* DIR/points.csv: the header's key part and every point's key part, for --collect */
 static int write_points(const sweep_opts *o, const char *out)
 {
-  char path[PATH_MAX], header[HX_SWEEP_ROW_MAX], key[HX_SWEEP_ROW_MAX];
+  char path[PATH_BUF], header[HX_SWEEP_ROW_MAX], key[HX_SWEEP_ROW_MAX];
   snprintf(path, sizeof path, "%s/points.csv", out);
   FILE *f = fopen(path, "w");
   int bad = !f || hx_sweep_header(o->spec, header, sizeof header) < 0 || fputs(header, f) < 0;
@@ -827,7 +828,7 @@ static int write_points(const sweep_opts *o, const char *out)
 /* sbatch the array (tasks "0-N" or a list) of DIR/slurm/job.sh; 0, or -1 with a message */
 static int submit(const char *out, const char *array, const char *partition, int wait)
 {
-  char job[PATH_MAX], log[PATH_MAX], arr[4096], part[256], chdir_opt[PATH_MAX + 16], id[256];
+  char job[PATH_BUF], log[PATH_BUF], arr[4096], part[256], chdir_opt[PATH_BUF + 16], id[256];
   snprintf(job, sizeof job, "%s/slurm/job.sh", out);
   snprintf(log, sizeof log, "--output=%s/slurm/task-%%a.out", out);
   snprintf(arr, sizeof arr, "--array=%s", array);
@@ -860,7 +861,7 @@ static int submit(const char *out, const char *array, const char *partition, int
   }
   // with --wait, sbatch exits non-zero when a task failed: --collect below names it
   fprintf(stderr, "hexsim sweep: Slurm job %s, array %s%s\n", id, array, wait ? (rc == 0 ? ", done" : ", ended") : "");
-  char path[PATH_MAX];
+  char path[PATH_BUF];
   snprintf(path, sizeof path, "%s/slurm/jobs", out);
   FILE *f = fopen(path, "a");
   if (f) {
@@ -875,7 +876,7 @@ static int collect(const sweep_opts *o, const char *dir);
 /* --slurm: the points file, the job script, the array; with --wait, then --collect */
 static int sweep_slurm(const sweep_opts *o)
 {
-  char exe[PATH_MAX], scen[PATH_MAX], out[PATH_MAX], sub[PATH_MAX], array[64];
+  char exe[PATH_MAX], scen[PATH_MAX], out[PATH_MAX], sub[PATH_BUF], array[64];
   long n = hx_sweep_count(o->spec), tasks = o->tasks > 0 ? o->tasks : 4;
   tasks = tasks > n ? n : tasks;
   ssize_t l = readlink("/proc/self/exe", exe, sizeof exe - 1);
@@ -907,7 +908,7 @@ static int sweep_slurm(const sweep_opts *o)
 /* read DIR/points.csv: the key part of every point into keys (malloc'd), its header; the count or -1 */
 static long read_points(const char *dir, char ***keys, char *header, size_t hlen)
 {
-  char path[PATH_MAX], *line = NULL;
+  char path[PATH_BUF], *line = NULL;
   size_t cap = 0;
   long n = 0, max = 0;
   snprintf(path, sizeof path, "%s/points.csv", dir);
@@ -942,7 +943,7 @@ static long read_points(const char *dir, char ***keys, char *header, size_t hlen
  * submitted again); the exit status */
 static int collect(const sweep_opts *o, const char *dir)
 {
-  char header[HX_SWEEP_ROW_MAX], path[PATH_MAX], list[4096] = "", line[256];
+  char header[HX_SWEEP_ROW_MAX], path[PATH_BUF], list[4096] = "", line[256];
   char **keys;
   long n = read_points(dir, &keys, header, sizeof header), tasks = 0, bad_tasks = 0;
   if (n < 0)
@@ -1038,7 +1039,7 @@ static int default_out(sweep_opts *o, char *buf, size_t len)
 
 int cli_sweep_main(int argc, char **argv)
 {
-  char out_buf[PATH_MAX];
+  char out_buf[PATH_BUF];
   sweep_opts o;
   memset(&o, 0, sizeof o);
   o.task = -1;

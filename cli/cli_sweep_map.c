@@ -17,6 +17,7 @@
 #include <sys/stat.h>
 
 #define CMD "sweep"
+#define PATH_BUF (PATH_MAX + 64)   /* a folder given by the user and a file name in it */
 #define MAX_COLS 64
 #define MAX_VALS HX_SWEEP_MAX_VALUES
 #define MAX_CTL 32
@@ -53,7 +54,7 @@ typedef struct {
 /* read and split DIR/sweep.csv; 0, or -1 with a message */
 static int table_read(const char *dir, table *t)
 {
-  char path[PATH_MAX];
+  char path[PATH_BUF];
   memset(t, 0, sizeof *t);
   snprintf(path, sizeof path, "%s/sweep.csv", dir);
   FILE *f = fopen(path, "r");
@@ -116,7 +117,7 @@ enum { C_STATUS = 0, C_REASON, C_STEPS, C_TILT, C_POS_RMSE, C_POS_MAX, C_ATT_RMS
 /* DIR/envelope.txt */
 static void limits_read(const char *dir, limits *lim)
 {
-  char path[PATH_MAX], line[256];
+  char path[PATH_BUF], line[256];
   memset(lim, 0, sizeof *lim);
   lim->tilt_deg = lim->pos_m = lim->sat_s = INFINITY;
   snprintf(path, sizeof path, "%s/envelope.txt", dir);
@@ -127,7 +128,7 @@ static void limits_read(const char *dir, limits *lim)
     sscanf(line, "max_position_error_m=%lf", &lim->pos_m);
     sscanf(line, "max_saturation_s=%lf", &lim->sat_s);
     if (strncmp(line, "scenario=", 9) == 0)
-      snprintf(lim->scenario, sizeof lim->scenario, "%s", line + 9);
+      snprintf(lim->scenario, sizeof lim->scenario, "%.127s", line + 9);
   }
   if (f)
     fclose(f);
@@ -229,7 +230,7 @@ static void tics(FILE *f, const char *axis, const char *const *vals, int n)
 static int draw_map(const char *dir, const ctl_map *m, const limits *lim, const char *kx, const char *ky,
                     const char *const *xv, int nx, const char *const *yv, int ny)
 {
-  char maps[PATH_MAX], name[HX_SWEEP_TEXT], path[PATH_MAX + HX_SWEEP_TEXT];
+  char maps[PATH_BUF], name[HX_SWEEP_TEXT], path[PATH_BUF + HX_SWEEP_TEXT + 8];
   snprintf(maps, sizeof maps, "%s/maps", dir);
   file_name(m->label, name, sizeof name);
   snprintf(path, sizeof path, "%s/%s.dat", maps, name);
@@ -297,7 +298,7 @@ static void limits_text(const limits *lim, char *buf, size_t len)
 static int write_html(const char *dir, const table *t, const limits *lim, char labels[][HX_SWEEP_TEXT],
                       int n_ctl, int maps)
 {
-  char path[PATH_MAX], name[HX_SWEEP_TEXT], lt[256];
+  char path[PATH_BUF], name[HX_SWEEP_TEXT], lt[256];
   snprintf(path, sizeof path, "%s/sweep.html", dir);
   FILE *f = fopen(path, "w");
   if (!f)
@@ -384,9 +385,10 @@ static void doc_edge_table(FILE *f, const table *t, const limits *lim, const ctl
         fprintf(f, " holds to %s |", xv[nx - 1]);
       else if (maps[c].row[i][j] < 0)
         fprintf(f, " no point at %s |", xv[i]);
+      else if (i == 0)
+        fprintf(f, " breaks at %s already (%s) |", xv[0], binding_limit(t, maps[c].row[0][j], lim));
       else
-        fprintf(f, " %s%s, breaks at %s (%s) |", i ? "holds to " : "breaks at once", i ? xv[i - 1] : "",
-                xv[i], binding_limit(t, maps[c].row[i][j], lim));
+        fprintf(f, " holds to %s, breaks at %s (%s) |", xv[i - 1], xv[i], binding_limit(t, maps[c].row[i][j], lim));
     }
     fprintf(f, "\n");
   }
@@ -409,8 +411,11 @@ static void doc_margin_table(FILE *f, const table *t, const ctl_map *m, const ch
     fprintf(f, "| %s |", yv[j]);
     for (int i = 0; i < nx; i++) {
       long r = m->row[i][j];
-      const char *text = r < 0 ? "" : strcmp(field(t, r, C_STATUS), "completed") != 0 ? field(t, r, C_STATUS)
-                                                                                    : field(t, r, C_MARGIN);
+      char text[64];
+      if (r < 0 || strcmp(field(t, r, C_STATUS), "completed") != 0)
+        snprintf(text, sizeof text, "%s", r < 0 ? "" : field(t, r, C_STATUS));
+      else
+        snprintf(text, sizeof text, "%.2f", strtod(field(t, r, C_MARGIN), NULL));
       fprintf(f, r >= 0 && !m->ok[i][j] ? " **%s** |" : " %s |", text);
     }
     fprintf(f, "\n");
@@ -422,8 +427,8 @@ static int write_doc(const char *dir, const char *doc, const table *t, const lim
                      int n_ctl, const char *kx, const char *ky, const char *const *xv, int nx,
                      const char *const *yv, int ny, char *const *args, int nargs)
 {
-  char base[PATH_MAX], sub[PATH_MAX], subname[PATH_MAX], from[PATH_MAX + 2 * HX_SWEEP_TEXT],
-       to[PATH_MAX + 2 * HX_SWEEP_TEXT], name[HX_SWEEP_TEXT], lt[256];
+  char base[PATH_BUF], sub[PATH_BUF], subname[PATH_BUF], from[PATH_BUF + 2 * HX_SWEEP_TEXT],
+       to[PATH_BUF + 2 * HX_SWEEP_TEXT], name[HX_SWEEP_TEXT], lt[256];
   snprintf(base, sizeof base, "%s", doc);
   char *dot = strrchr(base, '.'), *slash = strrchr(base, '/');
   if (dot && (!slash || dot > slash))
@@ -498,7 +503,7 @@ int cli_sweep_report(const char *dir, const char *map, const char *doc, char *co
 {
   table t;
   limits lim;
-  char maps_dir[PATH_MAX], labels[MAX_CTL][HX_SWEEP_TEXT];
+  char maps_dir[PATH_BUF], labels[MAX_CTL][HX_SWEEP_TEXT];
   const char *xv[MAX_VALS], *yv[MAX_VALS];
   int cx, cy, n_ctl = 0, rc = table_read(dir, &t);
   limits_read(dir, &lim);
@@ -520,7 +525,7 @@ int cli_sweep_report(const char *dir, const char *map, const char *doc, char *co
   if (!no_map && (!maps || (mkdir(maps_dir, 0777) < 0 && errno != EEXIST)))
     rc = (cli_error(CMD, "cannot create %s", maps_dir), -1);
   for (int c = 0; rc == 0 && !no_map && c < n_ctl; c++) {
-    snprintf(maps[c].label, sizeof maps[c].label, "%s", labels[c]);
+    memcpy(maps[c].label, labels[c], sizeof maps[c].label);
     fill_map(&t, &lim, cx, cy, xv, nx, yv, ny, &maps[c]);
     rc = draw_map(dir, &maps[c], &lim, t.col[cx], t.col[cy], xv, nx, yv, ny);
   }

@@ -53,7 +53,7 @@ done
 "$HEXSIM" sweep "$SCEN" "${SHORT[@]}" "${GRID[@]}" -j 1 --no-report --out "$TMP/b" > /dev/null 2> "$TMP/err_b" &
 pid=$!
 for _ in $(seq 600); do
-  [ "$(wc -l < "$TMP/b/sweep.csv" 2>/dev/null || echo 0)" -ge 6 ] && break
+  [ -f "$TMP/b/sweep.csv" ] && [ "$(wc -l < "$TMP/b/sweep.csv")" -ge 6 ] && break
   sleep 0.05
 done
 kill -TERM "$pid"; wait "$pid"; rc=$?
@@ -73,6 +73,30 @@ mkdir -p "$TMP/c"; mv "$TMP/c.csv" "$TMP/c/sweep.csv"
   || fail "the sweep after a cut row failed"
 grep -q "3 of the points already have a row" "$TMP/err_c" || fail "the cut row was counted as finished"
 cmp -s "$TMP/a/sweep.csv" "$TMP/c/sweep.csv" || fail "the sweep after a cut row differs from the uninterrupted one"
+
+# the progress line: on a terminal only (script(1) gives the sweep one), with its ETA
+grep -q "ETA" "$TMP/err" && fail "a progress line was written to a stderr that is not a terminal"
+if command -v script > /dev/null; then
+  script -qec "'$HEXSIM' sweep '$SCEN' --set run.duration=0.2 --grid run.arm_speed=1,2 --no-report --out '$TMP/tty'" \
+    /dev/null > "$TMP/tty.out" 2>&1 || fail "the sweep on a terminal failed"
+  grep -q "sweep: 2/2 points (100%), .* elapsed, ETA 0:00" "$TMP/tty.out" || fail "no progress line with its ETA on a terminal"
+fi
+
+# Monte Carlo: the same seed draws the same points, another seed others
+for s in 3 3 4; do
+  "$HEXSIM" sweep "$SCEN" --set run.duration=0.2 --grid 'arm.bodies[3].mass=0:10:2' --grid run.arm_speed=0.5:2:2 \
+    --random 3 --seed "$s" --no-report --out "$TMP/mc$s-$RANDOM" > /dev/null || fail "the random sweep (seed $s) failed"
+done
+mc=("$TMP"/mc3-*/sweep.csv); mc4=("$TMP"/mc4-*/sweep.csv)
+cmp -s "${mc[0]}" "${mc[1]}" || fail "two random sweeps of seed 3 differ"
+cmp -s "${mc[0]}" "${mc4[0]}" && fail "the random sweeps of seeds 3 and 4 are the same"
+[ "$(wc -l < "${mc[0]}")" -eq 4 ] || fail "--random 3 did not give 3 rows"
+
+# a point whose run aborts is a row with the run's reason, the other points go on
+"$HEXSIM" sweep "$SCEN" --set run.duration=0.2 --grid integrator.max_steps=1,10000 --no-report --out "$TMP/abort" \
+  > /dev/null 2> "$TMP/err" || fail "a sweep with an aborting point failed"
+grep -q '^0,1,scenario,aborted,.*[a-z]' "$TMP/abort/sweep.csv" || fail "the point with max_steps 1 is not an aborted row with a reason"
+grep -q '^1,10000,scenario,completed,' "$TMP/abort/sweep.csv" || fail "the point after an aborted one did not complete"
 
 # another grid on a folder with rows is refused; so is a bad --grid
 "$HEXSIM" sweep "$SCEN" "${SHORT[@]}" --grid 'arm.bodies[3].mass=1,2' --no-report --out "$TMP/a" > /dev/null 2> "$TMP/err"; rc=$?
