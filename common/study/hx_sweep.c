@@ -283,6 +283,7 @@ void hx_sweep_run(const char *path, const char *const *sets, int nsets, const hx
     free(sc);
     return;
   }
+  res->has_envelope = sc->envelope.set;
   hx_cosim_result cr;
   int rc = hx_cosim_run(sc, "sweep", dir, &cr);
   res->steps = cr.steps;
@@ -397,8 +398,9 @@ int hx_sweep_row_result(const hx_sweep_result *res, char *buf, size_t len)
   if (put(buf, len, &n, "%s,", status_names[res->status]) < 0 ||
       hx_sweep_csv_field(buf, len, &n, res->reason) < 0 || put(buf, len, &n, ",%ld,", res->steps) < 0)
     return -1;
+  // no figures: refused, crashed, or aborted before the first state; such a point fails an envelope
   if (res->status == HX_SWEEP_REFUSED || res->status == HX_SWEEP_CRASHED || m->n_state == 0)
-    return put(buf, len, &n, ",,,,,,,,,\n") < 0 ? -1 : (int)n;
+    return put(buf, len, &n, ",,,,,,,,,%s\n", res->has_envelope ? "no" : "") < 0 ? -1 : (int)n;
   if (put(buf, len, &n, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", hx_rad2deg(m->tilt_max), m->pos_rmse,
           m->pos_max, hx_rad2deg(m->att_rmse), hx_rad2deg(m->att_max), m->alt_max, m->sat_time, m->effort) < 0)
     return -1;
