@@ -825,7 +825,30 @@ static int write_points(const sweep_opts *o, const char *out)
   return 0;
 }
 
-/* sbatch the array (tasks "0-N" or a list) of DIR/slurm/job.sh; 0, or -1 with a message */
+/* wait until Slurm no longer lists job id (every array task ended; a failed one is found by
+ * --collect from its missing rows); polled, since sbatch --wait polls only every few seconds */
+static int wait_job(const char *id)
+{
+  char *argv[] = {"squeue", "--noheader", "--format=%i", "--jobs", (char *)id, NULL};
+  char out[4096];
+  struct timespec pause = {0, 200 * 1000 * 1000};
+  for (;;) {
+    int rc = run_capture(argv, out, sizeof out);
+    if (rc == 127 || rc < 0) {
+      cli_error(CMD, "squeue not found on PATH (Debian: apt-get install slurm-client)");
+      return -1;
+    }
+    // a job Slurm has forgotten is an error of squeue's: it ended too
+    if (rc != 0 || out[strspn(out, " \n")] == '\0')
+      break;
+    nanosleep(&pause, NULL);
+  }
+  fprintf(stderr, "hexsim sweep: Slurm job %s ended\n", id);
+  return 0;
+}
+
+/* sbatch the array (tasks "0-N" or a list) of DIR/slurm/job.sh, and with wait wait for it; 0, or
+ * -1 with a message */
 static int submit(const char *out, const char *array, const char *partition, int wait)
 {
   char job[PATH_BUF], log[PATH_BUF], arr[4096], part[256], chdir_opt[PATH_BUF + 16], id[256];
@@ -845,8 +868,6 @@ static int submit(const char *out, const char *array, const char *partition, int
     snprintf(part, sizeof part, "--partition=%s", partition);
     argv[k++] = part;
   }
-  if (wait)
-    argv[k++] = "--wait";
   argv[k++] = job;
   argv[k] = NULL;
   int rc = run_capture(argv, id, sizeof id);
@@ -859,8 +880,7 @@ static int submit(const char *out, const char *array, const char *partition, int
     cli_error(CMD, "sbatch --array=%s failed (exit %d)", array, rc);
     return -1;
   }
-  // with --wait, sbatch exits non-zero when a task failed: --collect below names it
-  fprintf(stderr, "hexsim sweep: Slurm job %s, array %s%s\n", id, array, wait ? (rc == 0 ? ", done" : ", ended") : "");
+  fprintf(stderr, "hexsim sweep: Slurm job %s, array %s\n", id, array);
   char path[PATH_BUF];
   snprintf(path, sizeof path, "%s/slurm/jobs", out);
   FILE *f = fopen(path, "a");
@@ -868,7 +888,7 @@ static int submit(const char *out, const char *array, const char *partition, int
     fprintf(f, "%s %s\n", id, array);
     fclose(f);
   }
-  return 0;
+  return wait ? wait_job(id) : 0;
 }
 
 static int collect(const sweep_opts *o, const char *dir);

@@ -33,8 +33,10 @@ cmp -s "$TMP/local/sweep.csv" "$TMP/array/sweep.csv" || fail "the collected swee
 
 # a task that fails on the cluster: named, then sent again
 rm -f "$TMP/array/tasks/task-1.csv" "$TMP/array/sweep.csv"; mkdir "$TMP/array/tasks/task-1.csv"
-sbatch --wait --array=1 --output="$TMP/array/slurm/task-%a.out" "$TMP/array/slurm/job.sh" > /dev/null 2>&1 \
-  && fail "the task whose rows file is a folder did not fail"
+job=$(sbatch --parsable --array=1 --output="$TMP/array/slurm/task-%a.out" "$TMP/array/slurm/job.sh") \
+  || fail "sbatch of the failing task failed"
+while [ -n "$(squeue --noheader --format=%i --jobs "$job" 2> /dev/null)" ]; do sleep 0.2; done
+grep -q "cannot" "$TMP/array/slurm/task-1.out" || fail "the task whose rows file is a folder did not fail"
 "$HEXSIM" sweep --collect "$TMP/array" --no-report > /dev/null 2> "$TMP/err"; rc=$?
 [ "$rc" -eq 1 ] || fail "--collect with a failed task exited $rc, expected 1"
 grep -q "task 1 failed: 3 of its 3 points have no row" "$TMP/err" || { cat "$TMP/err" >&2; fail "the failed task was not named"; }
@@ -44,7 +46,7 @@ grep -q "task 0 failed\|task 2 failed" "$TMP/err" && fail "a task that succeeded
 rmdir "$TMP/array/tasks/task-1.csv"
 "$HEXSIM" sweep --collect "$TMP/array" --resubmit --wait --no-report > "$TMP/out" 2> "$TMP/err" \
   || { cat "$TMP/err" >&2; fail "--resubmit --wait failed"; }
-grep -q "array 1," "$TMP/err" || fail "the resubmission was not of task 1 alone"
+grep -q "array 1$" "$TMP/err" || fail "the resubmission was not of task 1 alone"
 cmp -s "$TMP/local/sweep.csv" "$TMP/array/sweep.csv" || fail "after the resubmission sweep.csv differs from the local one"
 
 [ "$FAILED" -eq 0 ] && echo PASS
