@@ -587,6 +587,8 @@ static int write_envelope(const sweep_opts *o)
   if (f && sc->envelope.set)
     fprintf(f, "max_tilt_deg=%.6g\nmax_position_error_m=%.6g\nmax_saturation_s=%.6g\n",
             sc->envelope.max_tilt * 180.0 / M_PI, sc->envelope.max_pos_err, sc->envelope.max_sat);
+  if (f && o->spec->random > 0)
+    fprintf(f, "points=random\n");
   if (f && fprintf(f, "scenario=%s\n", sc->name) < 0)
     rc = -1;
   if (f && fclose(f) != 0)

@@ -39,6 +39,7 @@ typedef struct {
   int set;                       /* 1 if the scenario has an envelope */
   double tilt_deg, pos_m, sat_s; /* limits */
   char scenario[128];            /* the scenario's name */
+  int random;                    /* 1: the points were drawn at random (no grid to map) */
 } limits;
 
 /* one map: a controller's cells */
@@ -127,6 +128,7 @@ static void limits_read(const char *dir, limits *lim)
     lim->set |= sscanf(line, "max_tilt_deg=%lf", &lim->tilt_deg) == 1;
     sscanf(line, "max_position_error_m=%lf", &lim->pos_m);
     sscanf(line, "max_saturation_s=%lf", &lim->sat_s);
+    lim->random |= strcmp(line, "points=random") == 0;
     if (strncmp(line, "scenario=", 9) == 0)
       snprintf(lim->scenario, sizeof lim->scenario, "%.127s", line + 9);
   }
@@ -507,7 +509,7 @@ int cli_sweep_report(const char *dir, const char *map, const char *doc, char *co
   const char *xv[MAX_VALS], *yv[MAX_VALS];
   int cx, cy, n_ctl = 0, rc = table_read(dir, &t);
   limits_read(dir, &lim);
-  int no_map = rc == 0 ? map_columns(&t, map, &cx, &cy) : -1;
+  int no_map = rc == 0 ? (lim.random ? 1 : map_columns(&t, map, &cx, &cy)) : -1;
   if (rc < 0 || no_map < 0) {
     table_free(&t);
     return -1;
@@ -536,7 +538,8 @@ int cli_sweep_report(const char *dir, const char *map, const char *doc, char *co
   if (rc == 0 && doc)
     rc = write_doc(dir, doc, &t, &lim, maps, n_ctl, t.col[cx], t.col[cy], xv, nx, yv, ny, args, nargs);
   if (rc == 0)
-    printf("hexsim sweep: %s/sweep.html%s\n", dir, no_map ? " (no maps: fewer than two swept keys)" : "");
+    printf("hexsim sweep: %s/sweep.html%s\n", dir, !no_map ? "" : lim.random ? " (no maps: random points)"
+                                                                 : " (no maps: fewer than two swept keys)");
   free(maps);
   table_free(&t);
   return rc;

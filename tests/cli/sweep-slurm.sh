@@ -23,7 +23,7 @@ slurm_start "$TMP/cluster"; rc=$?
 "$HEXSIM" sweep "$SCEN" "${ARGS[@]}" -j 2 --out "$TMP/local" > /dev/null || fail "the local sweep failed"
 
 # the array, waited for and collected
-"$HEXSIM" sweep "$SCEN" "${ARGS[@]}" --slurm --tasks 3 --wait --out "$TMP/array" > "$TMP/out" 2> "$TMP/err" \
+"$HEXSIM" sweep "$SCEN" "${ARGS[@]}" --slurm --partition test --tasks 3 --wait --out "$TMP/array" > "$TMP/out" 2> "$TMP/err" \
   || { cat "$TMP/err" >&2; fail "the Slurm sweep failed"; }
 cat "$TMP/out" "$TMP/err"
 grep -q "Slurm job [0-9]*, array 0-2" "$TMP/err" || fail "no job id and array reported"

@@ -85,7 +85,8 @@ fi
 # Monte Carlo: the same seed draws the same points, another seed others
 for s in 3 3 4; do
   "$HEXSIM" sweep "$SCEN" --set run.duration=0.2 --grid 'arm.bodies[3].mass=0:10:2' --grid run.arm_speed=0.5:2:2 \
-    --random 3 --seed "$s" --no-report --out "$TMP/mc$s-$RANDOM" > /dev/null || fail "the random sweep (seed $s) failed"
+    --random 3 --seed "$s" --out "$TMP/mc$s-$RANDOM" > "$TMP/mc.out" || fail "the random sweep (seed $s) failed"
+  grep -q "no maps: random points" "$TMP/mc.out" || fail "a random sweep drew maps"
 done
 mc=("$TMP"/mc3-*/sweep.csv); mc4=("$TMP"/mc4-*/sweep.csv)
 cmp -s "${mc[0]}" "${mc[1]}" || fail "two random sweeps of seed 3 differ"
