@@ -152,28 +152,29 @@ static int sweep_option(int ch, const char *arg, void *ctx)
   case O_COLLECT: o->collect = arg; return 0;
   case O_RESUBMIT: o->resubmit = 1; return 0;
   case O_ROW: o->row_dir = arg; return 0;
-  case O_TASK:
-    if (cli_parse_count(arg, &v) == 0 || strcmp(arg, "0") == 0) {
-      o->task = strcmp(arg, "0") == 0 ? 0 : v;
-      return 0;
-    }
-    cli_error(CMD, "--task takes a task number (got '%s')", arg);
-    return -1;
-  case 'j': case O_RANDOM: case O_TASKS: case O_SEED:
-    if (cli_parse_count(arg, &v) < 0 && !(ch == O_SEED && strcmp(arg, "0") == 0)) {
-      cli_error(CMD, "%s takes a positive integer (got '%s')", ch == 'j' ? "-j" : ch == O_RANDOM ? "--random" :
-                ch == O_TASKS ? "--tasks" : "--seed", arg);
+  case O_TASK: case O_SEED:
+    // a task number or a seed may be 0
+    if (cli_parse_count(arg, &v) < 0 && strcmp(arg, "0") != 0) {
+      cli_error(CMD, "%s takes a whole number >= 0 (got '%s')", ch == O_TASK ? "--task" : "--seed", arg);
       return -1;
     }
-    v = strcmp(arg, "0") == 0 ? 0 : v;
+    if (ch == O_TASK)
+      o->task = strcmp(arg, "0") == 0 ? 0 : v;
+    else
+      o->spec->seed = strcmp(arg, "0") == 0 ? 0 : (uint64_t)v;
+    return 0;
+  case 'j': case O_RANDOM: case O_TASKS:
+    if (cli_parse_count(arg, &v) < 0) {
+      cli_error(CMD, "%s takes a positive integer (got '%s')", ch == 'j' ? "-j" : ch == O_RANDOM ? "--random" :
+                "--tasks", arg);
+      return -1;
+    }
     if (ch == 'j')
       o->jobs = v > MAX_JOBS ? MAX_JOBS : v;
     else if (ch == O_RANDOM)
       o->spec->random = v;
-    else if (ch == O_TASKS)
-      o->tasks = v;
     else
-      o->spec->seed = (uint64_t)v;
+      o->tasks = v;
     return 0;
   default: return -1;
   }
