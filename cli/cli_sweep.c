@@ -662,7 +662,7 @@ static int sweep_local(const sweep_opts *o)
     fprintf(stderr, "hexsim sweep: %s with %ld of %ld points done (%s); run the same command again to go on\n",
             stop_requested ? "interrupted" : "stopped", o->task >= 0 ? pg.done + pg.ran : rows, share, line);
     rows_free(&rs);
-    return stop_requested ? 130 : 1;
+    return stop_requested ? CLI_EXIT_SIGNAL : CLI_EXIT_ABORT;
   }
   if (o->task < 0 && rows_write(&rs, path) < 0)
     rc = -1;
@@ -1031,7 +1031,7 @@ static int collect(const sweep_opts *o, const char *dir)
   if (!o->resubmit) {
     fprintf(stderr, "hexsim sweep: %ld of %ld tasks failed; send them again with: hexsim sweep --collect %s "
             "--resubmit [--wait]\n", bad_tasks, tasks, dir);
-    return 1;
+    return CLI_EXIT_ABORT;
   }
   if (submit(dir, list, o->partition, o->wait) < 0)
     return 1;
@@ -1085,9 +1085,11 @@ int cli_sweep_main(int argc, char **argv)
   }
   if (rc == 0 && !o.collect && !o.row_dir && hx_sweep_count(o.spec) < 1)
     rc = (cli_error(CMD, "no points"), -1);
-  if (rc == 0 && !o.collect && !o.out && !o.row_dir && default_out(&o, out_buf, sizeof out_buf) < 0)
-    rc = 1;
-  if (rc == 0) {
+  if (rc != 0) {
+    rc = rc == 1 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  } else if (!o.collect && !o.out && !o.row_dir && default_out(&o, out_buf, sizeof out_buf) < 0) {
+    rc = CLI_EXIT_INPUT;
+  } else {
     if (o.row_dir)
       rc = print_row(&o);
     else if (o.collect)
@@ -1098,9 +1100,7 @@ int cli_sweep_main(int argc, char **argv)
       rc = sweep_local(&o);
     const char *dir = o.collect ? o.collect : o.out;
     if (rc == 0 && !o.row_dir && o.task < 0 && !(o.slurm && !o.wait) && !o.no_report)
-      rc = cli_sweep_report(dir, o.map, o.doc, o.command, o.n_command) < 0 ? 1 : 0;
-  } else {
-    rc = rc == 1 ? 0 : 2;
+      rc = cli_sweep_report(dir, o.map, o.doc, o.command, o.n_command) < 0 ? CLI_EXIT_INPUT : CLI_EXIT_OK;
   }
   free(o.spec);
   free(typed);

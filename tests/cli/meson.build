@@ -16,6 +16,9 @@ security_probe = executable('security_probe', 'security_probe.c', dependencies :
 test('cli-security', find_program('security.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path(), 'SECURITY_PROBE=' + security_probe.full_path()],
   depends : [hexsim, security_probe])
+# The exit-status table of every subcommand; usage errors refused before anything starts.
+test('cli-exit-status', find_program('exit-status.sh'), suite : 'cli', timeout : 120,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
 # `hexsim sweep`: the grid in process on two cores, rows equal to lone runs, resume, refused points.
 test('cli-sweep', find_program('sweep.sh'), suite : ['cli', 'sweep'], timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])

@@ -2,7 +2,7 @@
 # `hexsim sweep --slurm` on a real one-node Slurm cluster that this test starts and stops itself
 # (tests/cli/slurm-cluster.sh): the grid of tests/cli/sweep.sh as a 3-task job array, waited for
 # and collected into a sweep.csv equal row for row to the local sweep's; then a task that fails
-# on the cluster (its rows file cannot be written) is named by --collect (exit 1) and, once
+# on the cluster (its rows file cannot be written) is named by --collect (exit 2) and, once
 # fixed, --resubmit --wait runs it again and the collected sweep.csv is the local one again.
 set -u
 : "${HEXSIM:?HEXSIM must name the hexsim binary}"
@@ -38,7 +38,7 @@ job=$(sbatch --parsable --array=1 --output="$TMP/array/slurm/task-%a.out" "$TMP/
 while [ -n "$(squeue --noheader --format=%i --jobs "$job" 2> /dev/null)" ]; do sleep 0.2; done
 grep -q "cannot" "$TMP/array/slurm/task-1.out" || fail "the task whose rows file is a folder did not fail"
 "$HEXSIM" sweep --collect "$TMP/array" --no-report > /dev/null 2> "$TMP/err"; rc=$?
-[ "$rc" -eq 1 ] || fail "--collect with a failed task exited $rc, expected 1"
+[ "$rc" -eq 2 ] || fail "--collect with a failed task exited $rc, expected 2"
 grep -q "task 1 failed: 3 of its 3 points have no row" "$TMP/err" || { cat "$TMP/err" >&2; fail "the failed task was not named"; }
 grep -q -- "--resubmit" "$TMP/err" || fail "--collect did not say how to resubmit"
 grep -q "task 0 failed\|task 2 failed" "$TMP/err" && fail "a task that succeeded was named failed"

@@ -49,22 +49,24 @@ for p in 2 3 6 7; do
   [ "$got" = "$want" ] || fail "point $p's row differs from the lone run's: '$got' vs '$want'"
 done
 
-# stopped by SIGTERM after its first rows: they are kept, a rerun runs only the others
-"$HEXSIM" sweep "$SCEN" "${SHORT[@]}" "${GRID[@]}" -j 1 --no-report --out "$TMP/b" > /dev/null 2> "$TMP/err_b" &
+# stopped by SIGTERM after its first rows: they are kept, a rerun runs only the others (twelve
+# points one at a time, stopped after two, so that the sweep is still running when it is told)
+STOP=(--set run.duration=1 --grid run.arm_speed=1:4:12 --no-report)
+"$HEXSIM" sweep "$SCEN" "${STOP[@]}" -j 2 --out "$TMP/whole" > /dev/null || fail "the twelve-point sweep failed"
+"$HEXSIM" sweep "$SCEN" "${STOP[@]}" -j 1 --out "$TMP/b" > /dev/null 2> "$TMP/err_b" &
 pid=$!
 for _ in $(seq 600); do
-  [ -f "$TMP/b/sweep.csv" ] && [ "$(wc -l < "$TMP/b/sweep.csv")" -ge 6 ] && break
+  [ -f "$TMP/b/sweep.csv" ] && [ "$(wc -l < "$TMP/b/sweep.csv")" -ge 3 ] && break
   sleep 0.05
 done
 kill -TERM "$pid"; wait "$pid"; rc=$?
-[ "$rc" -eq 130 ] || fail "a sweep stopped by SIGTERM exited $rc, expected 130"
+[ "$rc" -eq 3 ] || fail "a sweep stopped by SIGTERM exited $rc, expected 3"
 grep -q "interrupted with" "$TMP/err_b" || fail "the stopped sweep did not say so"
 rows=$(($(wc -l < "$TMP/b/sweep.csv") - 1))
-[ "$rows" -ge 5 ] && [ "$rows" -lt 8 ] || fail "the stopped sweep kept $rows rows (want 5..7)"
-"$HEXSIM" sweep "$SCEN" "${SHORT[@]}" "${GRID[@]}" -j 2 --no-report --out "$TMP/b" > /dev/null 2> "$TMP/err_b2" \
-  || fail "the resumed sweep failed"
+[ "$rows" -ge 2 ] && [ "$rows" -lt 12 ] || fail "the stopped sweep kept $rows rows (want 2..11)"
+"$HEXSIM" sweep "$SCEN" "${STOP[@]}" -j 2 --out "$TMP/b" > /dev/null 2> "$TMP/err_b2" || fail "the resumed sweep failed"
 grep -q "$rows of the points already have a row" "$TMP/err_b2" || fail "the rerun did not skip the $rows finished points"
-cmp -s "$TMP/a/sweep.csv" "$TMP/b/sweep.csv" || fail "the resumed sweep.csv differs from the uninterrupted one"
+cmp -s "$TMP/whole/sweep.csv" "$TMP/b/sweep.csv" || fail "the resumed sweep.csv differs from the uninterrupted one"
 
 # killed while writing a row: the cut row is dropped and run again
 head -4 "$TMP/a/sweep.csv" > "$TMP/c.csv"; printf '3,-1,4,pid,ref' >> "$TMP/c.csv"
@@ -103,7 +105,7 @@ grep -q '^1,10000,scenario,completed,' "$TMP/abort/sweep.csv" || fail "the point
 "$HEXSIM" sweep "$SCEN" "${SHORT[@]}" --grid 'arm.bodies[3].mass=1,2' --no-report --out "$TMP/a" > /dev/null 2> "$TMP/err"; rc=$?
 [ "$rc" -eq 1 ] && grep -q "other columns than this sweep's" "$TMP/err" || fail "another grid on the same folder was not refused"
 "$HEXSIM" sweep "$SCEN" --grid 'run.arm_speed=1:2' > /dev/null 2> "$TMP/err"; rc=$?
-[ "$rc" -eq 2 ] && grep -q "a range is LO:HI:N" "$TMP/err" || fail "a bad range is not a usage error"
+[ "$rc" -eq 4 ] && grep -q "a range is LO:HI:N" "$TMP/err" || fail "a bad range is not a usage error"
 "$HEXSIM" sweep --help | grep -q "usage: hexsim sweep" || fail "sweep --help printed no usage"
 
 [ "$FAILED" -eq 0 ] && echo PASS
