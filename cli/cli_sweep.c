@@ -13,7 +13,9 @@
  * tasks that left some out (--resubmit sends them again) and writes OUT/sweep.csv.
  */
 #include "cli.h"
+#include "cli_yaml.h"
 #include "hx_sweep.h"
+#include "hx_yoverlay.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -684,23 +686,24 @@ static int print_row(const sweep_opts *o)
     return 1;
   }
   memset(&res, 0, sizeof res);
-  // how the run ended: summary.json's status and abort reason
+  // how the run ended: summary.json's status, abort reason and steps
   snprintf(path, sizeof path, "%s/summary.json", o->row_dir);
-  FILE *f = fopen(path, "r");
-  char line[1024];
-  while (f && fgets(line, sizeof line, f)) {
-    char *s = strstr(line, "\"status\": \"");
-    if (s)
-      sscanf(s + 11, "%63[^\"]", status);
-    if ((s = strstr(line, "\"abort_reason\": \"")))
-      sscanf(s + 17, "%511[^\"]", res.reason);
-    if ((s = strstr(line, "\"steps\": ")))
-      res.steps = strtol(s + 9, NULL, 10);
+  hx_yld ld;
+  hx_yld_init(&ld, err, sizeof err);
+  const hx_ynode *root = hx_yload_file(&ld, path);
+  char steps[64] = "";
+  if (root) {
+    cli_yaml_text(hx_yat_path(root, "status"), status, sizeof status);
+    cli_yaml_text(hx_yat_path(root, "abort_reason"), res.reason, sizeof res.reason);
+    cli_yaml_text(hx_yat_path(root, "steps"), steps, sizeof steps);
+    res.steps = strtol(steps, NULL, 10);
   }
-  if (f)
-    fclose(f);
+  hx_yld_free(&ld);
   if (!status[0]) {
-    cli_error(CMD, "%s: no status (not a finished run folder?)", path);
+    if (root)
+      cli_error(CMD, "%s: no status (not a finished run folder?)", path);
+    else
+      cli_error(CMD, "%s", err);
     free(sc);
     return 1;
   }
