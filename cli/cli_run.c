@@ -9,6 +9,7 @@
 #include "cli_proc.h"
 #include "hexsim.h"
 #include "hx_cosim.h"
+#include "hx_ctl.h"
 #include "hx_scenario.h"
 #include "svc_args.h"
 #include "svc_dds.h"
@@ -30,6 +31,11 @@
 #define GRACE_AFTER_DEATH 2.5   /* s a dead service leaves the clock to abort the run itself */
 #define GRACE_AFTER_STOP 1.5    /* s after a stop request before every service gets SIGTERM */
 #define GRACE_KILL 3.0          /* s after a stop request before SIGKILL */
+/* once the run is known aborted, every service has its reason and ends on its own at once; one
+ * that does not is frozen or stuck, and the run must end within the deadline + 2 s */
+#define GRACE_ABORT_TERM 0.3    /* s after the abort was seen before SIGCONT and SIGTERM */
+#define GRACE_ABORT_KILL 0.8    /* s after it before SIGKILL */
+#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's: time to write every row it acknowledged */
 
 static const char *const service_names[N_SERVICES] = {"logger", "plant", "arm", "controller", "clock"};
 
@@ -66,6 +72,7 @@ typedef struct {
   double t_progress;            /* monotonic s of the last progress output */
   double t_death;               /* monotonic s when a service died unexpectedly, 0 if none */
   double t_stop;                /* monotonic s of the stop request, 0 if none */
+  double t_abort;               /* monotonic s when the launcher saw the run aborted, 0 if not */
   int tty;                      /* stderr is a terminal */
 } run_watch;
 
@@ -106,7 +113,8 @@ static void usage(FILE *out)
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"
-          "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
+          "  --controller NAME    controller to run, in process or not: a name of the controller\n"
+          "                       table (below; default: the scenario's controller.name)\n"
           "  --controller-cmd C   run the command C (split into words as by the shell, without\n"
           "                       substitutions) as the controller, with the standard service\n"
           "                       arguments appended: a controller in any language\n"
@@ -120,6 +128,9 @@ static void usage(FILE *out)
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
           "was aborted (the reason names the participant); 3 if interrupted; 4 for a usage error\n"
           "(nothing started).\n");
+  fprintf(out, "\nControllers (the controller table, docs/controllers.md):\n");
+  for (int i = 0; i < hx_ctl_count(); i++)
+    fprintf(out, "  %-20s %s\n", hx_ctl_at(i)->name, hx_ctl_at(i)->summary);
 }
 
 /* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */
@@ -526,14 +537,26 @@ static void supervise(cli_proc *procs, int n, run_watch *w)
   for (int i = 0; i < n && w->t_death == 0; i++)
     if (!procs[i].running && !cli_proc_ok(&procs[i]))
       w->t_death = procs[i].t_exit;
+  if (w->t_abort == 0 && w->seen && w->last.state == hexsim_RUN_ABORTED)
+    w->t_abort = now;
   double since_stop = w->t_stop > 0 ? now - w->t_stop : 0;
   double since_death = w->t_death > 0 ? now - w->t_death : 0;
-  static int termed, killed;
-  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH)) {
+  double since_abort = w->t_abort > 0 ? now - w->t_abort : 0;
+  static int termed, killed, others_killed;
+  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH ||
+                  since_abort > GRACE_ABORT_TERM)) {
     termed = 1;
     cli_proc_signal_all(procs, n, SIGTERM);
   }
-  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL)) {
+  /* after an abort, what is frozen or stuck is killed, the logger last */
+  if (!others_killed && since_abort > GRACE_ABORT_KILL) {
+    others_killed = 1;
+    for (int i = 0; i < n; i++)
+      if (strcmp(procs[i].name, "logger") != 0)
+        cli_proc_signal_all(&procs[i], 1, SIGKILL);
+  }
+  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL ||
+                  since_abort > GRACE_ABORT_KILL_LOGGER)) {
     killed = 1;
     cli_proc_signal_all(procs, n, SIGKILL);
   }
@@ -623,6 +646,16 @@ static void report_services(const cli_proc *procs, int n)
   }
 }
 
+/* the logger's summary.json missing after a run that was not completed: say so here, where it
+ * is seen (the logger's own message may be in a log on the same full disk) */
+static void report_no_summary(const run_opts *o)
+{
+  char path[1200];
+  snprintf(path, sizeof path, "%s/summary.json", o->out);
+  if (runs_here(o, "logger") && access(path, F_OK) != 0)
+    fprintf(stderr, "hexsim run: no %s: the logger could not write it\n", path);
+}
+
 /* the outcome line and exit status */
 static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_watch *w)
 {
@@ -664,6 +697,7 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
     return CLI_EXIT_OK;
   }
   report_services(procs, n);
+  report_no_summary(o);
   if (w->seen && w->last.state == hexsim_RUN_ABORTED)
     fprintf(stderr, "hexsim run: run %s aborted at step %lld%s%s: %s\n", o->run_id,
             (long long)w->last.step, w->last.culprit[0] ? ", culprit: " : "", w->last.culprit,
@@ -765,11 +799,13 @@ int cli_run_main(int argc, char **argv)
     return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return CLI_EXIT_INPUT;
   /* the controller named (--controller, else the scenario's) must be a table entry, in process
    * or not, before anything starts; a --controller-cmd program is the user's own */
-  if (!o.controller_cmd && cli_controller(CMD, &sc, o.controller) != 0)
+  if (o.controller && cli_controller_option(CMD, o.controller, &o.sets) != 0)
+    return CLI_EXIT_INPUT;
+  if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+    return CLI_EXIT_INPUT;
+  if (!o.controller_cmd && cli_controller(CMD, &sc) != 0)
     return CLI_EXIT_INPUT;
   if (o.run_id_arg)
     snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */

@@ -14,6 +14,7 @@
  */
 #include "cli.h"
 #include "cli_yaml.h"
+#include "hx_ctl.h"
 #include "hx_sweep.h"
 #include "hx_yoverlay.h"
 
@@ -140,6 +141,12 @@ static int sweep_option(int ch, const char *arg, void *ctx)
       cli_error(CMD, "%s", o->ctl_text ? "--controllers given twice" : err);
       return -1;
     }
+    // an unknown controller is refused before anything runs, as every runner refuses it
+    for (int i = 0; i < o->spec->n_ctl; i++)
+      if (hx_ctl_check(o->spec->ctl[i].set[0] + strlen(HX_SWEEP_CTL_KEY "="), err, sizeof err) < 0) {
+        cli_error(CMD, "--controllers: %s", err);
+        return -1;
+      }
     o->ctl_text = arg;
     return 0;
   case O_SET: return cli_sets_add(&o->sets, CMD, arg);
