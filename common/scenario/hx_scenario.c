@@ -194,13 +194,13 @@ static int check_solid(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, 
   return b->shape == HX_SHAPE_INERTIA ? check_inertia(ld, map, parent, b->inertia) : 0;
 }
 
-#define SOLID_FIELDS \
-  HX_YREQ("mass", HX_FT_NUM, hx_body_cfg, mass, HX_CK_POS), \
+#define SOLID_FIELDS(mass_check) \
+  HX_YREQ("mass", HX_FT_NUM, hx_body_cfg, mass, mass_check), \
   HX_YREQ("shape", HX_FT_ENUM, hx_body_cfg, shape, HX_CK_NONE, .names = shape_names), \
   HX_YOPT("size", HX_FT_SIZE, hx_body_cfg, size, HX_CK_NONE, 0), \
   HX_YOPT("inertia", HX_FT_MAT3, hx_body_cfg, inertia, HX_CK_NONE, 0)
 
-static const hx_yfield airframe_f[] = {SOLID_FIELDS};
+static const hx_yfield airframe_f[] = {SOLID_FIELDS(HX_CK_POS)};
 static const hx_ytable airframe_tab = HX_YTABLE(airframe_f, NULL, check_solid);
 
 /* the airframe: mass and a solid (or an explicit inertia) about O */
@@ -257,7 +257,7 @@ static const hx_yfield body_f[] = {
   HX_YREQ("frame", HX_FT_INT, hx_body_cfg, frame, HX_CK_NONNEG),
   HX_YREQ("pos", HX_FT_VEC3, hx_body_cfg, pos, HX_CK_NONE),
   HX_YOPT("rot", HX_FT_EULER, hx_body_cfg, rot, HX_CK_NONE, 0),
-  SOLID_FIELDS,
+  SOLID_FIELDS(HX_CK_NONNEG),  /* an arm body may weigh nothing: a payload of 0 kg */
 };
 static const hx_ytable body_tab = HX_YTABLE(body_f, NULL, check_solid);
 
@@ -413,6 +413,7 @@ static const hx_yfield run_f[] = {
   HX_YREQ("duration", HX_FT_NUM, hx_scenario, duration, HX_CK_POS),
   HX_YREQ("log_every", HX_FT_INT, hx_scenario, log_every, HX_CK_GE1),
   HX_YOPT("seed", HX_FT_UINT, hx_scenario, seed, HX_CK_NONE, 1),
+  HX_YOPT("arm_speed", HX_FT_NUM, hx_scenario, arm_speed, HX_CK_POS, 1),
 };
 static const hx_ytable run_tab = HX_YTABLE(run_f, NULL, check_run);
 
@@ -456,6 +457,8 @@ static int read_motion(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *ba
     hx_ynode *t = hx_ymap_get(n, sc->arm.joint[j].name);
     size_t mark = hx_ykey_push(ld, sc->arm.joint[j].name);
     int rc = read_traj(ld, t, n, &sc->joint[j], hx_deg2rad(1));
+    if (rc == 0)
+      hx_traj_time_scale(&sc->joint[j], sc->arm_speed);
     rc = rc < 0 ? -1 : check_motion_limits(ld, t, sc, j);
     hx_ykey_pop(ld, mark);
     if (rc < 0) {
@@ -632,6 +635,27 @@ static const hx_yfield openloop_f[] = {
 };
 static const hx_ytable openloop_tab = HX_YTABLE(openloop_f, NULL, NULL);
 
+/* ----------------------------------------------------------- envelope */
+
+/* an envelope names at least one limit; absent: none */
+static int check_envelope(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
+{
+  hx_envelope *env = base;
+  (void)parent;
+  env->set = map != NULL;
+  if (map && map->n == 0) {
+    return hx_yfail(ld, map, "give at least one of max_tilt_deg, max_position_error_m, max_saturation_s");
+  }
+  return 0;
+}
+
+static const hx_yfield envelope_f[] = {
+  HX_YOPT("max_tilt_deg", HX_FT_ANG, hx_envelope, max_tilt, HX_CK_POS, INFINITY),
+  HX_YOPT("max_position_error_m", HX_FT_NUM, hx_envelope, max_pos_err, HX_CK_POS, INFINITY),
+  HX_YOPT("max_saturation_s", HX_FT_NUM, hx_envelope, max_sat, HX_CK_NONNEG, INFINITY),
+};
+static const hx_ytable envelope_tab = HX_YTABLE(envelope_f, NULL, check_envelope);
+
 /* a mapping that only groups keys: its fields' offsets are from the scenario itself */
 #define GROUP(k, t) {.key = (k), .type = HX_FT_SUB, .off = 0, .req = 1, .sub = (t)}
 static const hx_yfield root_f[] = {
@@ -649,6 +673,7 @@ static const hx_yfield root_f[] = {
   GROUP("initial", &init_tab),
   {.key = "cascade", .type = HX_FT_CUSTOM, .off = 0, .custom = read_cascade},
   {.key = "openloop", .type = HX_FT_SUB, .off = 0, .sub = &openloop_tab},
+  {.key = "envelope", .type = HX_FT_SUB, .off = offsetof(hx_scenario, envelope), .sub = &envelope_tab},
 };
 
 /* absent north / east references hold the initial position */
