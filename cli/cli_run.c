@@ -838,7 +838,7 @@ int cli_run_main(int argc, char **argv)
     return CLI_EXIT_INPUT;
   if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
     return CLI_EXIT_INPUT;
-  if (!o.controller_cmd && cli_controller(CMD, &sc) != 0)
+  if (!o.controller_cmd && cli_controller(&sc, &o.sets) != 0)
     return CLI_EXIT_INPUT;
   o.svc.instance = svc_new_instance();
   snprintf(o.instance, sizeof o.instance, "%016llx", (unsigned long long)o.svc.instance);

@@ -40,6 +40,9 @@ expect security-action 4 "unknown action 'bogus'" "$HEXSIM" security bogus
 expect massprops-option 4 "unrecognized option" "$HEXSIM" massprops $S --bogus
 expect tune-option 4 "unrecognized option" "$HEXSIM" tune $S --bogus
 expect compare-option 4 "unrecognized option" "$HEXSIM" compare $S --bogus
+expect sweep-option 4 "unrecognized option" "$HEXSIM" sweep $S --bogus
+expect sweep-grid 4 "a grid axis is KEY=V1,V2" "$HEXSIM" sweep $S --grid nonsense --out "$TMP/out-sweep-grid"
+expect sweep-controller 4 "unknown controller 'bogus' (known: pid" "$HEXSIM" sweep $S --controllers pid,bogus --out "$TMP/out-sweep-controller"
 
 # bad input: a file that is not there or not right
 expect no-scenario 1 "nosuch.yaml" "$HEXSIM" run "$TMP/nosuch.yaml" --out "$TMP/out-no-scenario"
