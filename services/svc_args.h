@@ -46,6 +46,10 @@ typedef struct {
   uint64_t instance;                /* this launch of the run (RunParams.instance), 0 while unknown:
                                      * the run's topics are in partition hexsim.<run_id>.<instance>,
                                      * RunParams alone in hexsim.<run_id> (--instance: the clock) */
+  const char *role;                 /* participant name this process speaks for (svc_peer_init), or
+                                     * NULL: its readers and writers carry it as their user data
+                                     * (SVC_ROLE_TAG), so that the start-up barrier counts the run's
+                                     * own peers only */
 } svc_args;
 
 /* parse the command line; returns 0 to run, 1 after --help (exit 0), -1 after an error message */

@@ -285,6 +285,21 @@ dds_entity_t svc_topic(const svc_args *a, dds_entity_t pp, const dds_topic_descr
   return SVC_CHECK(a->prog, t, name);
 }
 
+void svc_role_tag(const char *role, char *buf, size_t len)
+{
+  snprintf(buf, len, "%s%s", SVC_ROLE_TAG, role);
+}
+
+/* the endpoint's user data: the participant it speaks for, when it speaks for one */
+static void svc_qos_role(dds_qos_t *q, const svc_args *a)
+{
+  char tag[64];
+  if (!a->role)
+    return;
+  svc_role_tag(a->role, tag, sizeof(tag));
+  dds_qset_userdata(q, tag, strlen(tag));
+}
+
 dds_entity_t svc_reader(const svc_args *a, dds_entity_t pp, dds_entity_t topic, svc_qos_class cls,
                         const dds_listener_t *listener)
 {
@@ -292,6 +307,7 @@ dds_entity_t svc_reader(const svc_args *a, dds_entity_t pp, dds_entity_t topic, 
   dds_entity_t sub = dds_create_subscriber(pp, pq, NULL);
   dds_qos_t *q = svc_qos(cls, 0);
   dds_entity_t rd;
+  svc_qos_role(q, a);
   dds_delete_qos(pq);
   SVC_CHECK(a->prog, sub, "dds_create_subscriber");
   rd = dds_create_reader(sub, topic, q, listener);
@@ -306,6 +322,7 @@ dds_entity_t svc_writer(const svc_args *a, dds_entity_t pp, dds_entity_t topic, 
   dds_entity_t pub = dds_create_publisher(pp, pq, NULL);
   dds_qos_t *q = svc_qos(cls, depth);
   dds_entity_t wr;
+  svc_qos_role(q, a);
   dds_delete_qos(pq);
   SVC_CHECK(a->prog, pub, "dds_create_publisher");
   wr = dds_create_writer(pub, topic, q, NULL);

@@ -32,10 +32,14 @@ dds_entity_t svc_participant(const svc_args *a, const char *role);
 /* topic of the given type and class */
 dds_entity_t svc_topic(const svc_args *a, dds_entity_t pp, const dds_topic_descriptor_t *desc,
                        const char *name, svc_qos_class cls);
-/* reader in the run's partition; listener may be NULL */
+/* the user data of the endpoints of a participant speaking for `role`: SVC_ROLE_TAG + role */
+#define SVC_ROLE_TAG "hexsim:"
+/* the role's tag ("hexsim:plant") into buf */
+void svc_role_tag(const char *role, char *buf, size_t len);
+/* reader in the run's partition, tagged with a->role if set; listener may be NULL */
 dds_entity_t svc_reader(const svc_args *a, dds_entity_t pp, dds_entity_t topic, svc_qos_class cls,
                         const dds_listener_t *listener);
-/* writer in the run's partition; a stream writer keeps the last `depth` samples (SVC_DEPTH) */
+/* writer in the run's partition, tagged with a->role if set; a stream writer keeps the last `depth` samples (SVC_DEPTH) */
 dds_entity_t svc_writer(const svc_args *a, dds_entity_t pp, dds_entity_t topic, svc_qos_class cls,
                         int depth);
 /* reader of topic `name` (type desc, class cls) in the run's partition, calling fn(reader, arg)

@@ -403,6 +403,7 @@ void svc_peer_init(svc_peer *p, const svc_args *a, const char *name, unsigned fl
   p->books = b;
   b->args = *a;   /* the peer's own copy: svc_peer_params adds the launch's instance */
   b->args.instance = 0;
+  b->args.role = name;   /* its endpoints say whose they are: svc_matched_role */
   p->args = &b->args;
   p->name = name;
   b->reads_grants = (flags & SVC_PEER_GRANTS) != 0;
@@ -517,8 +518,8 @@ int svc_peer_params(svc_peer *p)
   return res;
 }
 
-/* matched peers of an endpoint */
-static int svc_matched(const svc_match *m)
+/* endpoints an endpoint has matched, whoever they are */
+static int svc_matched_any(const svc_match *m)
 {
   if (m->is_writer) {
     dds_publication_matched_status_t st;
@@ -527,6 +528,54 @@ static int svc_matched(const svc_match *m)
     dds_subscription_matched_status_t st;
     return dds_get_subscription_matched_status(m->entity, &st) < 0 ? -1 : (int)st.current_count;
   }
+}
+
+#define SVC_MATCH_MAX 64   /* matched endpoints looked at per endpoint */
+
+/* 1 if a matched endpoint's user data names participant role (SVC_ROLE_TAG) */
+static int svc_endpoint_of(const dds_builtintopic_endpoint_t *ep, const char *role)
+{
+  char want[64];
+  void *ud = NULL;
+  size_t n = 0;
+  int is;
+  if (!ep || !ep->qos || !dds_qget_userdata(ep->qos, &ud, &n))
+    return 0;
+  svc_role_tag(role, want, sizeof(want));
+  is = ud && n == strlen(want) && memcmp(ud, want, n) == 0;
+  dds_free(ud);
+  return is;
+}
+
+/* 1 if the endpoint has matched an endpoint of participant role. The count alone is not enough:
+ * any reader in the partition (a monitoring tool, a stranger) counts in a writer's matches, and a
+ * writer that took it for its peer's would be "ready" before it knows the peer's reader; the
+ * sample it writes then is never sent to that reader (volatile), and the run stalls at step 0 */
+static int svc_matched_role(const svc_match *m, const char *role)
+{
+  dds_instance_handle_t h[SVC_MATCH_MAX];
+  dds_return_t n = m->is_writer ? dds_get_matched_subscriptions(m->entity, h, SVC_MATCH_MAX)
+                                : dds_get_matched_publications(m->entity, h, SVC_MATCH_MAX);
+  int found = 0;
+  if (n > SVC_MATCH_MAX)
+    n = SVC_MATCH_MAX;
+  for (int i = 0; i < n && !found; i++) {
+    dds_builtintopic_endpoint_t *ep = m->is_writer ? dds_get_matched_subscription_data(m->entity, h[i])
+                                                   : dds_get_matched_publication_data(m->entity, h[i]);
+    found = svc_endpoint_of(ep, role);
+    if (ep)
+      dds_builtintopic_free_endpoint(ep);
+  }
+  return found;
+}
+
+/* how many of an endpoint's peers that take part in the run it has matched */
+static int svc_matched(const svc_peer *p, const svc_match *m)
+{
+  int got = 0;
+  for (int i = 0; i < 4 && m->roles[i]; i++)
+    got += svc_peer_has(p, m->roles[i]) && svc_matched_role(m, m->roles[i]);
+  return got;
 }
 
 /* how many of an endpoint's peers are in the run */
@@ -549,7 +598,7 @@ static void svc_match_roles(const svc_peer *p, const svc_match *m, char *buf, si
 }
 
 /* the run's peers some endpoint still has to match, comma-separated in the run's order, into
- * buf (an endpoint short of a match names all its peers: the count does not say which) */
+ * buf */
 static void svc_unmatched(const svc_peer *p, const svc_match *m, int n, char *buf, size_t len)
 {
   const svc_peer_books *b = p->books;
@@ -558,7 +607,7 @@ static void svc_unmatched(const svc_peer *p, const svc_match *m, int n, char *bu
     int short_of = 0;
     for (int i = 0; i < n && !short_of; i++)
       for (int j = 0; j < 4 && m[i].roles[j] && !short_of; j++)
-        short_of = strcmp(m[i].roles[j], b->peers[r]) == 0 && svc_matched(&m[i]) < svc_match_need(p, &m[i]);
+        short_of = strcmp(m[i].roles[j], b->peers[r]) == 0 && !svc_matched_role(&m[i], b->peers[r]);
     if (short_of)
       snprintf(buf + strlen(buf), len - strlen(buf), "%s%s", buf[0] ? "," : "", b->peers[r]);
   }
@@ -588,7 +637,7 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     char waiting[128];
     missing = -1;
     for (int i = 0; i < n && missing < 0; i++)
-      if (svc_matched(&m[i]) < svc_match_need(p, &m[i]))
+      if (svc_matched(p, &m[i]) < svc_match_need(p, &m[i]))
         missing = i;
     if (missing < 0 || svc_now() > t_end)
       break;
@@ -605,7 +654,7 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     svc_peer_lock(p);
     svc_match_roles(p, &m[missing], roles, sizeof(roles));
     svc_peer_fail(p, "start-up: %s %s matched %d of %d peers (%s) after %.1f s", m[missing].what,
-                  m[missing].is_writer ? "writer" : "reader", svc_matched(&m[missing]),
+                  m[missing].is_writer ? "writer" : "reader", svc_matched(p, &m[missing]),
                   svc_match_need(p, &m[missing]), roles, svc_now() - t_begin);
     svc_peer_unlock(p);
     return -1;
@@ -699,9 +748,9 @@ static void svc_peer_linger(svc_peer *p)
   svc_peer_unlock(p);
   if (!needed)
     return;
-  while (!was_ready && svc_matched(&m) < 1 && svc_now() < t_end)
+  while (!was_ready && svc_matched_any(&m) < 1 && svc_now() < t_end)
     dds_sleepfor(DDS_MSECS(5));
-  if (svc_matched(&m) >= 1)
+  if (svc_matched_any(&m) >= 1)
     dds_wait_for_acks(b->wr_ack, DDS_SECS(SVC_LINGER));
 }
 

@@ -144,6 +144,14 @@ int parse(int argc, char **argv, Options &o)
 // the two QoS classes of docs/topics.md
 enum class Qos { State, Stream };
 
+// every endpoint's user data says whose it is, "hexsim:controller": the plant's start-up barrier
+// counts only the run's own peers among its matches (docs/protocol.md, Start-up barrier)
+std::vector<eprosima::fastrtps::rtps::octet> role_tag()
+{
+  static const std::string tag = "hexsim:controller";
+  return std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end());
+}
+
 fdds::DataReaderQos reader_qos(Qos cls)
 {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
@@ -162,6 +170,7 @@ fdds::DataReaderQos reader_qos(Qos cls)
   // RunParams carries the scenario, an unbounded string: samples grow as they need
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   q.data_sharing().off();
+  q.user_data().data_vec(role_tag());
   return q;
 }
 
@@ -183,6 +192,7 @@ fdds::DataWriterQos writer_qos(Qos cls, int depth)
   }
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   q.data_sharing().off();
+  q.user_data().data_vec(role_tag());
   return q;
 }
 

@@ -26,3 +26,9 @@ test('rogue-publisher', find_program('rogue-publisher.sh'), suite : 'integration
   is_parallel : false, timeout : 300,
   env : ['HEXSIM=' + hexsim.full_path(), 'ROGUE=' + rogue.full_path()],
   depends : [hexsim, rogue] + service_targets)
+# A passive extra reader of every run's stream topics (startup-stall.sh, tests/bench/startup).
+lurker = executable('lurker', 'lurker.c', dependencies : svc_dep)
+test('startup-stall', find_program('startup-stall.sh'), suite : 'integration',
+  is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path(), 'LURKER=' + lurker.full_path()],
+  depends : [hexsim, lurker] + service_targets)

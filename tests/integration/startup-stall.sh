@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The start-up barrier counts only the run's own peers. A passive extra reader in the run's
+# partitions (tests/integration/lurker: readers of every stream topic, as a monitoring tool has)
+# matches every stream writer; a barrier that counted it as a peer declared a writer ready
+# before the peer's own reader had matched, and the first sample, written then, never reached
+# that reader (volatile): the run stalled at step 0 ("plant waits for arm; arm waits for plant").
+#  1. Deterministic: with the lurker there and no logger, the plant (PlantRecords writer) and the
+#     arm (ArmStates writer) must still wait for the logger: the start-up abort says so. A
+#     barrier counting the lurker's readers has them ready and the message names the logger only.
+#  2. A bounded loop of short runs, each with the lurker in its partitions: every one completes,
+#     with the same CSVs as the first.
+# The domain is $STARTUP_STALL_DOMAIN (default 0); the lurker reads only this test's run ids.
+source "$(dirname "$0")/lib.sh"
+: "${LURKER:?LURKER must name tests/integration/lurker}"
+DOMAIN=${STARTUP_STALL_DOMAIN:-0}
+RUNS=${STARTUP_STALL_RUNS:-20}
+
+"$LURKER" --run-id "t$$-" --domain "$DOMAIN" > "$TMP/lurker.out" 2> "$TMP/lurker.err" &
+lurker_pid=$!
+STARTED_PIDS+=("$lurker_pid")
+for _ in $(seq 1 200); do
+  grep -q '^ready' "$TMP/lurker.out" && break
+  sleep 0.05
+done
+grep -q '^ready' "$TMP/lurker.out" || { fail "the lurker did not start: $(cat "$TMP/lurker.err")"; finish; }
+
+# 1. no logger: the lurker's readers must not stand in for it
+id=$(run_id nologger)
+"$HEXSIM" run scenarios/hover-arm.yaml --only clock,plant,arm,controller --startup-timeout 3 \
+  --domain "$DOMAIN" --run-id "$id" --out "$TMP/nologger" > "$TMP/nologger.out" 2> "$TMP/nologger.err"
+rc=$?
+grep -m1 "not ready" "$TMP/nologger.err"
+[ "$rc" -ne 0 ] || fail "a run without a logger exited 0"
+for who in plant arm; do
+  grep -q "$who waits for logger" "$TMP/nologger.err" ||
+    fail "the $who did not wait for the logger: it took the lurker's reader for the logger's"
+done
+check_no_leftovers "$id"
+
+# 2. short runs with the lurker present: none stalls
+ok=0
+for i in $(seq 1 "$RUNS"); do
+  id=$(run_id "loop$i")
+  if "$HEXSIM" run scenarios/hover-arm.yaml --set run.duration=0.2 --startup-timeout 10 \
+       --domain "$DOMAIN" --run-id "$id" --quiet --out "$TMP/loop$i" > "$TMP/loop$i.out" 2> "$TMP/loop$i.err"; then
+    ok=$((ok + 1))
+    [ "$i" -eq 1 ] || check_same_csvs "$TMP/loop1" "$TMP/loop$i"
+    [ "$i" -eq 1 ] || rm -rf "$TMP/loop$i"
+  else
+    fail "run $i of $RUNS did not complete: $(grep -m1 -E 'aborted|fatal|error' "$TMP/loop$i.err")"
+  fi
+done
+echo "$ok of $RUNS short runs with a passive extra reader completed"
+kill -TERM "$lurker_pid"
+wait "$lurker_pid"
+samples=$(awk '$1 == "samples" { print $2 }' "$TMP/lurker.out")
+echo "the lurker took ${samples:-no} samples"
+[ "${samples:-0}" -gt 0 ] || fail "the lurker took no sample: it was not in the runs' partitions"
+finish
