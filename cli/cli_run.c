@@ -15,11 +15,13 @@
 #include "svc_dds.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <libfyaml.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -734,12 +736,93 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
   return setup_failed ? CLI_EXIT_INPUT : CLI_EXIT_ABORT;
 }
 
+/* The measured capacity of one domain on one host (docs/decisions.md, "Start-up under load and
+ * the capacity of a domain"): runs at once, each CLI_RUN_PARTICIPANTS participants (five services
+ * and this launcher). Beyond it, discovery and the 2 s participant leases starve the CPU and
+ * every run fails at start-up, so a launch that finds the domain full is refused */
+#define CLI_DOMAIN_RUNS 8
+#define CLI_RUN_PARTICIPANTS 6
+#define CLI_CENSUS_WAIT 0.2     /* s, how long the launcher listens for the domain's participants */
+#define CLI_CENSUS_QUIET 0.2    /* s, ... and more, until none came for this long */
+#define CLI_CENSUS_LONGEST 1.0  /* s, ... but no longer than this */
+#define CLI_CENSUS_MAX 256      /* participants counted at most */
+
+/* the DDS participants alive on the launcher's domain, itself included: those heard within
+ * CLI_CENSUS_WAIT, and longer while more still come (each answers a new participant's
+ * announcement at once; under load the answers take longer), at most CLI_CENSUS_LONGEST */
+static int domain_census(dds_entity_t pp)
+{
+  dds_entity_t rd = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, NULL, NULL);
+  double t0 = cli_now(), t_grew = t0;
+  int most = 0;
+  if (rd < 0)
+    return -1;
+  while (cli_now() - t0 < CLI_CENSUS_LONGEST &&
+         (cli_now() - t0 < CLI_CENSUS_WAIT || cli_now() - t_grew < CLI_CENSUS_QUIET)) {
+    void *ptr[CLI_CENSUS_MAX] = {NULL};
+    dds_sample_info_t info[CLI_CENSUS_MAX];
+    int n = dds_read_mask(rd, ptr, info, CLI_CENSUS_MAX, CLI_CENSUS_MAX,
+                          DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
+    if (n > 0) {
+      if (n > most) {
+        most = n;
+        t_grew = cli_now();
+      }
+      dds_return_loan(rd, ptr, n);
+    }
+    usleep(20000);
+  }
+  dds_delete(rd);
+  return most;
+}
+
+/* a slot of this host's share of the domain: an exclusive lock on one of CLI_DOMAIN_RUNS files
+ * (/tmp/hexsim-domain-D.slot-K), held until this process exits (the kernel drops it, also on a
+ * crash). Launches that start at the same moment do not see each other on DDS yet, so they
+ * count by the slots; the fd, or -1 after a message when every slot is taken */
+static int take_domain_slot(int domain)
+{
+  for (int k = 0; k < CLI_DOMAIN_RUNS; k++) {
+    char path[96];
+    snprintf(path, sizeof path, "%s/hexsim-domain-%d.slot-%d", P_tmpdir, domain, k);
+    mode_t old = umask(0);
+    int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    umask(old);
+    if (fd < 0)
+      continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0)
+      return fd;
+    close(fd);
+  }
+  cli_error(CMD, "DDS domain %d is full on this host: %d runs are already running on it, the most "
+            "that fit one domain on one host (docs/decisions.md): use another --domain, or start "
+            "this run when one has ended", domain, CLI_DOMAIN_RUNS);
+  return -1;
+}
+
+/* refuse a launch onto a domain that already holds its capacity of runs; 0 or -1 after a message */
+static int check_domain_room(dds_entity_t pp, int domain)
+{
+  int n = domain_census(pp), limit = CLI_DOMAIN_RUNS * CLI_RUN_PARTICIPANTS;
+  if (n < 0 || n - 1 + CLI_RUN_PARTICIPANTS <= limit)
+    return 0;
+  cli_error(CMD, "DDS domain %d is full: it already holds %d participants (about %d runs of %d "
+            "participants); "
+            "at most %d runs at once fit one domain on one host (docs/decisions.md): use another "
+            "--domain, or start this run when others have ended", domain, n - 1,
+            (n - 1) / CLI_RUN_PARTICIPANTS, CLI_RUN_PARTICIPANTS, CLI_DOMAIN_RUNS);
+  return -1;
+}
+
 /* launch, watch until every local service has ended, conclude */
 static int launch(run_opts *o, const hx_scenario *sc)
 {
   cli_proc procs[CLI_PROC_MAX];
   int n = plan_services(o, sc, procs);
   if (n < 0)
+    return CLI_EXIT_INPUT;
+  int slot = take_domain_slot(o->svc.domain);   /* held (never closed) until this process exits */
+  if (slot < 0)
     return CLI_EXIT_INPUT;
   svc_args a;
   memset(&a, 0, sizeof a);
@@ -751,6 +834,10 @@ static int launch(run_opts *o, const hx_scenario *sc)
   /* the launch's instance: drawn here and handed to the clock, or, with the clock elsewhere, read
    * from its RunParams (the RunStatus reader follows once it is known) */
   dds_entity_t pp = svc_participant(&a, "launcher"), rd = 0, rd_params = 0;
+  if (check_domain_room(pp, a.domain) < 0) {
+    svc_participant_delete(pp);
+    return CLI_EXIT_INPUT;
+  }
   if (runs_here(o, "clock")) {
     a.instance = o->svc.instance;
     rd = status_reader(&a, pp);
