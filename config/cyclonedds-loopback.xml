@@ -5,8 +5,17 @@
        ever opened, so a run sends nothing off the host.
      - Multicast is off; discovery is unicast to 127.0.0.1 on the ports of
        participant indices 0..MaxAutoParticipantIndex. Each participant takes
-       the first free index, so up to 100 participants (about 16 five-process
-       runs plus tools) share one domain on one host.
+       the first free index, so up to 100 participants could share one domain
+       on one host, but a run is 6 of them (five services and the launcher)
+       and what limits a domain is discovery under load, not the indices:
+       every participant discovers every other (partitions do not spare
+       that) and must renew its 2 s lease (below) while they all start.
+       Measured on a 2-core host (tests/bench/startup, docs/decisions.md):
+       8 runs at once complete, each identical to its solo run; 12 or 16 at
+       once all failed at start-up (leases expiring under the CPU load, so
+       discovery never settled). `hexsim run` therefore admits at most 8
+       runs at once per domain on a host and refuses more ("DDS domain N is
+       full"): give concurrent runs beyond that another domain id.
      - Writer throttling must never trigger: hexsim writes from inside Cyclone
        listeners (on the receive thread), and a writer blocked there on its
        history's high-water mark would block the very thread that processes
