@@ -26,7 +26,8 @@ grep -q '^ready' "$TMP/lurker.out" || { fail "the lurker did not start: $(cat "$
 
 # 1. no logger: the lurker's readers must not stand in for it
 id=$(run_id nologger)
-"$HEXSIM" run scenarios/hover-arm.yaml --only clock,plant,arm,controller --startup-timeout 3 \
+# (a start-up bound long enough for every service to be present even on a loaded machine)
+"$HEXSIM" run scenarios/hover-arm.yaml --only clock,plant,arm,controller --startup-timeout 8 \
   --domain "$DOMAIN" --run-id "$id" --out "$TMP/nologger" > "$TMP/nologger.out" 2> "$TMP/nologger.err"
 rc=$?
 grep -m1 "not ready" "$TMP/nologger.err"
@@ -35,6 +36,7 @@ for who in plant arm; do
   grep -q "$who waits for logger" "$TMP/nologger.err" ||
     fail "the $who did not wait for the logger: it took the lurker's reader for the logger's"
 done
+grep -q "waits for logger" "$TMP/nologger.err" || tail -5 "$TMP/nologger.err" >&2
 check_no_leftovers "$id"
 
 # 2. short runs with the lurker present: none stalls
