@@ -452,3 +452,18 @@ int hx_m4_solve(double x[4], const double a_in[16], const double b_in[4])
   }
   return 0;
 }
+
+/* next number of the splitmix64 sequence */
+uint64_t hx_splitmix64(uint64_t *s)
+{
+  uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/* uniform double in [0, 1) from the top 53 bits (exact, so machine independent) */
+double hx_rand_unit(uint64_t *s)
+{
+  return (double)(hx_splitmix64(s) >> 11) * 0x1.0p-53;
+}

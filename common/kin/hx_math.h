@@ -8,6 +8,8 @@
 #ifndef HX_MATH_H
 #define HX_MATH_H
 
+#include <stdint.h>
+
 #define HX_PI 3.14159265358979323846
 
 /* degrees to radians */
@@ -94,5 +96,10 @@ void hx_q_to_euler(double e[3], const double q[4]);
 void hx_q_to_m3(double res[9], const double q[4]);
 /* qdot = 0.5 * q (x) (0, w): the kinematics of a body-to-world quaternion, w in body axes */
 void hx_q_deriv(double qdot[4], const double q[4], const double w[3]);
+
+/* next number of the splitmix64 sequence in *s: integer arithmetic only, the same draw on every machine */
+uint64_t hx_splitmix64(uint64_t *s);
+/* uniform double in [0, 1) from the top 53 bits of the next splitmix64 number (exact) */
+double hx_rand_unit(uint64_t *s);
 
 #endif

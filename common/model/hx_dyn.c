@@ -79,14 +79,15 @@ static const double *rotor_speeds(const hx_plant_cfg *cfg, const hx_plant_input 
 
 /* composite-CG acceleration (W) and angular acceleration (B) with mass properties mp */
 static int accelerations(const hx_plant_cfg *cfg, const hx_plant_input *in, const hx_massprops *mp,
-                         const double *x, const double R[9], double a_c[3], double wd[3])
+                         double t, const double *x, const double R[9], double a_c[3], double wd[3])
 {
   const double *v_c = x + 3, *w = x + 10;
-  double f_b[3], m_c[3], tmp[3], v_air[3];
+  double f_b[3], m_c[3], tmp[3], v_air[3], wind[3];
 
   /* force in B: thrust, drag on the air-relative velocity, external */
   hx_rotor_wrench(&cfg->rotor, rotor_speeds(cfg, in, x), mp->c, f_b, m_c);
-  hx_v3_sub(v_air, v_c, cfg->wind);
+  hx_wind_at(&cfg->wind, t, wind);
+  hx_v3_sub(v_air, v_c, wind);
   hx_m3_mulTv(tmp, R, v_air);
   hx_v3_addscl(f_b, f_b, tmp, -cfg->k_t);
   hx_v3_add(f_b, f_b, in->f_ext);
@@ -121,7 +122,7 @@ int hx_dyn_deriv(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, co
   hx_dyn_massprops_at(cfg, in, t, &mp);
   rot_of(R, x + 6);
   hx_v3_copy(xdot, x + 3);
-  if (accelerations(cfg, in, &mp, x, R, xdot + 3, xdot + 10) != 0)
+  if (accelerations(cfg, in, &mp, t, x, R, xdot + 3, xdot + 10) != 0)
     return -1;
   hx_q_deriv(xdot + 6, x + 6, x + 10);
   for (int i = HX_NX_BASE; i < nx; i++)
@@ -165,7 +166,7 @@ void hx_dyn_output(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, 
     out->thrust += kt * omega[i] * omega[i];
   }
 
-  if (accelerations(cfg, in, &mp, x, R, out->a_c, out->wd) != 0) {
+  if (accelerations(cfg, in, &mp, t, x, R, out->a_c, out->wd) != 0) {
     for (int k = 0; k < 3; k++)
       out->wd[k] = NAN;
   }

@@ -3,7 +3,7 @@
  * MODEL.md section 4. Translation of the composite CG in the world frame W
  * (NED), rotation about the composite CG in the body frame B (FRD):
  *   M v_c' = R F_B + M g e_z,
- *   F_B    = sum(0, 0, -T_i) - k_t R^T (v_c - v_wind) + F_ext,
+ *   F_B    = sum(0, 0, -T_i) - k_t R^T (v_c - v_wind(t)) + F_ext,
  *   J_c w' = M_c - J_c' w - h_rel' - w x (J_c w + h_rel),
  *   M_c    = sum (r_i - c) x (0, 0, -T_i) + sum s_i Q_i e_z - k_r w + M_ext.
  * Coupling modes: full (above); quasi-static (J_c', h_rel, h_rel' dropped);
@@ -21,6 +21,7 @@
 
 #include "hx_arm.h"
 #include "hx_rotor.h"
+#include "hx_wind.h"
 
 #define HX_NX_BASE 13
 #define HX_NX_MAX (HX_NX_BASE + HX_MAX_ROTORS)
@@ -33,7 +34,7 @@ typedef struct {
   double gravity;         /* m/s^2, g, along +z of W */
   double k_t;             /* N s/m, linear translational drag */
   double k_r;             /* N m s/rad, linear rotational drag */
-  double wind[3];         /* m/s, constant wind velocity in W */
+  hx_wind_cfg wind;       /* the wind in W: steady, gusts, turbulence (hx_wind), a function of t */
   hx_coupling coupling;   /* how the arm's motion enters the equations */
   hx_hold arm_hold;       /* mass properties held constant (zoh) or extrapolated by their rates (foh) over a step */
 } hx_plant_cfg;

@@ -1798,12 +1798,82 @@ static const hx_field rotors_f[] = {
 };
 static const hx_table rotors_tab = TABLE(rotors_f, NULL, check_rotors);
 
+/* wind: a steady [n, e, d] vector, or a mapping of steady wind, turbulence and gusts (hx_wind.h) */
+static const char *const turb_names[] = {"off", "light", "moderate", "severe", NULL};
+
+/* the sinusoids' band is not empty */
+static int check_turb(hx_ld *ld, const hx_node *map, const hx_node *parent, void *base)
+{
+  const hx_turb_cfg *tc = base;
+  if (!(tc->f_max > tc->f_min)) {
+    return fail_key(ld, map, parent, "f_max", "must be > f_min (got %g <= %g)", tc->f_max, tc->f_min);
+  }
+  return 0;
+}
+
+static const hx_field turb_f[] = {
+  OPT("level", FT_ENUM, hx_turb_cfg, level, CK_NONE, HX_TURB_OFF, .names = turb_names),
+  OPT("altitude", FT_NUM, hx_turb_cfg, altitude, CK_NONNEG, NAN),
+  OPT("airspeed", FT_NUM, hx_turb_cfg, airspeed, CK_NONNEG, 0),
+  OPT("w20", FT_NUM, hx_turb_cfg, w20, CK_NONNEG, 0),
+  OPT("f_min", FT_NUM, hx_turb_cfg, f_min, CK_POS, 0.001),
+  OPT("f_max", FT_NUM, hx_turb_cfg, f_max, CK_POS, 20),
+};
+static const hx_table turb_tab = TABLE(turb_f, NULL, check_turb);
+
+static const hx_field gust_f[] = {
+  REQ("start", FT_NUM, hx_gust, start, CK_NONNEG),
+  REQ("length", FT_NUM, hx_gust, length, CK_POS),
+  OPT("hold", FT_NUM, hx_gust, hold, CK_NONNEG, 0),
+  REQ("amplitude", FT_VEC3, hx_gust, amp, CK_NONE),
+};
+static const hx_table gust_tab = TABLE(gust_f, NULL, NULL);
+static const hx_list gusts_list = {&gust_tab, sizeof(hx_gust), 0, HX_WIND_MAX_GUSTS,
+                                   offsetof(hx_wind_cfg, gust), offsetof(hx_wind_cfg, n_gusts), NULL};
+
+static const hx_field wind_f[] = {
+  OPT("steady", FT_VEC3, hx_wind_cfg, steady, CK_NONE, 0),
+  OPT("turbulence", FT_SUB, hx_wind_cfg, turb, CK_NONE, 0, .sub = &turb_tab),
+  OPT("gusts", FT_LIST, hx_wind_cfg, gust, CK_NONE, 0, .list = &gusts_list),
+};
+static const hx_table wind_tab = TABLE(wind_f, NULL, NULL);
+
+static int read_wind(hx_ld *ld, hx_node *n, const hx_node *parent, void *base)
+{
+  hx_wind_cfg *w = base;
+  memset(w, 0, sizeof(*w));
+  if (n && n->kind == HN_SEQ) {
+    w->turb.altitude = NAN;
+    return val_numbers(ld, n, 3, 3, 1, w->steady);
+  }
+  return read_map(ld, n, parent, &wind_tab, w);
+}
+
+/* the turbulence's lines from the run's seed, its altitude by default the initial one */
+static int prepare_wind(hx_ld *ld, const hx_node *root, hx_scenario *sc)
+{
+  char msg[HX_MSG_MAX];
+  hx_turb_cfg *tc = &sc->plant.wind.turb;
+  if (isnan(tc->altitude)) {
+    tc->altitude = -sc->init_pos[2];
+  }
+  if (hx_wind_prepare(&sc->plant.wind, sc->seed, msg, sizeof(msg)) == 0) {
+    return 0;
+  }
+  const hx_node *plant = map_get(root, "plant"), *wind = map_get(plant, "wind");
+  size_t mark = key_push(ld, "plant");
+  key_push(ld, "wind");
+  int rc = fail_key(ld, wind, plant, "turbulence", "%s", msg);
+  key_pop(ld, mark);
+  return rc;
+}
+
 static const hx_field plant_f[] = {
   REQ("rotors", FT_SUB, hx_plant_cfg, rotor, CK_NONE, .sub = &rotors_tab),
   REQ("gravity", FT_NUM, hx_plant_cfg, gravity, CK_NONNEG),
   REQ("k_t", FT_NUM, hx_plant_cfg, k_t, CK_NONNEG),
   REQ("k_r", FT_NUM, hx_plant_cfg, k_r, CK_NONNEG),
-  REQ("wind", FT_VEC3, hx_plant_cfg, wind, CK_NONE),
+  REQ("wind", FT_CUSTOM, hx_plant_cfg, wind, CK_NONE, .custom = read_wind),
   OPT("coupling", FT_ENUM, hx_plant_cfg, coupling, CK_NONE, HX_COUPLING_FULL, .names = coupling_names),
   OPT("arm_hold", FT_ENUM, hx_plant_cfg, arm_hold, CK_NONE, HX_HOLD_ZOH, .names = hold_names),
 };
@@ -2055,18 +2125,18 @@ static const hx_field root_f[] = {
   {.key = "cascade", .type = FT_CUSTOM, .off = 0, .custom = read_cascade},
 };
 
-/* absent north / east references hold the initial position */
+/* absent north / east references hold the initial position; the wind is prepared */
 static int check_root(hx_ld *ld, const hx_node *map, const hx_node *parent, void *base)
 {
   hx_scenario *sc = base;
-  (void)ld, (void)map, (void)parent;
+  (void)parent;
   for (int i = 0; i < 2; i++) {
     if (sc->ref_ne[i].kind == HX_TRAJ_CONST && isnan(sc->ref_ne[i].offset)) {
       sc->ref_ne[i].offset = sc->init_pos[i];
       hx_traj_prepare(&sc->ref_ne[i]);
     }
   }
-  return 0;
+  return prepare_wind(ld, map, sc);
 }
 static const hx_table root_tab = TABLE(root_f, NULL, check_root);
 

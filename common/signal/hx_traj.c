@@ -23,21 +23,6 @@ typedef struct {
   double v, vd, vdd;
 } traj_val;
 
-/* next number of the splitmix64 sequence */
-static uint64_t splitmix64(uint64_t *s)
-{
-  uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-/* uniform double in [0, 1) from the top 53 bits (exact, so machine independent) */
-static double rand_unit(uint64_t *s)
-{
-  return (double)(splitmix64(s) >> 11) * 0x1.0p-53;
-}
-
 /* derive the random terms from seed, lo, hi and freq */
 void hx_traj_prepare(hx_traj *tr)
 {
@@ -48,9 +33,9 @@ void hx_traj_prepare(hx_traj *tr)
   double w[HX_TRAJ_RANDOM_TERMS], wsum = 0;
   for (int k = 0; k < HX_TRAJ_RANDOM_TERMS; k++) {
     // one frequency per band of width freq / terms, so the spectrum is spread up to freq
-    tr->r_freq[k] = tr->freq * (k + 1 - rand_unit(&s)) / HX_TRAJ_RANDOM_TERMS;
-    w[k] = 0.5 + 0.5 * rand_unit(&s);
-    tr->r_phase[k] = 2 * HX_PI * rand_unit(&s);
+    tr->r_freq[k] = tr->freq * (k + 1 - hx_rand_unit(&s)) / HX_TRAJ_RANDOM_TERMS;
+    w[k] = 0.5 + 0.5 * hx_rand_unit(&s);
+    tr->r_phase[k] = 2 * HX_PI * hx_rand_unit(&s);
     wsum += w[k];
   }
   // a hair under half the range: rounding in the sum can then never step outside [lo, hi]

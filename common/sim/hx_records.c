@@ -101,6 +101,7 @@ void hx_records_head_state(const hx_scenario *sc, hx_row *r)
   row_col3(r, "ang_accel", "rad/s^2");
   row_col3(r, "spec_force_o", "m/s^2");
   row_col(r, "integ_failures", 0, "-");
+  row_col3(r, "wind", "m/s");
   row_end(r);
 }
 
@@ -164,6 +165,10 @@ void hx_records_row_state(const hx_scenario *sc, const hx_vehicle_msg *s, hx_row
   row_nums(r, s->ang_accel, 3);
   row_nums(r, s->spec_force_o, 3);
   row_int(r, s->integ_failures);
+  /* the wind is a function of t and the scenario (hx_wind), so the log recomputes the plant's */
+  double wind[3];
+  hx_wind_at(&sc->plant.wind, s->t, wind);
+  row_nums(r, wind, 3);
   row_end(r);
 }
 

@@ -2,7 +2,8 @@
 # linked with the library it exercises (and so with the layers below it).
 unit_tests = {
   'kin' : {'math' : hx_kin_dep, 'arm' : hx_kin_dep, 'quad' : hx_kin_dep},
-  'model' : {'rotor' : hx_model_dep, 'dyn' : hx_model_dep, 'integ' : hx_model_dep},
+  'model' : {'rotor' : hx_model_dep, 'dyn' : hx_model_dep, 'integ' : hx_model_dep,
+            'wind' : hx_scen_dep},
   'signal' : {'traj' : hx_signal_dep, 'metrics' : hx_signal_dep},
   'laws' : {'pid' : hx_laws_dep, 'alloc' : hx_scen_dep, 'openloop' : hx_laws_dep,
             'cascade' : hx_ctl_dep},

@@ -4,7 +4,8 @@
 # a distributed run of the same scenario: the default scenario (controller at
 # 20 Hz), the controller at every step, and a run whose controller period does
 # not divide the log period and whose last step is not logged, in strict
-# lock-step (W = 1) and with a wide window.
+# lock-step (W = 1) and with a wide window; and in wind (steady, a gust, moderate Dryden
+# turbulence: a function of time and the seed, the same in every process).
 source "$(dirname "$0")/lib.sh"
 
 # same_as_inprocess NAME SCENARIO [--set K=V]... -- [hexsim run options]
@@ -33,4 +34,6 @@ same_as_inprocess default scenarios/hover-arm.yaml --set run.duration=2
 same_as_inprocess every-step tests/bench/lockstep.yaml --set run.duration=1 -- --window 1
 same_as_inprocess uneven scenarios/hover-arm.yaml --set run.duration=0.505 \
   --set controller.period=7 -- --window 64
+same_as_inprocess wind scenarios/hover-arm.yaml --set run.duration=2 \
+  --set 'plant.wind={steady: [2, 1, 0], turbulence: {level: moderate}, gusts: [{start: 0.5, length: 0.5, amplitude: [0, 3, 0]}]}'
 finish

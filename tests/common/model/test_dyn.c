@@ -346,9 +346,9 @@ static void test_drag_wind(void)
   pc.gravity = 0;
   pc.k_t = 0.8;
   pc.k_r = 2e-4;
-  pc.wind[0] = 3;
-  pc.wind[1] = -2;
-  pc.wind[2] = 0.5;
+  pc.wind.steady[0] = 3;
+  pc.wind.steady[1] = -2;
+  pc.wind.steady[2] = 0.5;
   table7(&mp, c0);
   input(&in, 0, NULL, 6, &mp);
   hx_dyn_init_state(&pc, &mp, p0, e0, NULL, x);

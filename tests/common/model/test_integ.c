@@ -179,8 +179,8 @@ static void busy_run(hx_integ_kind kind, int sub, double *x)
   plant(&pc, 9.806, 1);
   pc.rotor.tau_m = 0.04;
   pc.arm_hold = HX_HOLD_FOH;
-  pc.wind[0] = 2;
-  pc.wind[1] = -1;
+  pc.wind.steady[0] = 2;
+  pc.wind.steady[1] = -1;
   heavy(&mp);
   const double cd[3] = {0.01, 0.02, -0.01}, h[3] = {0.5, -0.3, 0.2}, hd[3] = {-1, 2, 0.7};
   const double Jd[9] = {0.3, -0.1, 0.0, -0.1, -0.2, 0.4, 0.0, 0.4, 0.1};

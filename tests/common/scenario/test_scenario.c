@@ -421,7 +421,7 @@ static void test_base_merge(void)
     CHECK(sc.plant.rotor.omega_max == 400);             // from mid
     CHECK(sc.plant.rotor.tau_m == 0.02);                // from top
     CHECK(sc.plant.rotor.radius == ref.plant.rotor.radius);  // from the manipulator
-    CHECK(sc.plant.wind[0] == 0 && sc.plant.wind[1] == 0 && sc.plant.wind[2] == 0.5);
+    CHECK(sc.plant.wind.steady[0] == 0 && sc.plant.wind.steady[1] == 0 && sc.plant.wind.steady[2] == 0.5);
     CHECK(sc.integ.kind == HX_INTEG_RK4 && sc.integ.substeps == 4 && sc.integ.rtol == 1e-8);
     CHECK(sc.arm.n_bodies == 1 && sc.arm.body[0].mass == 5.0 && sc.arm.n_joints == 3);
     CHECK(sc.joint[1].kind == HX_TRAJ_SINE);

@@ -82,7 +82,7 @@ static void test_shapes(const hx_scenario *sc)
   c.n_rotors = sc->plant.rotor.n;
   hx_records_head_state(sc, &h);
   hx_records_row_state(sc, &s, &r);
-  CHECK(all_units(&h) && cells(&h) == cells(&r) && cells(&h) == 42);
+  CHECK(all_units(&h) && cells(&h) == cells(&r) && cells(&h) == 45);
   CHECK(r.s[r.n - 1] == '\n' && h.s[h.n - 1] == '\n');
   hx_records_head_arm(sc, &h);
   hx_records_row_arm(sc, &a, &r);
@@ -105,10 +105,14 @@ static void test_round_trip(const hx_scenario *sc)
   buf[r.n] = 0;
   for (p = buf; *p && *p != '\n' && n < 64; p = *end ? end + 1 : end)
     v[n++] = strtod(p, &end);
-  CHECK(n == 42);
+  CHECK(n == 45);
   CHECK(v[0] == 3 && v[1] == s.t && v[2] == s.pos_c[0] && v[6] == s.vel_c[1]);
   CHECK(v[17] == s.euler[2] && v[24] == s.altitude && v[25] == s.rotor_speed[0] && v[30] == s.rotor_speed[5]);
   CHECK(v[41] == 2);
+  /* the wind columns: the scenario's wind at the row's time */
+  double wind[3];
+  hx_wind_at(&sc->plant.wind, s.t, wind);
+  CHECK(v[42] == wind[0] && v[43] == wind[1] && v[44] == wind[2]);
 }
 
 /* lines of a file, and whether it ends in a newline */
@@ -232,6 +236,12 @@ int main(void)
   }
   test_shapes(&sc);
   test_round_trip(&sc);
+  /* and in wind: steady, a gust under way at the row's time, turbulence */
+  static hx_scenario windy;
+  const char *wind_set[] = {"plant.wind={steady: [1, -2, 0.5], turbulence: {level: light},"
+                            " gusts: [{start: 0, length: 100, amplitude: [0, 3, 0]}]}"};
+  CHECK(hx_scenario_load("scenarios/hover-arm.yaml", wind_set, 1, &windy, err, sizeof(err)) == 0);
+  test_round_trip(&windy);
   test_whole_rows(&sc);
   test_files(&sc);
   return hx_check_done();
