@@ -467,3 +467,35 @@ double hx_rand_unit(uint64_t *s)
 {
   return (double)(hx_splitmix64(s) >> 11) * 0x1.0p-53;
 }
+
+/* unit quaternion of a rotation matrix (Shepperd's method) */
+void hx_q_from_m3(double q[4], const double r[9])
+{
+  double tr = r[0] + r[4] + r[8];
+  if (tr > 0) {
+    double s = 2 * sqrt(tr + 1);
+    q[0] = 0.25 * s;
+    q[1] = (r[7] - r[5]) / s;
+    q[2] = (r[2] - r[6]) / s;
+    q[3] = (r[3] - r[1]) / s;
+  } else if (r[0] > r[4] && r[0] > r[8]) {
+    double s = 2 * sqrt(1 + r[0] - r[4] - r[8]);
+    q[0] = (r[7] - r[5]) / s;
+    q[1] = 0.25 * s;
+    q[2] = (r[1] + r[3]) / s;
+    q[3] = (r[2] + r[6]) / s;
+  } else if (r[4] > r[8]) {
+    double s = 2 * sqrt(1 + r[4] - r[0] - r[8]);
+    q[0] = (r[2] - r[6]) / s;
+    q[1] = (r[1] + r[3]) / s;
+    q[2] = 0.25 * s;
+    q[3] = (r[5] + r[7]) / s;
+  } else {
+    double s = 2 * sqrt(1 + r[8] - r[0] - r[4]);
+    q[0] = (r[3] - r[1]) / s;
+    q[1] = (r[2] + r[6]) / s;
+    q[2] = (r[5] + r[7]) / s;
+    q[3] = 0.25 * s;
+  }
+  hx_q_normalize(q);
+}

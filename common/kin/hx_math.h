@@ -94,6 +94,8 @@ void hx_q_from_euler(double res[4], double roll, double pitch, double yaw);
 void hx_q_to_euler(double e[3], const double q[4]);
 /* rotation matrix (body to world) of a unit quaternion */
 void hx_q_to_m3(double res[9], const double q[4]);
+/* unit quaternion of a rotation matrix (Shepperd's method) */
+void hx_q_from_m3(double q[4], const double r[9]);
 /* qdot = 0.5 * q (x) (0, w): the kinematics of a body-to-world quaternion, w in body axes */
 void hx_q_deriv(double qdot[4], const double q[4], const double w[3]);
 

@@ -12,73 +12,14 @@
 #include <math.h>
 #include <string.h>
 
+#include "hx_lawkit.h"
 #include "hx_math.h"
-
-/* The vehicle the update believes in. */
-typedef struct {
-  double mass;     /* kg */
-  double J[9];     /* kg m^2, about the CG, B */
-  double c[3];     /* m, CG in B (0 when nominal) */
-  double cd[3];    /* m/s, its rate in B */
-  double cdd[3];   /* m/s^2 */
-  double Jd[9];    /* kg m^2/s */
-  double h[3];     /* kg m^2/s, relative angular momentum */
-  double hd[3];    /* kg m^2/s^2 */
-  int arm;         /* 1: from the arm's mass properties */
-} casc_model;
-
-/* 1 if every one of n values is finite */
-static int all_finite(const double *v, int n)
-{
-  for (int i = 0; i < n; i++)
-    if (!isfinite(v[i]))
-      return 0;
-  return 1;
-}
-
-/* 1 if a mass-properties sample can be used */
-static int massprops_ok(const hx_massprops *mp)
-{
-  if (!mp || !(mp->mass > 0) || !isfinite(mp->mass))
-    return 0;
-  if (!all_finite(mp->c, 3) || !all_finite(mp->cd, 3) || !all_finite(mp->cdd, 3) ||
-      !all_finite(mp->J_c, 9) || !all_finite(mp->J_c_dot, 9) || !all_finite(mp->h_rel, 3) ||
-      !all_finite(mp->h_rel_dot, 3))
-    return 0;
-  return hx_m3_is_spd(mp->J_c);
-}
-
-/* the nominal vehicle of the config: CG at O, no arm terms */
-static void model_nominal(const hx_cascade_cfg *cfg, casc_model *m)
-{
-  memset(m, 0, sizeof(*m));
-  m->mass = cfg->mass;
-  hx_m3_copy(m->J, cfg->inertia);
-}
-
-/* the vehicle from the arm's sample, advanced by ff_lead along its own rates */
-static void model_from_massprops(const hx_cascade_cfg *cfg, const hx_massprops *mp, casc_model *m)
-{
-  double lead = isfinite(cfg->ff_lead) ? cfg->ff_lead : 0.0;
-  memset(m, 0, sizeof(*m));
-  m->arm = 1;
-  m->mass = mp->mass;
-  hx_v3_addscl(m->c, mp->c, mp->cd, lead);
-  hx_v3_copy(m->cd, mp->cd);
-  hx_v3_copy(m->cdd, mp->cdd);
-  hx_m3_addscl(m->J, mp->J_c, mp->J_c_dot, lead);
-  if (!hx_m3_is_spd(m->J))
-    hx_m3_copy(m->J, mp->J_c);
-  hx_m3_copy(m->Jd, mp->J_c_dot);
-  hx_v3_addscl(m->h, mp->h_rel, mp->h_rel_dot, lead);
-  hx_v3_copy(m->hd, mp->h_rel_dot);
-}
 
 /* 1 if the measurement and the reference's position and yaw are usable */
 static int inputs_ok(const hx_cascade_meas *meas, const hx_cascade_ref *ref)
 {
-  if (!all_finite(meas->pos, 3) || !all_finite(meas->vel, 3) || !all_finite(meas->q, 4) ||
-      !all_finite(meas->rate, 3) || !all_finite(ref->pos, 3) || !isfinite(ref->yaw))
+  if (!hx_law_finite(meas->pos, 3) || !hx_law_finite(meas->vel, 3) || !hx_law_finite(meas->q, 4) ||
+      !hx_law_finite(meas->rate, 3) || !hx_law_finite(ref->pos, 3) || !isfinite(ref->yaw))
     return 0;
   double qn = sqrt(meas->q[0] * meas->q[0] + meas->q[1] * meas->q[1] + meas->q[2] * meas->q[2] +
                    meas->q[3] * meas->q[3]);
@@ -121,19 +62,6 @@ static int output_held(const hx_cascade_cfg *cfg, const hx_cascade_state *st, in
   return status;
 }
 
-/* acceleration of the composite CG relative to O, in W: R (c'' + 2 w x c' + w x (w x c)) */
-static void cg_relative_accel(const casc_model *m, const double R[9], const double w[3], double a[3])
-{
-  double b[3], t[3], t2[3];
-  hx_v3_copy(b, m->cdd);
-  hx_v3_cross(t, w, m->cd);
-  hx_v3_addscl(b, b, t, 2.0);
-  hx_v3_cross(t, w, m->c);
-  hx_v3_cross(t2, w, t);
-  hx_v3_add(b, b, t2);
-  hx_m3_mulv(a, R, b);
-}
-
 /* position loop: wanted acceleration of O (W) from the PID and the feed-forward */
 static void position_accel(const hx_cascade_cfg *cfg, const hx_cascade_state *st,
                            const hx_cascade_meas *meas, const hx_cascade_ref *ref, double a[3])
@@ -148,87 +76,18 @@ static void position_accel(const hx_cascade_cfg *cfg, const hx_cascade_state *st
 /* thrust force F = m (a - g e_z), its tilt from vertical limited; returns 1 if it was limited */
 static int thrust_vector(const hx_cascade_cfg *cfg, double mass, const double a[3], double f[3])
 {
-  int limited = 0;
   f[0] = mass * a[0];
   f[1] = mass * a[1];
   f[2] = mass * (a[2] - cfg->gravity);
-  double up = -f[2];
-  double up_min = fmax(cfg->thrust_min, 0.0);
-  if (up < up_min) {
-    up = up_min;
-    limited = 1;
-  }
-  double h = hypot(f[0], f[1]), h_max = up * tan(cfg->tilt_max);
-  if (h > h_max) {
-    double s = h > 0 ? h_max / h : 0;
-    f[0] *= s;
-    f[1] *= s;
-    limited = 1;
-  }
-  f[2] = -up;
-  return limited;
-}
-
-/* unit quaternion of a rotation matrix (Shepperd's method) */
-static void quat_of_matrix(double q[4], const double r[9])
-{
-  double tr = r[0] + r[4] + r[8];
-  if (tr > 0) {
-    double s = 2 * sqrt(tr + 1);
-    q[0] = 0.25 * s;
-    q[1] = (r[7] - r[5]) / s;
-    q[2] = (r[2] - r[6]) / s;
-    q[3] = (r[3] - r[1]) / s;
-  } else if (r[0] > r[4] && r[0] > r[8]) {
-    double s = 2 * sqrt(1 + r[0] - r[4] - r[8]);
-    q[0] = (r[7] - r[5]) / s;
-    q[1] = 0.25 * s;
-    q[2] = (r[1] + r[3]) / s;
-    q[3] = (r[2] + r[6]) / s;
-  } else if (r[4] > r[8]) {
-    double s = 2 * sqrt(1 + r[4] - r[0] - r[8]);
-    q[0] = (r[2] - r[6]) / s;
-    q[1] = (r[1] + r[3]) / s;
-    q[2] = 0.25 * s;
-    q[3] = (r[5] + r[7]) / s;
-  } else {
-    double s = 2 * sqrt(1 + r[8] - r[0] - r[4]);
-    q[0] = (r[3] - r[1]) / s;
-    q[1] = (r[2] + r[6]) / s;
-    q[2] = (r[5] + r[7]) / s;
-    q[3] = 0.25 * s;
-  }
-  hx_q_normalize(q);
+  return hx_law_limit_tilt(f, fmax(cfg->thrust_min, 0.0), cfg->tilt_max);
 }
 
 /* attitude setpoint: z_B along -F, x_B as close to the heading yaw as z_B allows */
 static void attitude_setpoint(const double f[3], double yaw, double q_sp[4])
 {
-  double z[3], xc[3] = {cos(yaw), sin(yaw), 0}, y[3], x[3];
-  hx_v3_scale(z, f, -1.0 / hx_v3_norm(f));
-  hx_v3_cross(y, z, xc);
-  double ny = hx_v3_norm(y);
-  if (ny < 1e-9) {
-    // thrust along the heading (never with the tilt limited below 90 deg): keep y level
-    double yc[3] = {-sin(yaw), cos(yaw), 0};
-    hx_v3_copy(y, yc);
-    ny = 1;
-  }
-  hx_v3_scale(y, y, 1.0 / ny);
-  hx_v3_cross(x, y, z);
-  double r[9] = {x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]};
-  quat_of_matrix(q_sp, r);
-}
-
-/* attitude error in B: 2 sgn(w) vec(q^-1 q_sp), the rotation that takes q to q_sp (small: its angle) */
-static void attitude_error(const double q[4], const double q_sp[4], double e[3])
-{
-  double qc[4] = {q[0], -q[1], -q[2], -q[3]}, qe[4];
-  hx_q_mul(qe, qc, q_sp);
-  double s = qe[0] >= 0 ? 2.0 : -2.0;
-  e[0] = s * qe[1];
-  e[1] = s * qe[2];
-  e[2] = s * qe[3];
+  double r[9];
+  hx_law_attitude_of(f, yaw, r);
+  hx_q_from_m3(q_sp, r);
 }
 
 /* rate setpoint from the attitude error and the heading-rate feed-forward, bounded */
@@ -273,7 +132,7 @@ static void rate_pid(const hx_cascade_cfg *cfg, const hx_cascade_state *st, cons
 }
 
 /* torque about the CG: J alpha + w x (J w) + the arm's coupling J' w + h' + w x h */
-static void torque(const casc_model *m, const double alpha[3], const double w[3], double tau[3],
+static void torque(const hx_law_model *m, const double alpha[3], const double w[3], double tau[3],
                    double tau_arm[3])
 {
   double jw[3], t[3];
@@ -281,13 +140,7 @@ static void torque(const casc_model *m, const double alpha[3], const double w[3]
   hx_m3_mulv(jw, m->J, w);
   hx_v3_cross(t, w, jw);
   hx_v3_add(tau, tau, t);
-  hx_v3_zero(tau_arm);
-  if (m->arm) {
-    hx_m3_mulv(tau_arm, m->Jd, w);
-    hx_v3_add(tau_arm, tau_arm, m->hd);
-    hx_v3_cross(t, w, m->h);
-    hx_v3_add(tau_arm, tau_arm, t);
-  }
+  hx_law_arm_torque(m, w, tau_arm);
   hx_v3_add(tau, tau, tau_arm);
 }
 
@@ -333,19 +186,19 @@ static void integrate_position(const hx_cascade_cfg *cfg, hx_cascade_state *st,
 }
 
 /* the vehicle model of this update; sets HX_CASC_NO_MASSPROPS when the sample is unusable */
-static void choose_model(const hx_cascade_cfg *cfg, const hx_massprops *mp, casc_model *m, int *status)
+static void choose_model(const hx_cascade_cfg *cfg, const hx_massprops *mp, hx_law_model *m, int *status)
 {
-  if (cfg->use_massprops && massprops_ok(mp)) {
-    model_from_massprops(cfg, mp, m);
+  if (cfg->use_massprops && hx_law_massprops_ok(mp)) {
+    hx_law_model_from(mp, cfg->ff_lead, m);
     return;
   }
   if (cfg->use_massprops)
     *status |= HX_CASC_NO_MASSPROPS;
-  model_nominal(cfg, m);
+  hx_law_model_nominal(cfg->mass, cfg->inertia, m);
 }
 
 /* wanted wrench about the allocation point: (T, tau) about c, or about O plus c x (0, 0, -T) */
-static void wanted_wrench(const hx_cascade_cfg *cfg, const casc_model *m, double thrust,
+static void wanted_wrench(const hx_cascade_cfg *cfg, const hx_law_model *m, double thrust,
                           const double tau[3], double point[3], double w[4])
 {
   w[0] = thrust;
@@ -370,7 +223,7 @@ static void setpoint_rate(const hx_cascade_cfg *cfg, const hx_cascade_state *st,
   hx_v3_zero(w);
   if (!st->started || !(dt > 0) || !isfinite(dt))
     return;
-  attitude_error(st->q_sp_prev, q_sp, w);
+  hx_law_attitude_error(st->q_sp_prev, q_sp, w);
   double tf = fmax(cfg->att_ff_tau, 0.0);
   for (int k = 0; k < 3; k++)
     w[k] = (tf * st->w_sp_ff[k] + w[k]) / (tf + dt);
@@ -378,14 +231,14 @@ static void setpoint_rate(const hx_cascade_cfg *cfg, const hx_cascade_state *st,
 
 /* the outer loops: thrust vector, attitude setpoint, collective and rate setpoint */
 static void outer_loops(const hx_cascade_cfg *cfg, const hx_cascade_state *st,
-                        const hx_cascade_meas *meas, const hx_cascade_ref *ref, const casc_model *m,
+                        const hx_cascade_meas *meas, const hx_cascade_ref *ref, const hx_law_model *m,
                         const double q[4], const double R[9], double dt, hx_cascade_out *out,
                         double *thrust)
 {
   double a[3], a_rel[3] = {0, 0, 0}, a_c[3], zb[3] = {R[2], R[5], R[8]};
   position_accel(cfg, st, meas, ref, a);
   if (m->arm)
-    cg_relative_accel(m, R, meas->rate, a_rel);
+    hx_law_cg_accel(m, R, meas->rate, a_rel);
   hx_v3_add(a_c, a, a_rel);
   if (thrust_vector(cfg, m->mass, a_c, out->force_sp))
     out->status |= HX_CASC_TILT_LIMITED;
@@ -393,7 +246,7 @@ static void outer_loops(const hx_cascade_cfg *cfg, const hx_cascade_state *st,
     out->acc_sp[k] = out->force_sp[k] / m->mass - a_rel[k] + (k == 2 ? cfg->gravity : 0);
   attitude_setpoint(out->force_sp, ref->yaw, out->q_sp);
   *thrust = fmax(-hx_v3_dot(out->force_sp, zb), 0.0);
-  attitude_error(q, out->q_sp, out->att_err);
+  hx_law_attitude_error(q, out->q_sp, out->att_err);
   setpoint_rate(cfg, st, out->q_sp, dt, out->w_sp_ff);
   double w_use[3];
   hx_v3_scale(w_use, out->w_sp_ff, cfg->att_ff);
@@ -419,16 +272,16 @@ static int allocate(const hx_cascade_cfg *cfg, hx_cascade_out *out)
     if (res.sat_pos[j] || res.sat_neg[j])
       out->status |= HX_CASC_SATURATED;
   hx_alloc_virtual(&cfg->rotor, out->omega, out->u);
-  return all_finite(out->omega, cfg->rotor.n) ? 0 : -1;
+  return hx_law_finite(out->omega, cfg->rotor.n) ? 0 : -1;
 }
 
 /* 1 if every value the loops computed is finite (huge finite inputs can overflow on the way) */
 static int outputs_finite(const hx_cascade_out *o)
 {
-  return all_finite(o->acc_sp, 3) && all_finite(o->force_sp, 3) && all_finite(o->q_sp, 4) &&
-         all_finite(o->att_err, 3) && all_finite(o->w_sp_ff, 3) && all_finite(o->rate_sp, 3) &&
-         all_finite(o->alpha_sp, 3) && all_finite(o->torque_ff, 3) && all_finite(o->point, 3) &&
-         all_finite(o->wrench_sp, 4);
+  return hx_law_finite(o->acc_sp, 3) && hx_law_finite(o->force_sp, 3) && hx_law_finite(o->q_sp, 4) &&
+         hx_law_finite(o->att_err, 3) && hx_law_finite(o->w_sp_ff, 3) && hx_law_finite(o->rate_sp, 3) &&
+         hx_law_finite(o->alpha_sp, 3) && hx_law_finite(o->torque_ff, 3) && hx_law_finite(o->point, 3) &&
+         hx_law_finite(o->wrench_sp, 4);
 }
 
 /* one update with period dt */
@@ -440,7 +293,7 @@ int hx_cascade_update(const hx_cascade_cfg *cfg, hx_cascade_state *st, const hx_
     return output_held(cfg, st, HX_CASC_HELD, out);
 
   hx_cascade_out o;
-  casc_model m;
+  hx_law_model m;
   double q[4] = {meas->q[0], meas->q[1], meas->q[2], meas->q[3]}, R[9], thrust, tau[3];
   int have_dt = isfinite(dt) && dt > 0;
 

@@ -6,7 +6,7 @@ unit_tests = {
             'wind' : hx_scen_dep},
   'signal' : {'traj' : hx_signal_dep, 'metrics' : hx_signal_dep},
   'laws' : {'pid' : hx_laws_dep, 'alloc' : hx_scen_dep, 'openloop' : hx_laws_dep,
-            'cascade' : hx_ctl_dep},
+            'cascade' : hx_ctl_dep, 'indi' : hx_study_dep},
   'scenario' : {'scenario' : hx_scen_dep},
   'sim' : {'msg' : hx_sim_dep, 'plantsim' : hx_sim_dep, 'armsim' : hx_sim_dep,
            'records' : hx_sim_dep, 'validate' : hx_ctl_dep},

@@ -1,0 +1,204 @@
+/* hx_testloop: a whole scenario in closed loop in process, for the control laws' tests.
+ *
+ * The plant and the arm are the participants' own step functions (hx_plantsim,
+ * hx_armsim), called in the step protocol's order as hx_cosim does; the law
+ * under test answers every state a command starts at. The figures are those
+ * `hexsim compare` takes (hx_compare over the arm's motion window, from the
+ * states of the logged steps and the commands), so a figure here is the
+ * figure of a run of the same law. Header only: static functions.
+ */
+#ifndef HX_TESTLOOP_H
+#define HX_TESTLOOP_H
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hx_armsim.h"
+#include "hx_cascade.h"
+#include "hx_compare.h"
+#include "hx_indi.h"
+#include "hx_lawkit.h"
+#include "hx_math.h"
+#include "hx_msg.h"
+#include "hx_plantsim.h"
+#include "hx_scenario.h"
+#include "hx_traj.h"
+
+/* a law: the rotor commands (n speeds, rad/s) answering state s, with the arm's mass properties
+ * mp of the state's step; 0, or -1 to stop the run */
+typedef int (*tl_law)(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+                      const hx_massprops *mp, double *omega);
+
+/* Figures of one run. */
+typedef struct {
+  hx_compare_metrics m;      /* hexsim compare's figures over the window */
+  int ok;                    /* 1: every step done, the states finite */
+  double max_err;            /* m, largest |p_O - p_ref| over the window */
+} tl_result;
+
+/* the reference of the scenario at t, with its rates and accelerations (the services' own) */
+static void tl_ref(const hx_scenario *sc, double t, hx_cascade_ref *ref)
+{
+  double alt, alt_d, alt_dd;
+  memset(ref, 0, sizeof(*ref));
+  for (int i = 0; i < 2; i++)
+    hx_traj_eval(&sc->ref_ne[i], t, &ref->pos[i], &ref->vel[i], &ref->acc[i]);
+  hx_traj_eval(&sc->ref[HX_LOOP_ALT], t, &alt, &alt_d, &alt_dd);
+  hx_traj_eval(&sc->ref[HX_LOOP_YAW], t, &ref->yaw, NULL, NULL);
+  ref->pos[2] = -alt;
+  ref->vel[2] = -alt_d;
+  ref->acc[2] = -alt_dd;
+}
+
+/* the cascade's measurement of a state */
+static void tl_meas(const hx_vehicle_msg *s, hx_cascade_meas *m)
+{
+  memcpy(m->pos, s->pos_o, sizeof(m->pos));
+  memcpy(m->vel, s->vel_o, sizeof(m->vel));
+  memcpy(m->q, s->quat, sizeof(m->q));
+  memcpy(m->rate, s->rates, sizeof(m->rate));
+}
+
+/* one logged state into the figures */
+static void tl_state(const hx_scenario *sc, const hx_compare_cfg *cc, hx_compare_acc *acc,
+                     const hx_vehicle_msg *s, tl_result *r)
+{
+  double pref[3], qref[4], e[3];
+  hx_compare_reference(sc, s->t, pref, qref);
+  hx_compare_state(cc, acc, s->t, s->pos_o, pref, s->quat, qref);
+  hx_v3_sub(e, s->pos_o, pref);
+  if (s->t >= cc->t0 && s->t <= cc->t1)
+    r->max_err = fmax(r->max_err, hx_v3_norm(e));
+  for (int i = 0; i < 13; i++)
+    r->ok = r->ok && isfinite(s->pos_c[i % 3]) && isfinite(s->quat[i % 4]);
+}
+
+/* run the scenario with the law answering every state a command starts at; the figures over
+ * window[0..1] (s), or over the arm's motion when window is NULL */
+static tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, const double *window)
+{
+  static hx_plantsim p;
+  tl_result r;
+  hx_compare_cfg cc = {.n_rotors = sc->plant.rotor.n, .omega_min = sc->plant.rotor.omega_min,
+                       .omega_max = sc->plant.rotor.omega_max, .sat_tol = 1e-6};
+  hx_compare_acc acc;
+  hx_plantsim_out out;
+  hx_massprops mp;
+  hx_vehicle_msg to_ctl;
+  hx_cmd_msg cmd;
+  char err[512];
+  int hold = hx_scenario_hold(sc);
+
+  memset(&r, 0, sizeof(r));
+  memset(&cmd, 0, sizeof(cmd));
+  r.ok = hx_compare_motion_window(sc, &cc.t0, &cc.t1) == 0;
+  if (window) {
+    cc.t0 = window[0];
+    cc.t1 = window[1];
+  }
+  hx_compare_begin(&cc, &acc);
+  r.ok = r.ok && hx_plantsim_init(sc, &p, err, sizeof(err)) == 0;
+  hx_armsim_massprops(sc, 0, &mp);
+  r.ok = r.ok && hx_plantsim_start(sc, &p, &mp, &out, err, sizeof(err)) == 0;
+  to_ctl = out.state;
+  for (int64_t k = 0; r.ok && k < sc->steps; k++) {
+    hx_armsim_massprops(sc, k, &mp);
+    if (hx_plantsim_needs_command(&p)) {
+      memset(&cmd, 0, sizeof(cmd));
+      cmd.step = k;
+      cmd.t = to_ctl.t;
+      cmd.hold_steps = hold;
+      cmd.n_rotors = sc->plant.rotor.n;
+      r.ok = law(ctx, sc, &to_ctl, &mp, cmd.omega) == 0;
+      hx_compare_cmd(&cc, &acc, cmd.t, cmd.omega);
+    }
+    if (r.ok && hx_plantsim_step(sc, &p, &cmd, &mp, &out, err, sizeof(err)) < 0) {
+      fprintf(stderr, "%s\n", err);
+      r.ok = 0;
+    }
+    if (out.send_state)
+      to_ctl = out.state;
+    for (int i = 0; r.ok && i < out.n_records; i++)
+      tl_state(sc, &cc, &acc, &out.record[i].state, &r);
+  }
+  hx_compare_finish(&cc, &acc, &r.m);
+  hx_plantsim_free(&p);
+  return r;
+}
+
+/* print one run's figures */
+static void tl_print(const char *what, const tl_result *r)
+{
+  printf("  %-34s position RMSE %.4f m (max %.3f m), altitude RMSE %.4f m, max attitude error "
+         "%.2f deg, saturation %.3f s%s\n", what, r->m.pos_rmse, r->max_err, r->m.alt_rmse,
+         hx_rad2deg(r->m.att_max), r->m.sat_time, r->ok ? "" : "  (FAILED)");
+}
+
+/* the cascade as a tl_law (ctx: hx_cascade_cfg then hx_cascade_state, in tl_cascade) */
+typedef struct {
+  hx_cascade_cfg cfg;
+  hx_cascade_state st;
+} tl_cascade;
+
+static int tl_cascade_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+                          const hx_massprops *mp, double *omega)
+{
+  tl_cascade *c = ctx;
+  hx_cascade_meas m;
+  hx_cascade_ref ref;
+  hx_cascade_out out;
+  tl_meas(s, &m);
+  tl_ref(sc, s->t, &ref);
+  hx_cascade_update(&c->cfg, &c->st, &m, &ref, c->cfg.use_massprops ? mp : NULL,
+                    hx_scenario_hold(sc) * sc->dt, &out);
+  memcpy(omega, out.omega, sizeof(double) * (size_t)out.n);
+  return 0;
+}
+
+/* the reference at t with its jerk and snap, these by central differences of the acceleration */
+static void tl_flat_ref(const hx_scenario *sc, double t, hx_law_ref *r)
+{
+  const double h = 1e-3;
+  hx_cascade_ref a, b, c;
+  tl_ref(sc, t, &a);
+  tl_ref(sc, t - h, &b);
+  tl_ref(sc, t + h, &c);
+  memset(r, 0, sizeof(*r));
+  memcpy(r->pos, a.pos, sizeof(r->pos));
+  memcpy(r->vel, a.vel, sizeof(r->vel));
+  memcpy(r->acc, a.acc, sizeof(r->acc));
+  for (int k = 0; k < 3; k++) {
+    r->jerk[k] = (c.acc[k] - b.acc[k]) / (2 * h);
+    r->snap[k] = (c.acc[k] - 2 * a.acc[k] + b.acc[k]) / (h * h);
+  }
+  r->yaw = a.yaw;
+}
+
+/* the INDI law as a tl_law */
+typedef struct {
+  hx_indi_cfg cfg;
+  hx_indi_state st;
+} tl_indi;
+
+static int tl_indi_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+                       const hx_massprops *mp, double *omega)
+{
+  tl_indi *c = ctx;
+  hx_indi_meas m;
+  hx_law_ref ref;
+  hx_indi_out out;
+  memcpy(m.pos, s->pos_o, sizeof(m.pos));
+  memcpy(m.vel, s->vel_o, sizeof(m.vel));
+  memcpy(m.acc_c, s->accel_c, sizeof(m.acc_c));
+  memcpy(m.q, s->quat, sizeof(m.q));
+  memcpy(m.rate, s->rates, sizeof(m.rate));
+  memcpy(m.ang_accel, s->ang_accel, sizeof(m.ang_accel));
+  memcpy(m.omega, s->rotor_speed, sizeof(m.omega));
+  tl_flat_ref(sc, s->t, &ref);
+  hx_indi_update(&c->cfg, &c->st, &m, &ref, mp, hx_scenario_hold(sc) * sc->dt, &out);
+  memcpy(omega, out.omega, sizeof(double) * (size_t)out.n);
+  return 0;
+}
+
+#endif
