@@ -14,6 +14,8 @@ services = {
   'controller-template' : 'controller_template.c',
   'controller-cascade' : 'controller_cascade.c',
   'controller-openloop' : 'controller_openloop.c',
+  'controller-indi' : 'controller_indi.c',
+  'controller-geometric' : 'controller_geometric.c',
   'logger' : 'logger.c',
 }
 service_exes = {}

@@ -10,7 +10,7 @@
 
 /* every controller, in the order listings show them */
 static const hx_ctl_entry *const table[] = {&hx_ctl_pid, &hx_ctl_cascade, &hx_ctl_openloop,
-                                            &hx_ctl_template};
+                                            &hx_ctl_template, &hx_ctl_indi, &hx_ctl_geometric};
 
 #define N_ENTRIES ((int)(sizeof(table) / sizeof(table[0])))
 

@@ -51,7 +51,8 @@ typedef struct {
 } hx_ctl;
 
 /* the table's entries */
-extern const hx_ctl_entry hx_ctl_pid, hx_ctl_cascade, hx_ctl_openloop, hx_ctl_template;
+extern const hx_ctl_entry hx_ctl_pid, hx_ctl_cascade, hx_ctl_openloop, hx_ctl_template, hx_ctl_indi,
+    hx_ctl_geometric;
 
 /* number of entries in the table */
 int hx_ctl_count(void);

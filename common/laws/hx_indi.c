@@ -48,9 +48,8 @@ int hx_indi_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_masspro
   cfg->bw_att = cfg->lead > 0 ? fmin(0.6 / cfg->lead, 30.0) : 30.0;
   cfg->bw_pos = cfg->bw_att / 3;
   cfg->zeta = 0.8;
-  double kt = hx_rotor_kt(rotor), t_all = rotor->n * kt * rotor->omega_max * rotor->omega_max;
-  double c = cfg->mass * gravity / (0.8 * t_all);
-  cfg->tilt_max = (c > 0 && c < 1) ? fmin(hx_deg2rad(TILT_MAX_DEG), acos(c)) : 0;
+  double t_all = rotor->n * hx_rotor_kt(rotor) * rotor->omega_max * rotor->omega_max;
+  cfg->tilt_max = hx_law_tilt_max(rotor, cfg->mass, gravity, hx_deg2rad(TILT_MAX_DEG));
   cfg->thrust_min = 0.1 * cfg->mass * gravity;
   hx_indi_derive(cfg);
   return (cfg->mass * gravity < t_all && rotor->n >= 4) ? 0 : -1;
@@ -62,17 +61,6 @@ void hx_indi_reset(const hx_indi_cfg *cfg, hx_indi_state *st)
   double w = hx_law_hover_speed(&cfg->rotor, cfg->mass, cfg->gravity);
   for (int i = 0; i < cfg->rotor.n; i++)
     st->omega_last[i] = w;
-}
-
-/* 1 if the measurement and the reference's position and heading are usable */
-static int inputs_ok(const hx_indi_cfg *cfg, const hx_indi_meas *m, const hx_law_ref *ref)
-{
-  if (!hx_law_finite(m->pos, 3) || !hx_law_finite(m->vel, 3) || !hx_law_finite(m->acc_c, 3) ||
-      !hx_law_finite(m->q, 4) || !hx_law_finite(m->rate, 3) || !hx_law_finite(m->ang_accel, 3) ||
-      !hx_law_finite(m->omega, cfg->rotor.n) || !hx_law_finite(ref->pos, 3) || !isfinite(ref->yaw))
-    return 0;
-  double qn = sqrt(m->q[0] * m->q[0] + m->q[1] * m->q[1] + m->q[2] * m->q[2] + m->q[3] * m->q[3]);
-  return qn > 0.5 && qn < 2.0;
 }
 
 /* the held command */
@@ -160,7 +148,7 @@ static void choose_model(const hx_indi_cfg *cfg, const hx_massprops *mp, hx_law_
 }
 
 /* the measured non-thrust force in W: M a_c - M g e_z - R (0, 0, -T) */
-static void disturbance_force(const hx_indi_cfg *cfg, const hx_law_model *m, const hx_indi_meas *meas,
+static void disturbance_force(const hx_indi_cfg *cfg, const hx_law_model *m, const hx_law_meas *meas,
                               const double R[9], double thrust, double d[3])
 {
   for (int k = 0; k < 3; k++)
@@ -207,7 +195,7 @@ static void attitude_loop(const hx_indi_cfg *cfg, const hx_law_model *m, const h
 
 /* the wanted moment about c: incremental (the measured one plus J times the missing angular
  * acceleration) or, without the feedback, the inversion J alpha + w x J w */
-static void torque(const hx_indi_cfg *cfg, const hx_law_model *m, const hx_indi_meas *meas,
+static void torque(const hx_indi_cfg *cfg, const hx_law_model *m, const hx_law_meas *meas,
                    const double tau_meas[3], hx_indi_out *out)
 {
   double d[3], jw[3], t[3];
@@ -238,10 +226,10 @@ static void integrate_position(const hx_indi_cfg *cfg, hx_indi_state *st, const 
   }
 }
 
-int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_indi_meas *meas,
+int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_law_meas *meas,
                    const hx_law_ref *ref_now, const hx_massprops *mp, double dt, hx_indi_out *out)
 {
-  if (!inputs_ok(cfg, meas, ref_now))
+  if (!hx_law_inputs_ok(meas, cfg->rotor.n, ref_now))
     return output_held(cfg, st, HX_INDI_HELD, out);
 
   hx_indi_out o;
@@ -249,19 +237,13 @@ int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_indi_meas
   hx_law_pred p;
   hx_law_ref ref;
   hx_alloc al;
-  double q[4], R[9], a_o[3], a_rel[3], nu_meas[4], G[4 * HX_MAX_ROTORS], thrust;
+  double q[4], R[9], nu_meas[4], G[4 * HX_MAX_ROTORS], thrust;
 
   memset(&o, 0, sizeof(o));
   o.n = cfg->rotor.n;
-  memcpy(q, meas->q, sizeof(q));
-  hx_q_normalize(q);
-  hx_q_to_m3(R, q);
   choose_model(cfg, mp, &m, &o.status);
-
-  /* the state and the reference one lead ahead; O's acceleration from the CG's */
-  hx_law_cg_accel(&m, R, meas->rate, a_rel);
-  hx_v3_sub(a_o, meas->acc_c, a_rel);
-  hx_law_predict(meas->pos, meas->vel, a_o, q, meas->rate, meas->ang_accel, cfg->lead, &p);
+  /* the state and the reference one lead ahead */
+  hx_law_predict_meas(meas, &m, cfg->lead, q, R, &p);
   hx_law_ref_ahead(ref_now, cfg->lead, &ref);
 
   /* what the rotors give now: the measured wrench about the moment point and its Jacobian */

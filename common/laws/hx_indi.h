@@ -71,17 +71,6 @@ typedef struct {
   double omega_last[HX_MAX_ROTORS]; /* rad/s, last command, held on unusable inputs */
 } hx_indi_state;
 
-/* Vehicle measurement at one update (the plant's VehicleState). */
-typedef struct {
-  double pos[3];             /* m, O in W */
-  double vel[3];             /* m/s, velocity of O in W */
-  double acc_c[3];           /* m/s^2, acceleration of the composite CG in W */
-  double q[4];               /* unit quaternion body to world (w, x, y, z) */
-  double rate[3];            /* rad/s, body rates in B */
-  double ang_accel[3];       /* rad/s^2, angular acceleration in B */
-  double omega[HX_MAX_ROTORS]; /* rad/s, measured rotor speeds */
-} hx_indi_meas;
-
 enum {
   HX_INDI_HELD = 1,          /* unusable inputs: last command held */
   HX_INDI_NO_MASSPROPS = 2,  /* use_massprops on but no usable sample: nominal used */
@@ -118,7 +107,7 @@ void hx_indi_reset(const hx_indi_cfg *cfg, hx_indi_state *st);
 
 /* one update with period dt (s): command from measurement, reference and (use_massprops) the
  * arm's mass properties mp (NULL: none). Returns out->status */
-int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_indi_meas *meas,
+int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_law_meas *meas,
                    const hx_law_ref *ref, const hx_massprops *mp, double dt, hx_indi_out *out);
 
 #endif

@@ -199,3 +199,32 @@ double hx_law_hover_speed(const hx_rotor_cfg *rc, double mass, double gravity)
     w = 0;
   return fmin(fmax(w, rc->omega_min), rc->omega_max);
 }
+
+int hx_law_inputs_ok(const hx_law_meas *m, int n, const hx_law_ref *ref)
+{
+  if (!hx_law_finite(m->pos, 3) || !hx_law_finite(m->vel, 3) || !hx_law_finite(m->acc_c, 3) ||
+      !hx_law_finite(m->q, 4) || !hx_law_finite(m->rate, 3) || !hx_law_finite(m->ang_accel, 3) ||
+      !hx_law_finite(m->omega, n) || !hx_law_finite(ref->pos, 3) || !isfinite(ref->yaw))
+    return 0;
+  double qn = sqrt(m->q[0] * m->q[0] + m->q[1] * m->q[1] + m->q[2] * m->q[2] + m->q[3] * m->q[3]);
+  return qn > 0.5 && qn < 2.0;
+}
+
+void hx_law_predict_meas(const hx_law_meas *meas, const hx_law_model *m, double tau, double q[4],
+                         double R[9], hx_law_pred *out)
+{
+  double a_rel[3], a_o[3];
+  memcpy(q, meas->q, 4 * sizeof(double));
+  hx_q_normalize(q);
+  hx_q_to_m3(R, q);
+  hx_law_cg_accel(m, R, meas->rate, a_rel);
+  hx_v3_sub(a_o, meas->acc_c, a_rel);
+  hx_law_predict(meas->pos, meas->vel, a_o, q, meas->rate, meas->ang_accel, tau, out);
+}
+
+double hx_law_tilt_max(const hx_rotor_cfg *rc, double mass, double gravity, double cap)
+{
+  double kt = hx_rotor_kt(rc), t_all = rc->n * kt * rc->omega_max * rc->omega_max;
+  double c = mass * gravity / (0.8 * t_all);
+  return (c > 0 && c < 1) ? fmin(cap, acos(c)) : (c >= 1 ? 0.0 : cap);
+}

@@ -35,6 +35,17 @@ typedef struct {
   double yaw_rate;           /* rad/s, heading rate (0 if none) */
 } hx_law_ref;
 
+/* A vehicle measurement at one update (the plant's VehicleState). */
+typedef struct {
+  double pos[3];             /* m, O in W */
+  double vel[3];             /* m/s, velocity of O in W */
+  double acc_c[3];           /* m/s^2, acceleration of the composite CG in W */
+  double q[4];               /* unit quaternion body to world (w, x, y, z) */
+  double rate[3];            /* rad/s, body rates in B */
+  double ang_accel[3];       /* rad/s^2, angular acceleration in B */
+  double omega[HX_MAX_ROTORS]; /* rad/s, measured rotor speeds */
+} hx_law_meas;
+
 /* The measured state advanced by a lead time (hx_law_predict). */
 typedef struct {
   double pos[3];             /* m, O in W */
@@ -82,6 +93,18 @@ void hx_law_ref_ahead(const hx_law_ref *ref, double tau, hx_law_ref *out);
 /* thrust force limited: at least up_min (N) upward, tilted at most tilt_max (rad) from
  * vertical; returns 1 if it was limited */
 int hx_law_limit_tilt(double f[3], double up_min, double tilt_max);
+
+/* 1 if the measurement (n rotors) and the reference's position and heading are usable */
+int hx_law_inputs_ok(const hx_law_meas *m, int n, const hx_law_ref *ref);
+
+/* the measured state tau (s) ahead (O's acceleration from the CG's less model m's a_rel), with
+ * the measured attitude R (body to world) and normalised quaternion q as well */
+void hx_law_predict_meas(const hx_law_meas *meas, const hx_law_model *m, double tau, double q[4],
+                         double R[9], hx_law_pred *out);
+
+/* the largest thrust tilt that keeps a fifth of the rotors' thrust for moments, at most cap
+ * (rad), for mass (kg) under gravity (m/s^2) */
+double hx_law_tilt_max(const hx_rotor_cfg *rc, double mass, double gravity, double cap);
 
 /* the state tau (s) ahead: O along its velocity and acceleration acc (W), the attitude along the
  * rates w and their rates wd (B), the rates along wd */

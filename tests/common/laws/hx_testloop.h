@@ -17,18 +17,20 @@
 #include "hx_armsim.h"
 #include "hx_cascade.h"
 #include "hx_compare.h"
+#include "hx_ctl.h"
+#include "hx_ctl_flat.h"
+#include "hx_geometric.h"
 #include "hx_indi.h"
-#include "hx_lawkit.h"
 #include "hx_math.h"
 #include "hx_msg.h"
 #include "hx_plantsim.h"
 #include "hx_scenario.h"
 #include "hx_traj.h"
 
-/* a law: the rotor commands (n speeds, rad/s) answering state s, with the arm's mass properties
+/* a law: the command answering state s (cmd's header filled), with the arm's mass properties
  * mp of the state's step; 0, or -1 to stop the run */
 typedef int (*tl_law)(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
-                      const hx_massprops *mp, double *omega);
+                      const hx_massprops *mp, hx_cmd_msg *cmd);
 
 /* Figures of one run. */
 typedef struct {
@@ -36,29 +38,6 @@ typedef struct {
   int ok;                    /* 1: every step done, the states finite */
   double max_err;            /* m, largest |p_O - p_ref| over the window */
 } tl_result;
-
-/* the reference of the scenario at t, with its rates and accelerations (the services' own) */
-static void tl_ref(const hx_scenario *sc, double t, hx_cascade_ref *ref)
-{
-  double alt, alt_d, alt_dd;
-  memset(ref, 0, sizeof(*ref));
-  for (int i = 0; i < 2; i++)
-    hx_traj_eval(&sc->ref_ne[i], t, &ref->pos[i], &ref->vel[i], &ref->acc[i]);
-  hx_traj_eval(&sc->ref[HX_LOOP_ALT], t, &alt, &alt_d, &alt_dd);
-  hx_traj_eval(&sc->ref[HX_LOOP_YAW], t, &ref->yaw, NULL, NULL);
-  ref->pos[2] = -alt;
-  ref->vel[2] = -alt_d;
-  ref->acc[2] = -alt_dd;
-}
-
-/* the cascade's measurement of a state */
-static void tl_meas(const hx_vehicle_msg *s, hx_cascade_meas *m)
-{
-  memcpy(m->pos, s->pos_o, sizeof(m->pos));
-  memcpy(m->vel, s->vel_o, sizeof(m->vel));
-  memcpy(m->q, s->quat, sizeof(m->q));
-  memcpy(m->rate, s->rates, sizeof(m->rate));
-}
 
 /* one logged state into the figures */
 static void tl_state(const hx_scenario *sc, const hx_compare_cfg *cc, hx_compare_acc *acc,
@@ -110,7 +89,7 @@ static tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, const doub
       cmd.t = to_ctl.t;
       cmd.hold_steps = hold;
       cmd.n_rotors = sc->plant.rotor.n;
-      r.ok = law(ctx, sc, &to_ctl, &mp, cmd.omega) == 0;
+      r.ok = law(ctx, sc, &to_ctl, &mp, &cmd) == 0;
       hx_compare_cmd(&cc, &acc, cmd.t, cmd.omega);
     }
     if (r.ok && hx_plantsim_step(sc, &p, &cmd, &mp, &out, err, sizeof(err)) < 0) {
@@ -135,69 +114,69 @@ static void tl_print(const char *what, const tl_result *r)
          hx_rad2deg(r->m.att_max), r->m.sat_time, r->ok ? "" : "  (FAILED)");
 }
 
-/* the cascade as a tl_law (ctx: hx_cascade_cfg then hx_cascade_state, in tl_cascade) */
-typedef struct {
-  hx_cascade_cfg cfg;
-  hx_cascade_state st;
-} tl_cascade;
-
-static int tl_cascade_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
-                          const hx_massprops *mp, double *omega)
+/* a controller of the table as a tl_law (ctx: an open hx_ctl) */
+static int tl_ctl_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+                      const hx_massprops *mp, hx_cmd_msg *cmd)
 {
-  tl_cascade *c = ctx;
-  hx_cascade_meas m;
-  hx_cascade_ref ref;
-  hx_cascade_out out;
-  tl_meas(s, &m);
-  tl_ref(sc, s->t, &ref);
-  hx_cascade_update(&c->cfg, &c->st, &m, &ref, c->cfg.use_massprops ? mp : NULL,
-                    hx_scenario_hold(sc) * sc->dt, &out);
-  memcpy(omega, out.omega, sizeof(double) * (size_t)out.n);
-  return 0;
+  char err[256];
+  if (hx_ctl_step(ctx, sc, s, mp, cmd, err, sizeof(err)) == 0)
+    return 0;
+  fprintf(stderr, "%s\n", err);
+  return -1;
 }
 
-/* the reference at t with its jerk and snap, these by central differences of the acceleration */
-static void tl_flat_ref(const hx_scenario *sc, double t, hx_law_ref *r)
+/* run the table's controller `name` on the scenario */
+static tl_result tl_run_ctl(const hx_scenario *sc, const char *name, const double *window)
 {
-  const double h = 1e-3;
-  hx_cascade_ref a, b, c;
-  tl_ref(sc, t, &a);
-  tl_ref(sc, t - h, &b);
-  tl_ref(sc, t + h, &c);
-  memset(r, 0, sizeof(*r));
-  memcpy(r->pos, a.pos, sizeof(r->pos));
-  memcpy(r->vel, a.vel, sizeof(r->vel));
-  memcpy(r->acc, a.acc, sizeof(r->acc));
-  for (int k = 0; k < 3; k++) {
-    r->jerk[k] = (c.acc[k] - b.acc[k]) / (2 * h);
-    r->snap[k] = (c.acc[k] - 2 * a.acc[k] + b.acc[k]) / (h * h);
+  hx_ctl c;
+  char err[256];
+  tl_result r = {.ok = 0};
+  if (hx_ctl_open(&c, name, sc, err, sizeof(err)) < 0) {
+    fprintf(stderr, "%s\n", err);
+    return r;
   }
-  r->yaw = a.yaw;
+  r = tl_run(sc, tl_ctl_law, &c, window);
+  hx_ctl_close(&c);
+  return r;
 }
 
-/* the INDI law as a tl_law */
+/* the INDI law with a config of the test's own (ctx: tl_indi) */
 typedef struct {
   hx_indi_cfg cfg;
   hx_indi_state st;
 } tl_indi;
 
 static int tl_indi_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
-                       const hx_massprops *mp, double *omega)
+                       const hx_massprops *mp, hx_cmd_msg *cmd)
 {
   tl_indi *c = ctx;
-  hx_indi_meas m;
+  hx_law_meas m;
   hx_law_ref ref;
   hx_indi_out out;
-  memcpy(m.pos, s->pos_o, sizeof(m.pos));
-  memcpy(m.vel, s->vel_o, sizeof(m.vel));
-  memcpy(m.acc_c, s->accel_c, sizeof(m.acc_c));
-  memcpy(m.q, s->quat, sizeof(m.q));
-  memcpy(m.rate, s->rates, sizeof(m.rate));
-  memcpy(m.ang_accel, s->ang_accel, sizeof(m.ang_accel));
-  memcpy(m.omega, s->rotor_speed, sizeof(m.omega));
-  tl_flat_ref(sc, s->t, &ref);
-  hx_indi_update(&c->cfg, &c->st, &m, &ref, mp, hx_scenario_hold(sc) * sc->dt, &out);
-  memcpy(omega, out.omega, sizeof(double) * (size_t)out.n);
+  hx_ctl_flat_meas(s, &m);
+  hx_ctl_flat_ref(sc, s->t, &ref);
+  hx_indi_update(&c->cfg, &c->st, &m, &ref, mp, cmd->hold_steps * sc->dt, &out);
+  memcpy(cmd->omega, out.omega, sizeof(cmd->omega));
+  return 0;
+}
+
+/* the geometric law with a config of the test's own (ctx: tl_geometric) */
+typedef struct {
+  hx_geometric_cfg cfg;
+  hx_geometric_state st;
+} tl_geometric;
+
+static int tl_geometric_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+                            const hx_massprops *mp, hx_cmd_msg *cmd)
+{
+  tl_geometric *c = ctx;
+  hx_law_meas m;
+  hx_law_ref ref;
+  hx_geometric_out out;
+  hx_ctl_flat_meas(s, &m);
+  hx_ctl_flat_ref(sc, s->t, &ref);
+  hx_geometric_update(&c->cfg, &c->st, &m, &ref, mp, cmd->hold_steps * sc->dt, &out);
+  memcpy(cmd->omega, out.omega, sizeof(cmd->omega));
   return 0;
 }
 
