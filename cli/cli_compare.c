@@ -30,6 +30,8 @@
 #define CMP_NAME_MAX 48           /* bytes of a controller's name */
 #define SAT_TOL 1e-6              /* rad/s, a command this close to a rotor limit is at it */
 #define MASSPROPS_SUFFIX "-massprops"
+#define COND_MAX 4                /* wind conditions in one comparison */
+#define REFERENCE_NAME "cascade-massprops" /* the column the new controllers' ratios are taken to */
 
 /* the stop flag, set by SIGINT / SIGTERM */
 static volatile sig_atomic_t compare_stop_flag;
@@ -47,7 +49,24 @@ typedef struct {
   double window[2];                         /* s, --window T0,T1 */
   int quiet;                                /* --quiet: no progress */
   char command[2048];                       /* the command line, for the table's heading */
+  int n_cond;                               /* wind conditions, 1..COND_MAX */
+  int cond[COND_MAX];                       /* each an index in wind_conds */
 } cmp_opts;
+
+/* a wind condition: its name (--wind), the setting that makes it and its heading */
+typedef struct {
+  const char *name;
+  const char *set;
+  const char *title;
+} cmp_wind;
+
+static const cmp_wind wind_conds[] = {
+  {"still", "plant.wind=[0, 0, 0]", "Still air"},
+  {"light", "plant.wind={turbulence: {level: light}}", "Light turbulence (Dryden, MIL-F-8785C)"},
+  {"moderate", "plant.wind={turbulence: {level: moderate}}", "Moderate turbulence (Dryden, MIL-F-8785C)"},
+  {"severe", "plant.wind={turbulence: {level: severe}}", "Severe turbulence (Dryden, MIL-F-8785C)"},
+};
+#define N_WIND ((int)(sizeof(wind_conds) / sizeof(wind_conds[0])))
 
 /* one controller's run and figures */
 typedef struct {
@@ -66,9 +85,9 @@ static void compare_on_signal(int sig)
 static void usage(FILE *out)
 {
   fprintf(out,
-          "usage: hexsim compare SCENARIO [--controllers LIST] [--out DIR] [--set KEY=VALUE]...\n"
-          "                      [--window T0,T1] [--dds-config FILE] [--domain N] [--run-id ID]\n"
-          "                      [--quiet]\n"
+          "usage: hexsim compare SCENARIO [--controllers LIST] [--wind LIST] [--out DIR]\n"
+          "                      [--set KEY=VALUE]... [--window T0,T1] [--dds-config FILE]\n"
+          "                      [--domain N] [--run-id ID] [--quiet]\n"
           "\n"
           "Run SCENARIO once per controller, each a whole `hexsim run` (separate processes over\n"
           "Cyclone DDS, loopback-only unless --dds-config says otherwise), and compare them:\n"
@@ -77,11 +96,18 @@ static void usage(FILE *out)
           "  max attitude error  largest rotation from the roll/pitch/yaw reference attitude, deg\n"
           "  control effort      integral of sum_i (omega_i / omega_max)^2 of the commands, s\n"
           "  saturation time     time with any rotor command at omega_min or omega_max, s\n"
-          "and the RMSE ratio of NAME-massprops to NAME.\n"
+          "and the RMSE ratio of NAME-massprops to NAME, and of every other controller to\n"
+          "cascade-massprops; once per wind condition, one table and plot each.\n"
           "\n"
-          "  --controllers LIST  comma-separated (default pid,cascade,cascade-massprops): a\n"
-          "                      controller name as for `hexsim run --controller`; cascade runs with\n"
-          "                      cascade.use_massprops=false, cascade-massprops with it true\n"
+          "  --controllers LIST  comma-separated (default pid,cascade,cascade-massprops,indi,\n"
+          "                      geometric): a controller name as for `hexsim run --controller`;\n"
+          "                      cascade runs with cascade.use_massprops=false, cascade-massprops\n"
+          "                      with it true\n"
+          "  --wind LIST         wind conditions, comma-separated (default still,moderate): still\n"
+          "                      (plant.wind=[0, 0, 0]), light, moderate, severe (Dryden turbulence\n"
+          "                      of that level, plant.wind={turbulence: {level: L}}); with more than\n"
+          "                      one, each condition's files go to DIR/CONDITION/ and DIR/comparison.md\n"
+          "                      holds every table\n"
           "  --out DIR           output folder (default out/compare-SCENARIO_NAME): comparison.md,\n"
           "                      .csv, .html, comparison.png/.svg (gnuplot), and per controller\n"
           "                      the run's folder NAME/ (with errors.csv) and its log NAME.log\n"
@@ -126,6 +152,26 @@ static int parse_controllers(const char *list, cmp_opts *o)
   return o->n > 0 ? 0 : (cli_error(CMD, "--controllers: empty list"), -1);
 }
 
+/* parse --wind; 0, or -1 with a message */
+static int parse_wind(const char *list, cmp_opts *o)
+{
+  o->n_cond = 0;
+  for (const char *p = list; *p;) {
+    size_t len = strcspn(p, ",");
+    int k = 0;
+    while (k < N_WIND && !(strlen(wind_conds[k].name) == len && strncmp(p, wind_conds[k].name, len) == 0))
+      k++;
+    if (k == N_WIND || o->n_cond >= COND_MAX) {
+      cli_error(CMD, "--wind takes 1 to %d of still, light, moderate, severe, separated by commas "
+                "(got '%s')", COND_MAX, list);
+      return -1;
+    }
+    o->cond[o->n_cond++] = k;
+    p += len + (p[len] == ',');
+  }
+  return o->n_cond > 0 ? 0 : (cli_error(CMD, "--wind: empty list"), -1);
+}
+
 /* parse --window; 0, or -1 with a message */
 static int parse_window(const char *text, cmp_opts *o)
 {
@@ -157,6 +203,7 @@ static int parse_option(int ch, const char *arg, void *ctx)
   case 'o': snprintf(o->out, sizeof o->out, "%s", arg); return 0;
   case 'S': return cli_sets_add(&o->sets, CMD, arg);
   case 'w': return parse_window(arg, o);
+  case 'W': return parse_wind(arg, o);
   case 'D': o->dds_config = arg; return 0;
   case 'd': o->domain = arg; return 0;
   case 'r': snprintf(o->run_id, sizeof o->run_id, "%s", arg); return 0;
@@ -174,10 +221,12 @@ static int parse_args(int argc, char **argv, cmp_opts *o)
     {"set", required_argument, NULL, 'S'},         {"window", required_argument, NULL, 'w'},
     {"dds-config", required_argument, NULL, 'D'},  {"domain", required_argument, NULL, 'd'},
     {"run-id", required_argument, NULL, 'r'},      {"quiet", no_argument, NULL, 'q'},
-    {"help", no_argument, NULL, 'h'},              {NULL, 0, NULL, 0}};
+    {"wind", required_argument, NULL, 'W'},        {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   record_command(argc, argv, o);
-  parse_controllers("pid,cascade,cascade-massprops", o);
+  parse_controllers("pid,cascade,cascade-massprops,indi,geometric", o);
+  parse_wind("still,moderate", o);
   snprintf(o->run_id, sizeof o->run_id, "cmp%ld", (long)getpid());
   int rc = cli_getopt(CMD, argc, argv, longopts, parse_option, o, 1, &o->scenario);
   if (rc != 0)
@@ -346,7 +395,8 @@ static const char *controller_note(const char *name)
               : "cascade, use_massprops: false (the arm is a disturbance for the integrators)";
   if (strcmp(base, "openloop") == 0)
     return "hover trim held, no feedback";
-  return "";
+  const hx_ctl_entry *e = hx_ctl_find(base);
+  return e ? e->summary : "";
 }
 
 /* the index of the plain controller whose -massprops variant is i, or -1 */
@@ -396,8 +446,14 @@ static void table_md(FILE *f, const cmp_opts *o, const cmp_result *r)
     fprintf(f, "| %s | %.4f | %.4f | %.2f | %.3f | %.3f | %s |\n", o->names[i], r[i].m.pos_rmse,
             r[i].m.alt_rmse, hx_rad2deg(r[i].m.att_max), r[i].m.effort, r[i].m.sat_time,
             controller_note(o->names[i]));
+  int ref = -1;
+  for (int i = 0; i < o->n; i++)
+    if (strcmp(o->names[i], REFERENCE_NAME) == 0)
+      ref = i;
   for (int i = 0; i < o->n; i++) {
     int j = plain_of(o, i);
+    if (j < 0 && ref >= 0 && strcmp(o->names[i], "pid") != 0 && strncmp(o->names[i], "cascade", 7) != 0)
+      j = ref;
     if (j >= 0)
       fprintf(f, "\nPosition RMSE ratio %s / %s: **%.3f** (%.4f m / %.4f m).\n", o->names[i],
               o->names[j], r[i].m.pos_rmse / r[j].m.pos_rmse, r[i].m.pos_rmse, r[j].m.pos_rmse);
@@ -556,10 +612,9 @@ static int compare_cfg(const cmp_opts *o, const hx_scenario *sc, hx_compare_cfg 
 }
 
 /* run every controller and write the table; the exit status */
-static int compare(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cfg *cfg)
+static int compare(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cfg *cfg, cmp_result *r)
 {
-  cmp_result r[CMP_MAX];
-  memset(r, 0, sizeof r);
+  memset(r, 0, sizeof(cmp_result) * CMP_MAX);
   for (int i = 0; i < o->n; i++) {
     int rc = run_one(o, i, &r[i].wall);
     if (rc != 0)
@@ -578,42 +633,123 @@ static int compare(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cf
   return 0;
 }
 
+/* make a folder and its parents; 0, or -1 with a message */
+static int make_folder(const char *dir)
+{
+  char path[PATH_MAX];
+  snprintf(path, sizeof path, "%s", dir);
+  for (char *p = path + 1; *p; p++)   /* the folder's parents */
+    if (*p == '/') {
+      *p = '\0';
+      mkdir(path, 0755);
+      *p = '/';
+    }
+  if (mkdir(path, 0755) != 0 && errno != EEXIST) {
+    cli_error(CMD, "cannot create %s: %s", path, strerror(errno));
+    return -1;
+  }
+  return 0;
+}
+
+/* the options of condition c: its folder and its wind setting laid over the user's */
+static int condition_opts(const cmp_opts *o, int c, cmp_opts *oc)
+{
+  *oc = *o;
+  oc->n_cond = 1;
+  oc->cond[0] = o->cond[c];
+  if (o->n_cond > 1 && (size_t)snprintf(oc->out, sizeof oc->out, "%.1000s/%s", o->out,
+                                        wind_conds[o->cond[c]].name) >= sizeof oc->out) {
+    cli_error(CMD, "--out: path too long");
+    return -1;
+  }
+  return cli_sets_add(&oc->sets, CMD, wind_conds[o->cond[c]].set);
+}
+
+/* DIR/comparison.md of several conditions: every condition's table and plot; 0 or 1 */
+static int write_all_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cfg *cfg,
+                        const cmp_result r[][CMP_MAX])
+{
+  char path[PATH_MAX];
+  snprintf(path, sizeof path, "%s/comparison.md", o->out);
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+    return 1;
+  }
+  fprintf(f, "# Controller comparison: %s\n\n", sc->name);
+  fprintf(f, "Generated by `%s`; not to be edited by hand.\n\n", o->command);
+  fprintf(f, "Scenario `%s`: %s. Each controller ran the scenario as a `hexsim run` (separate "
+             "processes over Cyclone DDS); %ld steps of %g s, %g s simulated; once per wind "
+             "condition (its setting laid over the scenario's).\n\n",
+          o->scenario, sc->description, sc->steps, sc->dt, sc->duration);
+  fprintf(f, "Window: %g s to %g s (%s), %ld logged states.\n", cfg->t0, cfg->t1,
+          o->window_given ? "--window" : "the arm's motion: first to last step at which a joint moves",
+          r[0][0].m.n_state);
+  for (int c = 0; c < o->n_cond; c++) {
+    const cmp_wind *w = &wind_conds[o->cond[c]];
+    fprintf(f, "\n## %s\n\n`--set '%s'`; files in `%s/`, plot `%s/comparison.png`.\n\n", w->title,
+            w->set, w->name, w->name);
+    table_md(f, o, r[c]);
+  }
+  fputc('\n', f);
+  definitions(f, cfg);
+  if (fclose(f) != 0) {
+    cli_error(CMD, "error writing %s", path);
+    return 1;
+  }
+  return 0;
+}
+
+/* the comparison in one condition: its scenario, window and runs; the exit status */
+static int compare_condition(const cmp_opts *oc, hx_compare_cfg *cfg, cmp_result *r)
+{
+  static hx_scenario sc;
+  if (cli_load_scenario(oc->scenario, &oc->sets, &sc) != 0)
+    return 1;
+  if (compare_cfg(oc, &sc, cfg) != 0 || make_folder(oc->out) != 0)
+    return 1;
+  if (!oc->quiet)
+    fprintf(stderr, "hexsim compare: %s, %s, %d controllers, window %g..%g s, output in %s\n",
+            sc.name, wind_conds[oc->cond[0]].name, oc->n, cfg->t0, cfg->t1, oc->out);
+  return compare(oc, &sc, cfg, r);
+}
+
 /* `hexsim compare`: see usage() */
 int cli_compare_main(int argc, char **argv)
 {
-  static cmp_opts o;
+  static cmp_opts o, oc;
+  static cmp_result r[COND_MAX][CMP_MAX];
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
     return rc > 0 ? 0 : 2;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return 1;
   hx_compare_cfg cfg;
+  /* every condition's settings are checked before anything runs */
+  for (int c = 0; c < o.n_cond; c++)
+    if (condition_opts(&o, c, &oc) != 0 || cli_load_scenario(oc.scenario, &oc.sets, &sc) != 0)
+      return 1;
   if (check_controllers(&o) != 0 || compare_cfg(&o, &sc, &cfg) != 0)
     return 1;
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/compare-%s", sc.name);
-  char cmd[PATH_MAX];
-  snprintf(cmd, sizeof cmd, "%s", o.out);
-  for (char *p = cmd + 1; *p; p++)   /* the folder and its parents */
-    if (*p == '/') {
-      *p = '\0';
-      mkdir(cmd, 0755);
-      *p = '/';
-    }
-  if (mkdir(o.out, 0755) != 0 && errno != EEXIST) {
-    cli_error(CMD, "cannot create %s: %s", o.out, strerror(errno));
+  if (make_folder(o.out) != 0)
     return 1;
-  }
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = compare_on_signal;
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
-  if (!o.quiet)
-    fprintf(stderr, "hexsim compare: %s, %d controllers, window %g..%g s, output in %s\n", sc.name,
-            o.n, cfg.t0, cfg.t1, o.out);
-  return compare(&o, &sc, &cfg);
+  for (int c = 0; c < o.n_cond; c++) {
+    condition_opts(&o, c, &oc);
+    if ((rc = compare_condition(&oc, &cfg, r[c])) != 0)
+      return rc;
+  }
+  if (o.n_cond > 1) {
+    if (write_all_md(&o, &sc, &cfg, r) != 0)
+      return 1;
+    printf("\nevery condition's table in %s/comparison.md\n", o.out);
+  }
+  return 0;
 }

@@ -7,7 +7,7 @@
 # lock-step (W = 1) and with a wide window; and every controller of the table
 # (common/ctl/hx_ctl): pid, cascade without and with the arm's mass properties,
 # openloop in each kind (virtual with a table of deviations named by the
-# scenario, relative to it), template; and in wind (steady, a gust, moderate Dryden
+# scenario, relative to it), template, indi, geometric; and in wind (steady, a gust, moderate Dryden
 # turbulence: a function of time and the seed, the same in every process).
 #
 # In process, `--controller NAME` and the scenario's controller.name choose the
@@ -46,6 +46,8 @@ same_as_inprocess cascade scenarios/hover-arm.yaml --set run.duration=2 --set co
 same_as_inprocess cascade-massprops scenarios/hover-arm.yaml --set run.duration=2 \
   --set controller.name=cascade --set cascade.use_massprops=true
 same_as_inprocess template scenarios/hover-arm.yaml --set run.duration=2 --set controller.name=template
+same_as_inprocess indi scenarios/hover-arm.yaml --set run.duration=2 --set controller.name=indi
+same_as_inprocess geometric scenarios/hover-arm.yaml --set run.duration=2 --set controller.name=geometric
 same_as_inprocess openloop scenarios/hover-arm.yaml --set run.duration=1 --set controller.name=openloop
 same_as_inprocess openloop-wrench scenarios/hover-arm.yaml --set run.duration=1 \
   --set controller.name=openloop --set openloop.kind=wrench
@@ -74,7 +76,9 @@ run_in cascade --controller cascade
 run_in cascade-massprops --controller cascade --set cascade.use_massprops=true
 run_in openloop --controller openloop
 run_in template --controller template
-names=(pid cascade cascade-massprops openloop template)
+run_in indi --controller indi
+run_in geometric --controller geometric
+names=(pid cascade cascade-massprops openloop template indi geometric)
 for a in "${names[@]}"; do
   for b in "${names[@]}"; do
     [[ "$a" < "$b" ]] || continue
@@ -91,7 +95,7 @@ for mode in --inprocess ""; do
       --out "$TMP/unknown" > /dev/null 2> "$TMP/err-unknown"
     rc=$?
     [ "$rc" -eq 1 ] || fail "run ${mode:-over DDS} $how: exit $rc, expected 1"
-    grep -q "unknown controller 'cascde' (known: pid, cascade, openloop, template" "$TMP/err-unknown" \
+    grep -q "unknown controller 'cascde' (known: pid, cascade, openloop, template, indi, geometric)" "$TMP/err-unknown" \
       || { fail "run ${mode:-over DDS} $how: no clear message"; cat "$TMP/err-unknown" >&2; }
     [ ! -e "$TMP/unknown" ] || fail "run ${mode:-over DDS} $how: something started ($TMP/unknown exists)"
     rm -rf "$TMP/unknown"
