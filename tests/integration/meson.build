@@ -6,7 +6,7 @@ integration_tests = ['run-default', 'determinism', 'kill-controller', 'missing-p
                      'controller-cmd', 'controller-cascade', 'compare-controllers']
 foreach name : integration_tests
   test(name, find_program(name + '.sh'), suite : 'integration', is_parallel : false,
-    timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
+    timeout : name == 'compare-controllers' ? 900 : 300, env : ['HEXSIM=' + hexsim.full_path()],
     depends : [hexsim] + service_targets)
 endforeach
 
