@@ -17,14 +17,14 @@ static void ref_at(const hx_scenario *sc, double t, double p[3], double v[3], do
 void hx_ctl_flat_ref(const hx_scenario *sc, double t, hx_law_ref *ref)
 {
   const double h = DIFF_STEP;
-  double p[3], v[3], am[3], ap[3];
+  double p[3], v[3], a1[3], a2[3];
   memset(ref, 0, sizeof(*ref));
   ref_at(sc, t, ref->pos, ref->vel, ref->acc);
-  ref_at(sc, t - h, p, v, am);
-  ref_at(sc, t + h, p, v, ap);
+  ref_at(sc, t + h, p, v, a1);
+  ref_at(sc, t + 2 * h, p, v, a2);
   for (int k = 0; k < 3; k++) {
-    ref->jerk[k] = (ap[k] - am[k]) / (2 * h);
-    ref->snap[k] = (ap[k] - 2 * ref->acc[k] + am[k]) / (h * h);
+    ref->jerk[k] = (-3 * ref->acc[k] + 4 * a1[k] - a2[k]) / (2 * h);
+    ref->snap[k] = (ref->acc[k] - 2 * a1[k] + a2[k]) / (h * h);
   }
   hx_traj_eval(&sc->ref[HX_LOOP_YAW], t, &ref->yaw, &ref->yaw_rate, NULL);
 }

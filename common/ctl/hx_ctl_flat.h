@@ -9,8 +9,9 @@
 #include "hx_scenario.h"
 
 /* the reference at t: north, east and altitude (NED: down = -altitude) with their rates and
- * accelerations (analytic, hx_traj), jerk and snap (central differences of the acceleration
- * over 1 ms), heading from the yaw reference */
+ * accelerations (analytic, hx_traj), jerk and snap (forward differences of the acceleration
+ * over 1 ms and 2 ms: a reference's legs join with a jump in the jerk, and the update at the
+ * join takes the leg that starts there, not an impulse), heading from the yaw reference */
 void hx_ctl_flat_ref(const hx_scenario *sc, double t, hx_law_ref *ref);
 
 /* the measurement of a VehicleState */
