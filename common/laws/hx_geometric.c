@@ -14,46 +14,18 @@
 #include "hx_alloc.h"
 #include "hx_math.h"
 
-#define TILT_MAX_DEG 35.0     /* deg, cap of the thrust tilt */
-
-void hx_geometric_derive(hx_geometric_cfg *cfg)
-{
-  double wp = cfg->bw_pos, wa = cfg->bw_att, z = cfg->zeta;
-  cfg->k_x = wp * wp;
-  cfg->k_v = 2 * z * wp;
-  cfg->k_i = 0.25 * wp * wp * wp;
-  cfg->int_lim = 0.1 * cfg->gravity;
-  cfg->k_R = wa * wa;
-  cfg->k_W = 2 * z * wa;
-}
-
 int hx_geometric_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
                           double period, hx_geometric_cfg *cfg)
 {
   memset(cfg, 0, sizeof(*cfg));
-  cfg->rotor = *rotor;
-  cfg->gravity = gravity;
-  cfg->mass = mp0->mass;
-  hx_m3_copy(cfg->inertia, mp0->J_c);
-  cfg->use_massprops = 1;
-  cfg->use_ff = 1;
-  /* the command acts half a hold and a motor lag later */
-  cfg->lead = fmax(rotor->tau_m, 0.0) + 0.5 * fmax(period, 0.0);
-  cfg->bw_att = cfg->lead > 0 ? fmin(0.6 / cfg->lead, 30.0) : 30.0;
-  cfg->bw_pos = cfg->bw_att / 3;
-  cfg->zeta = 0.8;
-  cfg->tilt_max = hx_law_tilt_max(rotor, cfg->mass, gravity, hx_deg2rad(TILT_MAX_DEG));
-  cfg->thrust_min = 0.1 * cfg->mass * gravity;
-  hx_geometric_derive(cfg);
-  double t_all = rotor->n * hx_rotor_kt(rotor) * rotor->omega_max * rotor->omega_max;
-  return (cfg->mass * gravity < t_all && rotor->n >= 4) ? 0 : -1;
+  return hx_law_base_defaults(rotor, gravity, mp0, period, &cfg->base);
 }
 
 void hx_geometric_reset(const hx_geometric_cfg *cfg, hx_geometric_state *st)
 {
   memset(st, 0, sizeof(*st));
-  double w = hx_law_hover_speed(&cfg->rotor, cfg->mass, cfg->gravity);
-  for (int i = 0; i < cfg->rotor.n; i++)
+  double w = hx_law_hover_speed(&cfg->base.rotor, cfg->base.mass, cfg->base.gravity);
+  for (int i = 0; i < cfg->base.rotor.n; i++)
     st->omega_last[i] = w;
 }
 
@@ -62,25 +34,12 @@ static int output_held(const hx_geometric_cfg *cfg, const hx_geometric_state *st
                        hx_geometric_out *out)
 {
   memset(out, 0, sizeof(*out));
-  out->n = cfg->rotor.n;
+  out->n = cfg->base.rotor.n;
   memcpy(out->omega, st->omega_last, sizeof(out->omega));
-  hx_alloc_virtual(&cfg->rotor, out->omega, out->u);
+  hx_alloc_virtual(&cfg->base.rotor, out->omega, out->u);
   hx_m3_eye(out->R_d);
   out->status = status;
   return status;
-}
-
-/* the vehicle model of this update; sets HX_GEO_NO_MASSPROPS when the sample is unusable */
-static void choose_model(const hx_geometric_cfg *cfg, const hx_massprops *mp, hx_law_model *m,
-                         int *status)
-{
-  if (cfg->use_massprops && hx_law_massprops_ok(mp)) {
-    hx_law_model_from(mp, cfg->lead, m);
-    return;
-  }
-  if (cfg->use_massprops)
-    *status |= HX_GEO_NO_MASSPROPS;
-  hx_law_model_nominal(cfg->mass, cfg->inertia, m);
 }
 
 /* -A = M (-k_x e_x - k_v e_v - int + a_d + a_rel - g e3) negated to the thrust force, limited;
@@ -90,14 +49,14 @@ static int thrust_force(const hx_geometric_cfg *cfg, const hx_geometric_state *s
                         double f[3])
 {
   double a_rel[3] = {0, 0, 0};
-  if (cfg->use_ff)
+  if (cfg->base.use_ff)
     hx_law_cg_accel(m, p->R, p->rate, a_rel);
   for (int k = 0; k < 3; k++) {
-    double a = -cfg->k_x * (p->pos[k] - ref->pos[k]) - cfg->k_v * (p->vel[k] - ref->vel[k]) +
-               st->pos_int[k] + (cfg->use_ff ? ref->acc[k] : 0) + a_rel[k];
-    f[k] = m->mass * (a - (k == 2 ? cfg->gravity : 0));
+    double a = -cfg->base.kp_pos * (p->pos[k] - ref->pos[k]) - cfg->base.kd_pos * (p->vel[k] - ref->vel[k]) +
+               st->pos_int[k] + (cfg->base.use_ff ? ref->acc[k] : 0) + a_rel[k];
+    f[k] = m->mass * (a - (k == 2 ? cfg->base.gravity : 0));
   }
-  return hx_law_limit_tilt(f, fmax(cfg->thrust_min, 0.0), cfg->tilt_max);
+  return hx_law_limit_tilt(f, fmax(cfg->base.thrust_min, 0.0), cfg->base.tilt_max);
 }
 
 /* the vee of the skew part: (M - M^T)^v / 2 */
@@ -124,29 +83,14 @@ static void moment(const hx_geometric_cfg *cfg, const hx_law_model *m, const hx_
   hx_v3_sub(o->e_W, p->rate, ew);
   hx_v3_cross(t, p->rate, ew);
   for (int k = 0; k < 3; k++)
-    a[k] = -cfg->k_R * o->e_R[k] - cfg->k_W * o->e_W[k] - t[k] + ewd[k];
+    a[k] = -cfg->base.kp_att * o->e_R[k] - cfg->base.kd_att * o->e_W[k] - t[k] + ewd[k];
   hx_m3_mulv(mc, m->J, a);
   hx_m3_mulv(jw, m->J, p->rate);
   hx_v3_cross(t, p->rate, jw);
   hx_v3_add(mc, mc, t);
-  if (cfg->use_ff) {
+  if (cfg->base.use_ff) {
     hx_law_arm_torque(m, p->rate, arm);
     hx_v3_add(mc, mc, arm);
-  }
-}
-
-/* the position integrators: k_i e_x dt subtracted, frozen while the force is limited and the
- * error pushes further, bounded */
-static void integrate_position(const hx_geometric_cfg *cfg, hx_geometric_state *st,
-                               const hx_law_pred *p, const hx_law_ref *ref, int limited, double dt)
-{
-  for (int k = 0; k < 3; k++) {
-    double e = ref->pos[k] - p->pos[k];
-    if (limited && e * st->pos_int[k] >= 0)
-      continue;
-    double v = fmin(fmax(st->pos_int[k] + cfg->k_i * e * dt, -cfg->int_lim), cfg->int_lim);
-    if (isfinite(v))
-      st->pos_int[k] = v;
   }
 }
 
@@ -164,17 +108,18 @@ int hx_geometric_update(const hx_geometric_cfg *cfg, hx_geometric_state *st,
   double q[4], R[9], fd[3], fdd[3], w_d[3], wd_d[3], mc[3], zb[3];
 
   memset(&o, 0, sizeof(o));
-  o.n = cfg->rotor.n;
-  choose_model(cfg, mp, &m, &o.status);
-  hx_law_predict_meas(meas, &m, cfg->lead, q, R, &p);
-  hx_law_ref_ahead(ref_now, cfg->lead, &ref);
+  o.n = cfg->base.rotor.n;
+  if (hx_law_choose_model(&cfg->base, mp, &m))
+    o.status |= HX_GEO_NO_MASSPROPS;
+  hx_law_predict_meas(meas, &m, cfg->base.lead, q, R, &p);
+  hx_law_ref_ahead(ref_now, cfg->base.lead, &ref);
 
   if (thrust_force(cfg, st, &m, &p, &ref, o.force_sp))
     o.status |= HX_GEO_TILT_LIMITED;
   hx_law_attitude_of(o.force_sp, ref.yaw, o.R_d);
-  hx_v3_scale(fd, ref.jerk, cfg->use_ff ? m.mass : 0);
-  hx_v3_scale(fdd, ref.snap, cfg->use_ff ? m.mass : 0);
-  hx_law_flat_rates(o.R_d, hx_v3_norm(o.force_sp), fd, fdd, cfg->use_ff ? ref.yaw_rate : 0, w_d, wd_d);
+  hx_v3_scale(fd, ref.jerk, cfg->base.use_ff ? m.mass : 0);
+  hx_v3_scale(fdd, ref.snap, cfg->base.use_ff ? m.mass : 0);
+  hx_law_flat_rates(o.R_d, hx_v3_norm(o.force_sp), fd, fdd, cfg->base.use_ff ? ref.yaw_rate : 0, w_d, wd_d);
   moment(cfg, &m, &p, w_d, wd_d, &o, mc);
   zb[0] = p.R[2], zb[1] = p.R[5], zb[2] = p.R[8];
   o.wrench_sp[0] = fmax(-hx_v3_dot(o.force_sp, zb), 0.0);
@@ -184,16 +129,17 @@ int hx_geometric_update(const hx_geometric_cfg *cfg, hx_geometric_state *st,
   double point[3] = {0, 0, 0};
   if (m.arm)
     hx_v3_copy(point, m.c);
-  int r = hx_law_allocate(&cfg->rotor, point, o.wrench_sp, o.omega, &o.clamped);
+  int r = hx_law_allocate(&cfg->base.rotor, point, o.wrench_sp, o.omega, &o.clamped);
   if (r < 0)
     return output_held(cfg, st, o.status | HX_GEO_ALLOC_FAILED, out);
   if (r > 0)
     o.status |= HX_GEO_SATURATED;
-  hx_alloc_virtual(&cfg->rotor, o.omega, o.u);
+  hx_alloc_virtual(&cfg->base.rotor, o.omega, o.u);
 
   hx_geometric_state next = *st;
-  if (isfinite(dt) && dt > 0)
-    integrate_position(cfg, &next, &p, &ref, o.status & HX_GEO_TILT_LIMITED, dt);
+  double e[3];
+  hx_v3_sub(e, ref.pos, p.pos);
+  hx_law_integrate_position(&cfg->base, next.pos_int, e, o.status & HX_GEO_TILT_LIMITED, dt);
   next.started = 1;
   memcpy(next.omega_last, o.omega, sizeof(next.omega_last));
   *st = next;

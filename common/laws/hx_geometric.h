@@ -19,7 +19,7 @@
  * W x (W x c)) and the coupling torque, each advanced by `lead` along its rates. use_ff: the
  * reference's derivatives, a_rel and the coupling torque fed forward. Gains per unit mass and
  * inertia from bandwidths: k_x = w_p^2, k_v = 2 z w_p, k_i = w_p^3 / 4, k_R = w_a^2,
- * k_W = 2 z w_a (hx_geometric_defaults).
+ * k_W = 2 z w_a (hx_law_base_defaults).
  */
 #ifndef HX_GEOMETRIC_H
 #define HX_GEOMETRIC_H
@@ -29,24 +29,8 @@
 #include "hx_rotor.h"
 
 typedef struct {
-  hx_rotor_cfg rotor;        /* rotor geometry, coefficients and speed limits */
-  double gravity;            /* m/s^2, g along +z of W */
-  double mass;               /* kg, nominal total mass */
-  double inertia[9];         /* kg m^2, nominal inertia about the CG, axes of B (row-major) */
-  int use_massprops;         /* 1: the arm's mass properties (see above) */
-  int use_ff;                /* 1: reference derivatives, a_rel and coupling torque fed forward */
-  double lead;               /* s, the actuators' delay the prediction covers */
-  double bw_pos;             /* rad/s, position natural frequency w_p */
-  double bw_att;             /* rad/s, attitude natural frequency w_a */
-  double zeta;               /* damping ratio of both */
-  double k_x;                /* 1/s^2, position gain per unit mass */
-  double k_v;                /* 1/s, velocity gain per unit mass */
-  double k_i;                /* 1/s^3, integral gain per unit mass */
-  double int_lim;            /* m/s^2, bound of each integral term (per unit mass) */
-  double k_R;                /* 1/s^2, attitude gain per unit inertia */
-  double k_W;                /* 1/s, rate gain per unit inertia */
-  double tilt_max;           /* rad, largest tilt of -A from vertical */
-  double thrust_min;         /* N, smallest collective */
+  hx_law_base base;          /* vehicle, use_massprops, use_ff, timing, bandwidths and gains:
+                              * k_x = kp_pos, k_v = kd_pos, k_i = ki_pos, k_R = kp_att, k_W = kd_att */
 } hx_geometric_cfg;
 
 typedef struct {
@@ -77,12 +61,9 @@ typedef struct {
 } hx_geometric_out;
 
 /* fill cfg for a vehicle: rotors, gravity (m/s^2), mass properties mp0 at the arm's start pose,
- * the controller period (s); the gains by hx_geometric_derive. 0, or -1 if it cannot hover */
+ * the controller period (s) (hx_law_base_defaults). 0, or -1 if it cannot hover */
 int hx_geometric_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
                           double period, hx_geometric_cfg *cfg);
-
-/* gains from the bandwidths and the damping */
-void hx_geometric_derive(hx_geometric_cfg *cfg);
 
 /* zero the state; the held command is the nominal hover speed */
 void hx_geometric_reset(const hx_geometric_cfg *cfg, hx_geometric_state *st);

@@ -15,51 +15,21 @@
 #include "hx_alloc.h"
 #include "hx_math.h"
 
-#define TILT_MAX_DEG 35.0     /* deg, cap of the thrust tilt */
-
-void hx_indi_derive(hx_indi_cfg *cfg)
-{
-  double wp = cfg->bw_pos, wa = cfg->bw_att, z = cfg->zeta;
-  cfg->pos_kp = wp * wp;
-  cfg->pos_kd = 2 * z * wp;
-  cfg->pos_ki = 0.25 * wp * wp * wp;
-  cfg->pos_int_lim = 0.1 * cfg->gravity;
-  cfg->att_kp = wa * wa;
-  cfg->att_kd = 2 * z * wa;
-}
-
 int hx_indi_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
                      double period, hx_indi_cfg *cfg)
 {
   memset(cfg, 0, sizeof(*cfg));
-  cfg->rotor = *rotor;
-  cfg->gravity = gravity;
-  cfg->mass = mp0->mass;
-  hx_m3_copy(cfg->inertia, mp0->J_c);
-  cfg->use_massprops = 1;
-  cfg->use_ff = 1;
   cfg->use_accel_fb = 1;
   cfg->use_force_fb = 1;
   cfg->moment_about_cg = 0;
-  /* the command acts half a hold and a motor lag later */
-  cfg->lead = fmax(rotor->tau_m, 0.0) + 0.5 * fmax(period, 0.0);
-  /* the attitude loop's natural frequency 0.6 / lead (8 rad/s at 75 ms: 10 and more diverge on
-   * the comparison scenario), the position loop's a third of it */
-  cfg->bw_att = cfg->lead > 0 ? fmin(0.6 / cfg->lead, 30.0) : 30.0;
-  cfg->bw_pos = cfg->bw_att / 3;
-  cfg->zeta = 0.8;
-  double t_all = rotor->n * hx_rotor_kt(rotor) * rotor->omega_max * rotor->omega_max;
-  cfg->tilt_max = hx_law_tilt_max(rotor, cfg->mass, gravity, hx_deg2rad(TILT_MAX_DEG));
-  cfg->thrust_min = 0.1 * cfg->mass * gravity;
-  hx_indi_derive(cfg);
-  return (cfg->mass * gravity < t_all && rotor->n >= 4) ? 0 : -1;
+  return hx_law_base_defaults(rotor, gravity, mp0, period, &cfg->base);
 }
 
 void hx_indi_reset(const hx_indi_cfg *cfg, hx_indi_state *st)
 {
   memset(st, 0, sizeof(*st));
-  double w = hx_law_hover_speed(&cfg->rotor, cfg->mass, cfg->gravity);
-  for (int i = 0; i < cfg->rotor.n; i++)
+  double w = hx_law_hover_speed(&cfg->base.rotor, cfg->base.mass, cfg->base.gravity);
+  for (int i = 0; i < cfg->base.rotor.n; i++)
     st->omega_last[i] = w;
 }
 
@@ -67,9 +37,9 @@ void hx_indi_reset(const hx_indi_cfg *cfg, hx_indi_state *st)
 static int output_held(const hx_indi_cfg *cfg, const hx_indi_state *st, int status, hx_indi_out *out)
 {
   memset(out, 0, sizeof(*out));
-  out->n = cfg->rotor.n;
+  out->n = cfg->base.rotor.n;
   memcpy(out->omega, st->omega_last, sizeof(out->omega));
-  hx_alloc_virtual(&cfg->rotor, out->omega, out->u);
+  hx_alloc_virtual(&cfg->base.rotor, out->omega, out->u);
   out->q_sp[0] = 1;
   out->status = status;
   return status;
@@ -117,7 +87,7 @@ static int rotor_commands(const hx_indi_cfg *cfg, const hx_alloc *al, const doub
                           hx_indi_out *out)
 {
   double dnu[4], dw[HX_MAX_ROTORS];
-  int n = cfg->rotor.n, inside = 1;
+  int n = cfg->base.rotor.n, inside = 1;
   for (int j = 0; j < 4; j++)
     dnu[j] = out->wrench_sp[j] - nu_meas[j];
   if (increments(G, n, dnu, dw) == 0) {
@@ -128,23 +98,11 @@ static int rotor_commands(const hx_indi_cfg *cfg, const hx_alloc *al, const doub
     if (inside)
       return 0;
   }
-  int r = hx_law_allocate(&cfg->rotor, point, out->wrench_sp, out->omega, &out->clamped);
+  int r = hx_law_allocate(&cfg->base.rotor, point, out->wrench_sp, out->omega, &out->clamped);
   if (r < 0)
     return -1;
   out->status |= HX_INDI_SATURATED;
   return 0;
-}
-
-/* the vehicle model of this update; sets HX_INDI_NO_MASSPROPS when the sample is unusable */
-static void choose_model(const hx_indi_cfg *cfg, const hx_massprops *mp, hx_law_model *m, int *status)
-{
-  if (cfg->use_massprops && hx_law_massprops_ok(mp)) {
-    hx_law_model_from(mp, cfg->lead, m);
-    return;
-  }
-  if (cfg->use_massprops)
-    *status |= HX_INDI_NO_MASSPROPS;
-  hx_law_model_nominal(cfg->mass, cfg->inertia, m);
 }
 
 /* the measured non-thrust force in W: M a_c - M g e_z - R (0, 0, -T) */
@@ -153,7 +111,7 @@ static void disturbance_force(const hx_indi_cfg *cfg, const hx_law_model *m, con
 {
   for (int k = 0; k < 3; k++)
     d[k] = m->mass * meas->acc_c[k] + R[3 * k + 2] * thrust;
-  d[2] -= m->mass * cfg->gravity;
+  d[2] -= m->mass * cfg->base.gravity;
 }
 
 /* position loop: the thrust force (W) for the predicted state; returns 1 if it was limited */
@@ -162,14 +120,14 @@ static int position_loop(const hx_indi_cfg *cfg, const hx_indi_state *st, const 
                          double f[3])
 {
   double a_rel[3] = {0, 0, 0};
-  if (cfg->use_ff)
+  if (cfg->base.use_ff)
     hx_law_cg_accel(m, p->R, p->rate, a_rel);
   for (int k = 0; k < 3; k++) {
-    double a = cfg->pos_kp * (ref->pos[k] - p->pos[k]) + cfg->pos_kd * (ref->vel[k] - p->vel[k]) +
-               st->pos_int[k] + (cfg->use_ff ? ref->acc[k] : 0) + a_rel[k];
-    f[k] = m->mass * (a - (k == 2 ? cfg->gravity : 0)) - (cfg->use_force_fb ? d_f[k] : 0);
+    double a = cfg->base.kp_pos * (ref->pos[k] - p->pos[k]) + cfg->base.kd_pos * (ref->vel[k] - p->vel[k]) +
+               st->pos_int[k] + (cfg->base.use_ff ? ref->acc[k] : 0) + a_rel[k];
+    f[k] = m->mass * (a - (k == 2 ? cfg->base.gravity : 0)) - (cfg->use_force_fb ? d_f[k] : 0);
   }
-  return hx_law_limit_tilt(f, fmax(cfg->thrust_min, 0.0), cfg->tilt_max);
+  return hx_law_limit_tilt(f, fmax(cfg->base.thrust_min, 0.0), cfg->base.tilt_max);
 }
 
 /* attitude loop: wanted angular acceleration (B) for the predicted state, the setpoint q_sp */
@@ -181,16 +139,16 @@ static void attitude_loop(const hx_indi_cfg *cfg, const hx_law_model *m, const h
   hx_q_from_m3(out->q_sp, R_d);
   *thrust = fmax(-hx_v3_dot(out->force_sp, zb), 0.0);
   hx_law_attitude_error(p->q, out->q_sp, out->att_err);
-  hx_v3_scale(fd, ref->jerk, cfg->use_ff ? m->mass : 0);
-  hx_v3_scale(fdd, ref->snap, cfg->use_ff ? m->mass : 0);
-  hx_law_flat_rates(R_d, hx_v3_norm(out->force_sp), fd, fdd, cfg->use_ff ? ref->yaw_rate : 0, w_d, wd_d);
+  hx_v3_scale(fd, ref->jerk, cfg->base.use_ff ? m->mass : 0);
+  hx_v3_scale(fdd, ref->snap, cfg->base.use_ff ? m->mass : 0);
+  hx_law_flat_rates(R_d, hx_v3_norm(out->force_sp), fd, fdd, cfg->base.use_ff ? ref->yaw_rate : 0, w_d, wd_d);
   /* the setpoint's rates from its axes into the body's */
   hx_m3_transpose(Rt, p->R);
   hx_m3_mul(E, Rt, R_d);
   hx_m3_mulv(w_d, E, (double[3]){w_d[0], w_d[1], w_d[2]});
   hx_m3_mulv(wd_d, E, (double[3]){wd_d[0], wd_d[1], wd_d[2]});
   for (int k = 0; k < 3; k++)
-    out->alpha_sp[k] = cfg->att_kp * out->att_err[k] + cfg->att_kd * (w_d[k] - p->rate[k]) + wd_d[k];
+    out->alpha_sp[k] = cfg->base.kp_att * out->att_err[k] + cfg->base.kd_att * (w_d[k] - p->rate[k]) + wd_d[k];
 }
 
 /* the wanted moment about c: incremental (the measured one plus J times the missing angular
@@ -211,25 +169,10 @@ static void torque(const hx_indi_cfg *cfg, const hx_law_model *m, const hx_law_m
   hx_v3_add(out->torque_sp, out->torque_sp, t);
 }
 
-/* the position integrators, frozen while the thrust is limited and the error pushes further */
-static void integrate_position(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_law_pred *p,
-                               const hx_law_ref *ref, int limited, double dt)
-{
-  for (int k = 0; k < 3; k++) {
-    double e = ref->pos[k] - p->pos[k];
-    if (limited && e * st->pos_int[k] >= 0)
-      continue;
-    double v = st->pos_int[k] + cfg->pos_ki * e * dt;
-    v = fmin(fmax(v, -cfg->pos_int_lim), cfg->pos_int_lim);
-    if (isfinite(v))
-      st->pos_int[k] = v;
-  }
-}
-
 int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_law_meas *meas,
                    const hx_law_ref *ref_now, const hx_massprops *mp, double dt, hx_indi_out *out)
 {
-  if (!hx_law_inputs_ok(meas, cfg->rotor.n, ref_now))
+  if (!hx_law_inputs_ok(meas, cfg->base.rotor.n, ref_now))
     return output_held(cfg, st, HX_INDI_HELD, out);
 
   hx_indi_out o;
@@ -240,17 +183,18 @@ int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_law_meas 
   double q[4], R[9], nu_meas[4], G[4 * HX_MAX_ROTORS], thrust;
 
   memset(&o, 0, sizeof(o));
-  o.n = cfg->rotor.n;
-  choose_model(cfg, mp, &m, &o.status);
+  o.n = cfg->base.rotor.n;
+  if (hx_law_choose_model(&cfg->base, mp, &m))
+    o.status |= HX_INDI_NO_MASSPROPS;
   /* the state and the reference one lead ahead */
-  hx_law_predict_meas(meas, &m, cfg->lead, q, R, &p);
-  hx_law_ref_ahead(ref_now, cfg->lead, &ref);
+  hx_law_predict_meas(meas, &m, cfg->base.lead, q, R, &p);
+  hx_law_ref_ahead(ref_now, cfg->base.lead, &ref);
 
   /* what the rotors give now: the measured wrench about the moment point and its Jacobian */
   double point[3] = {0, 0, 0};
   if (cfg->moment_about_cg && m.arm)
     hx_v3_copy(point, m.c);
-  if (hx_alloc_build(&al, &cfg->rotor, point) != 0)
+  if (hx_alloc_build(&al, &cfg->base.rotor, point) != 0)
     return output_held(cfg, st, o.status | HX_INDI_ALLOC_FAILED, out);
   measured_wrench(&al, meas->omega, nu_meas, G);
 
@@ -265,11 +209,12 @@ int hx_indi_update(const hx_indi_cfg *cfg, hx_indi_state *st, const hx_law_meas 
     return output_held(cfg, st, o.status | HX_INDI_HELD, out);
   if (rotor_commands(cfg, &al, meas->omega, nu_meas, G, point, &o) != 0)
     return output_held(cfg, st, o.status | HX_INDI_ALLOC_FAILED, out);
-  hx_alloc_virtual(&cfg->rotor, o.omega, o.u);
+  hx_alloc_virtual(&cfg->base.rotor, o.omega, o.u);
 
   hx_indi_state next = *st;
-  if (isfinite(dt) && dt > 0)
-    integrate_position(cfg, &next, &p, &ref, o.status & HX_INDI_TILT_LIMITED, dt);
+  double e[3];
+  hx_v3_sub(e, ref.pos, p.pos);
+  hx_law_integrate_position(&cfg->base, next.pos_int, e, o.status & HX_INDI_TILT_LIMITED, dt);
   next.started = 1;
   memcpy(next.omega_last, o.omega, sizeof(next.omega_last));
   *st = next;

@@ -24,7 +24,7 @@
  * advanced by `lead` along its rates. Switches for the tests: use_ff (the reference's
  * derivatives and a_rel fed forward), use_accel_fb (0: NDI, tau = J alpha + w x J w),
  * use_force_fb (0: f = M (a_c - g e_z)). Gains from bandwidths: K_p = w_p^2, K_d = 2 z w_p,
- * I' = w_p^3 / 4 e_p (bounded), K_a = w_a^2, K_w = 2 z w_a (hx_indi_defaults).
+ * I' = w_p^3 / 4 e_p (bounded), K_a = w_a^2, K_w = 2 z w_a (hx_law_base_defaults).
  */
 #ifndef HX_INDI_H
 #define HX_INDI_H
@@ -34,35 +34,11 @@
 #include "hx_rotor.h"
 
 typedef struct {
-  /* vehicle the controller believes in */
-  hx_rotor_cfg rotor;        /* rotor geometry, coefficients and speed limits */
-  double gravity;            /* m/s^2, g along +z of W */
-  double mass;               /* kg, nominal total mass */
-  double inertia[9];         /* kg m^2, nominal inertia about the CG, axes of B (row-major) */
-
-  /* switches */
-  int use_massprops;         /* 1: the arm's mass properties (see above) */
-  int use_ff;                /* 1: reference acceleration, jerk, snap and a_rel fed forward */
+  hx_law_base base;          /* vehicle, use_massprops, use_ff, timing, bandwidths and gains */
   int use_accel_fb;          /* 1: angular-acceleration feedback (INDI); 0: NDI */
   int use_force_fb;          /* 1: measured non-thrust force fed back (incremental position loop) */
   int moment_about_cg;       /* 1: moments about the arm's composite CG c; 0 (default): about O,
                               * the CG offset's moment measured through the angular acceleration */
-
-  /* timing and design */
-  double lead;               /* s, the actuators' delay the prediction covers */
-  double bw_pos;             /* rad/s, position-loop natural frequency w_p */
-  double bw_att;             /* rad/s, attitude-loop natural frequency w_a */
-  double zeta;               /* damping ratio of both loops */
-
-  /* gains (from the design by hx_indi_derive) */
-  double pos_kp;             /* 1/s^2 */
-  double pos_kd;             /* 1/s */
-  double pos_ki;             /* 1/s^3 */
-  double pos_int_lim;        /* m/s^2, bound of each integral term */
-  double att_kp;             /* 1/s^2, angular acceleration per attitude error */
-  double att_kd;             /* 1/s, angular acceleration per rate error */
-  double tilt_max;           /* rad, largest tilt of the thrust vector */
-  double thrust_min;         /* N, smallest collective */
 } hx_indi_cfg;
 
 typedef struct {
@@ -95,12 +71,10 @@ typedef struct {
 } hx_indi_out;
 
 /* fill cfg for a vehicle: rotors, gravity (m/s^2), mass properties mp0 at the arm's start pose,
- * the controller period (s); the gains by hx_indi_derive. Returns 0, or -1 if it cannot hover */
+ * the controller period (s) (hx_law_base_defaults), every feedback on, moments about O.
+ * Returns 0, or -1 if it cannot hover */
 int hx_indi_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
                      double period, hx_indi_cfg *cfg);
-
-/* gains from the bandwidths and the damping */
-void hx_indi_derive(hx_indi_cfg *cfg);
 
 /* zero the state; the held command is the nominal hover speed */
 void hx_indi_reset(const hx_indi_cfg *cfg, hx_indi_state *st);

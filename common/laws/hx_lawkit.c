@@ -228,3 +228,63 @@ double hx_law_tilt_max(const hx_rotor_cfg *rc, double mass, double gravity, doub
   double c = mass * gravity / (0.8 * t_all);
   return (c > 0 && c < 1) ? fmin(cap, acos(c)) : (c >= 1 ? 0.0 : cap);
 }
+
+#define TILT_MAX_DEG 35.0     /* deg, cap of the thrust tilt */
+
+int hx_law_base_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
+                         double period, hx_law_base *b)
+{
+  memset(b, 0, sizeof(*b));
+  b->rotor = *rotor;
+  b->gravity = gravity;
+  b->mass = mp0->mass;
+  hx_m3_copy(b->inertia, mp0->J_c);
+  b->use_massprops = 1;
+  b->use_ff = 1;
+  /* the command acts half a hold and a motor lag later */
+  b->lead = fmax(rotor->tau_m, 0.0) + 0.5 * fmax(period, 0.0);
+  /* 0.6 / lead: 8 rad/s at 75 ms (10 and more diverge on the comparison scenario) */
+  b->bw_att = b->lead > 0 ? fmin(0.6 / b->lead, 30.0) : 30.0;
+  b->bw_pos = b->bw_att / 3;
+  b->zeta = 0.8;
+  b->tilt_max = hx_law_tilt_max(rotor, b->mass, gravity, hx_deg2rad(TILT_MAX_DEG));
+  b->thrust_min = 0.1 * b->mass * gravity;
+  hx_law_base_derive(b);
+  double t_all = rotor->n * hx_rotor_kt(rotor) * rotor->omega_max * rotor->omega_max;
+  return (b->mass * gravity < t_all && rotor->n >= 4) ? 0 : -1;
+}
+
+void hx_law_base_derive(hx_law_base *b)
+{
+  double wp = b->bw_pos, wa = b->bw_att, z = b->zeta;
+  b->kp_pos = wp * wp;
+  b->kd_pos = 2 * z * wp;
+  b->ki_pos = 0.25 * wp * wp * wp;
+  b->int_lim = 0.1 * b->gravity;
+  b->kp_att = wa * wa;
+  b->kd_att = 2 * z * wa;
+}
+
+int hx_law_choose_model(const hx_law_base *b, const hx_massprops *mp, hx_law_model *m)
+{
+  if (b->use_massprops && hx_law_massprops_ok(mp)) {
+    hx_law_model_from(mp, b->lead, m);
+    return 0;
+  }
+  hx_law_model_nominal(b->mass, b->inertia, m);
+  return b->use_massprops;
+}
+
+void hx_law_integrate_position(const hx_law_base *b, double i[3], const double e[3], int limited,
+                               double dt)
+{
+  if (!isfinite(dt) || !(dt > 0))
+    return;
+  for (int k = 0; k < 3; k++) {
+    if (limited && e[k] * i[k] >= 0)
+      continue;
+    double v = fmin(fmax(i[k] + b->ki_pos * e[k] * dt, -b->int_lim), b->int_lim);
+    if (isfinite(v))
+      i[k] = v;
+  }
+}

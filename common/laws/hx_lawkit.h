@@ -35,6 +35,28 @@ typedef struct {
   double yaw_rate;           /* rad/s, heading rate (0 if none) */
 } hx_law_ref;
 
+/* What a flat-output law (hx_indi, hx_geometric) believes in, is designed for, and its gains. */
+typedef struct {
+  hx_rotor_cfg rotor;        /* rotor geometry, coefficients and speed limits */
+  double gravity;            /* m/s^2, g along +z of W */
+  double mass;               /* kg, nominal total mass */
+  double inertia[9];         /* kg m^2, nominal inertia about the CG, axes of B (row-major) */
+  int use_massprops;         /* 1: the arm's mass properties (the law's header says which) */
+  int use_ff;                /* 1: the reference's derivatives and the arm's terms fed forward */
+  double lead;               /* s, the actuators' delay the prediction covers */
+  double bw_pos;             /* rad/s, position-loop natural frequency w_p */
+  double bw_att;             /* rad/s, attitude-loop natural frequency w_a */
+  double zeta;               /* damping ratio of both loops */
+  double kp_pos;             /* 1/s^2, w_p^2: acceleration per position error */
+  double kd_pos;             /* 1/s, 2 z w_p: acceleration per velocity error */
+  double ki_pos;             /* 1/s^3, w_p^3 / 4: acceleration rate per position error */
+  double int_lim;            /* m/s^2, bound of each position integral term */
+  double kp_att;             /* 1/s^2, w_a^2: angular acceleration per attitude error */
+  double kd_att;             /* 1/s, 2 z w_a: angular acceleration per rate error */
+  double tilt_max;           /* rad, largest tilt of the thrust vector */
+  double thrust_min;         /* N, smallest collective */
+} hx_law_base;
+
 /* A vehicle measurement at one update (the plant's VehicleState). */
 typedef struct {
   double pos[3];             /* m, O in W */
@@ -54,6 +76,25 @@ typedef struct {
   double R[9];               /* the same as a rotation matrix */
   double rate[3];            /* rad/s, body rates in B */
 } hx_law_pred;
+
+/* fill b for a vehicle: rotors, gravity (m/s^2), mass properties mp0 at the arm's start pose,
+ * controller period (s): lead = tau_m + period / 2, w_a = 0.6 / lead (at most 30 rad/s),
+ * w_p = w_a / 3, z = 0.8, both switches on, the gains by hx_law_base_derive. Returns 0, or -1
+ * if the rotors cannot hover it */
+int hx_law_base_defaults(const hx_rotor_cfg *rotor, double gravity, const hx_massprops *mp0,
+                         double period, hx_law_base *b);
+
+/* the gains from the bandwidths and the damping */
+void hx_law_base_derive(hx_law_base *b);
+
+/* the vehicle of one update: the arm's sample advanced by the lead (use_massprops and a usable
+ * sample) or the nominal one; returns 1 if use_massprops is on and the sample unusable */
+int hx_law_choose_model(const hx_law_base *b, const hx_massprops *mp, hx_law_model *m);
+
+/* step the position integral terms i (W) by ki_pos e dt, e = ref - pos, bounded by int_lim;
+ * an axis is frozen while the thrust is limited and its error would push it further */
+void hx_law_integrate_position(const hx_law_base *b, double i[3], const double e[3], int limited,
+                               double dt);
 
 /* 1 if every one of n values is finite */
 int hx_law_finite(const double *v, int n);

@@ -40,7 +40,7 @@ typedef struct {
 } tl_result;
 
 /* one logged state into the figures */
-static void tl_state(const hx_scenario *sc, const hx_compare_cfg *cc, hx_compare_acc *acc,
+static inline void tl_state(const hx_scenario *sc, const hx_compare_cfg *cc, hx_compare_acc *acc,
                      const hx_vehicle_msg *s, tl_result *r)
 {
   double pref[3], qref[4], e[3];
@@ -55,7 +55,7 @@ static void tl_state(const hx_scenario *sc, const hx_compare_cfg *cc, hx_compare
 
 /* run the scenario with the law answering every state a command starts at; the figures over
  * window[0..1] (s), or over the arm's motion when window is NULL */
-static tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, const double *window)
+static inline tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, const double *window)
 {
   static hx_plantsim p;
   tl_result r;
@@ -106,8 +106,19 @@ static tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, const doub
   return r;
 }
 
+/* load path with one setting (NULL: none); 0, or -1 with the message on stderr */
+static inline int tl_load(const char *path, const char *set, hx_scenario *sc)
+{
+  char err[1024];
+  const char *sets[] = {set};
+  int rc = hx_scenario_load(path, sets, set ? 1 : 0, sc, err, sizeof(err));
+  if (rc)
+    fprintf(stderr, "%s\n", err);
+  return rc;
+}
+
 /* print one run's figures */
-static void tl_print(const char *what, const tl_result *r)
+static inline void tl_print(const char *what, const tl_result *r)
 {
   printf("  %-34s position RMSE %.4f m (max %.3f m), altitude RMSE %.4f m, max attitude error "
          "%.2f deg, saturation %.3f s%s\n", what, r->m.pos_rmse, r->max_err, r->m.alt_rmse,
@@ -115,7 +126,7 @@ static void tl_print(const char *what, const tl_result *r)
 }
 
 /* a controller of the table as a tl_law (ctx: an open hx_ctl) */
-static int tl_ctl_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+static inline int tl_ctl_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
                       const hx_massprops *mp, hx_cmd_msg *cmd)
 {
   char err[256];
@@ -126,7 +137,7 @@ static int tl_ctl_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
 }
 
 /* run the table's controller `name` on the scenario */
-static tl_result tl_run_ctl(const hx_scenario *sc, const char *name, const double *window)
+static inline tl_result tl_run_ctl(const hx_scenario *sc, const char *name, const double *window)
 {
   hx_ctl c;
   char err[256];
@@ -146,7 +157,7 @@ typedef struct {
   hx_indi_state st;
 } tl_indi;
 
-static int tl_indi_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+static inline int tl_indi_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
                        const hx_massprops *mp, hx_cmd_msg *cmd)
 {
   tl_indi *c = ctx;
@@ -166,7 +177,7 @@ typedef struct {
   hx_geometric_state st;
 } tl_geometric;
 
-static int tl_geometric_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
+static inline int tl_geometric_law(void *ctx, const hx_scenario *sc, const hx_vehicle_msg *s,
                             const hx_massprops *mp, hx_cmd_msg *cmd)
 {
   tl_geometric *c = ctx;

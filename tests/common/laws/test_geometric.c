@@ -22,15 +22,10 @@
 #define SCEN "scenarios/controllers-arm-disturbance.yaml"
 #define TURB "plant.wind={turbulence: {level: moderate}}"
 
-/* a scenario with one setting (or none) */
+/* the scenario with one setting (or none) */
 static int load(const char *set, hx_scenario *sc)
 {
-  char err[1024];
-  const char *sets[] = {set};
-  int rc = hx_scenario_load(SCEN, sets, set ? 1 : 0, sc, err, sizeof(err));
-  if (rc)
-    fprintf(stderr, "%s\n", err);
-  return rc;
+  return tl_load(SCEN, set, sc);
 }
 
 /* the defaults for the scenario's vehicle */
@@ -75,7 +70,7 @@ static void test_hover_and_error(void)
   double a = hx_deg2rad(2);
   m.q[0] = cos(a / 2);
   m.q[1] = sin(a / 2);
-  cfg.lead = 0;
+  cfg.base.lead = 0;
   hx_geometric_reset(&cfg, &st);
   hx_geometric_update(&cfg, &st, &m, &r, &mp, 0.05, &out);
   printf("rolled 2 deg: e_R (%.5f, %.5f, %.5f) rad, moment x %.2f N m\n", out.e_R[0], out.e_R[1],
@@ -111,13 +106,13 @@ static void test_closed_loop(void)
   hx_geometric_cfg cfg;
   defaults(&sc, &cfg);
   printf("%s, still air (bw_att %.2f rad/s, bw_pos %.2f rad/s, zeta %.2f, lead %.3f s):\n", SCEN,
-         cfg.bw_att, cfg.bw_pos, cfg.zeta, cfg.lead);
+         cfg.base.bw_att, cfg.base.bw_pos, cfg.base.zeta, cfg.base.lead);
   tl_result ref = tl_run_ctl(&casc, "cascade", NULL);
   tl_print("cascade-massprops", &ref);
   tl_result on = run_geometric(&sc, &cfg);
   tl_print("geometric", &on);
   hx_geometric_cfg no_ff = cfg;
-  no_ff.use_ff = 0;
+  no_ff.base.use_ff = 0;
   tl_result off_ff = run_geometric(&sc, &no_ff);
   tl_print("geometric, use_ff off", &off_ff);
   printf("  ratios to cascade-massprops: geometric %.3f, use_ff off %.3f (bound 0.5)\n",

@@ -25,15 +25,10 @@
 #define SCEN "scenarios/controllers-arm-disturbance.yaml"
 #define TURB "plant.wind={turbulence: {level: moderate}}"
 
-/* a scenario with one setting (or none) */
+/* the scenario with one setting (or none) */
 static int load(const char *set, hx_scenario *sc)
 {
-  char err[1024];
-  const char *sets[] = {set};
-  int rc = hx_scenario_load(SCEN, sets, set ? 1 : 0, sc, err, sizeof(err));
-  if (rc)
-    fprintf(stderr, "%s\n", err);
-  return rc;
+  return tl_load(SCEN, set, sc);
 }
 
 /* the defaults for the scenario's vehicle */
@@ -83,7 +78,7 @@ static void test_increments(void)
 
   /* an unmodelled torque d: the measured angular acceleration J^-1 d, cancelled (no prediction,
    * so that the attitude loop asks for no angular acceleration of its own) */
-  cfg.lead = 0;
+  cfg.base.lead = 0;
   cfg.moment_about_cg = 1;  /* moments about c, where the trim's is zero */
   double d[3] = {6, -4, 2}, jd[3], w[4], p0[3];
   hx_v3_copy(p0, mp.c);
@@ -134,13 +129,13 @@ static void test_closed_loop(void)
   hx_indi_cfg cfg;
   defaults(&sc, &cfg);
   printf("%s, still air (bw_att %.2f rad/s, bw_pos %.2f rad/s, zeta %.2f, lead %.3f s):\n", SCEN,
-         cfg.bw_att, cfg.bw_pos, cfg.zeta, cfg.lead);
+         cfg.base.bw_att, cfg.base.bw_pos, cfg.base.zeta, cfg.base.lead);
   tl_result ref = tl_run_ctl(&casc, "cascade", NULL);
   tl_print("cascade-massprops", &ref);
   tl_result on = run_indi(&sc, &cfg);
   tl_print("indi", &on);
   hx_indi_cfg no_ff = cfg, no_fb = cfg;
-  no_ff.use_ff = 0;
+  no_ff.base.use_ff = 0;
   no_fb.use_accel_fb = 0;
   tl_result off_ff = run_indi(&sc, &no_ff);
   tl_print("indi, use_ff off", &off_ff);
