@@ -7,9 +7,12 @@
  */
 #include "cli.h"
 #include "cli_proc.h"
+#include "hexsim.h"
 #include "hx_cosim.h"
+#include "hx_ctl.h"
 #include "hx_scenario.h"
-#include "svc.h"
+#include "svc_args.h"
+#include "svc_dds.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -28,6 +31,11 @@
 #define GRACE_AFTER_DEATH 2.5   /* s a dead service leaves the clock to abort the run itself */
 #define GRACE_AFTER_STOP 1.5    /* s after a stop request before every service gets SIGTERM */
 #define GRACE_KILL 3.0          /* s after a stop request before SIGKILL */
+/* once the run is known aborted, every service has its reason and ends on its own at once; one
+ * that does not is frozen or stuck, and the run must end within the deadline + 2 s */
+#define GRACE_ABORT_TERM 0.3    /* s after the abort was seen before SIGCONT and SIGTERM */
+#define GRACE_ABORT_KILL 0.8    /* s after it before SIGKILL */
+#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's: time to write every row it acknowledged */
 
 static const char *const service_names[N_SERVICES] = {"logger", "plant", "arm", "controller", "clock"};
 
@@ -41,6 +49,7 @@ typedef struct {
   const char *only;             /* --only list, or NULL for every service */
   const char *dds_config;       /* --dds-config, or NULL */
   const char *secure;           /* --secure DIR (a `hexsim security init` set), or NULL */
+  const char *run_id_arg;       /* --run-id, as given */
   char run_id[64];              /* --run-id or a generated one */
   const char *domain;           /* --domain, as given */
   const char *window;           /* --window, as given */
@@ -52,6 +61,7 @@ typedef struct {
   int quiet;                    /* --quiet: no progress */
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
+  svc_args svc;                 /* the options the services take, checked as they check them */
 } run_opts;
 
 /* what the launcher knows of the run */
@@ -62,6 +72,7 @@ typedef struct {
   double t_progress;            /* monotonic s of the last progress output */
   double t_death;               /* monotonic s when a service died unexpectedly, 0 if none */
   double t_stop;                /* monotonic s of the stop request, 0 if none */
+  double t_abort;               /* monotonic s when the launcher saw the run aborted, 0 if not */
   int tty;                      /* stderr is a terminal */
 } run_watch;
 
@@ -102,7 +113,8 @@ static void usage(FILE *out)
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"
-          "  --controller NAME    controller to run (default: the scenario's `controller`)\n"
+          "  --controller NAME    controller to run, in process or not: a name of the controller\n"
+          "                       table (below; default: the scenario's controller.name)\n"
           "  --controller-cmd C   run the command C (split into words as by the shell, without\n"
           "                       substitutions) as the controller, with the standard service\n"
           "                       arguments appended: a controller in any language\n"
@@ -114,7 +126,11 @@ static void usage(FILE *out)
           "\n"
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
-          "was aborted (the reason names the participant); 3 if interrupted.\n");
+          "was aborted (the reason names the participant); 3 if interrupted; 4 for a usage error\n"
+          "(nothing started).\n");
+  fprintf(out, "\nControllers (the controller table, docs/controllers.md):\n");
+  for (int i = 0; i < hx_ctl_count(); i++)
+    fprintf(out, "  %-20s %s\n", hx_ctl_at(i)->name, hx_ctl_at(i)->summary);
 }
 
 /* a default run id: scenario name, UTC time and pid (valid as a DDS partition suffix) */
@@ -175,17 +191,13 @@ static int runs_here(const run_opts *o, const char *name)
   return 0;
 }
 
-/* check --secure: not with --dds-config, and DIR/SERVICE.xml readable for the launcher and every
- * service started here (the services check again, naming the file); 0, or -1 with a message */
+/* check --secure: DIR/SERVICE.xml readable for the launcher and every service started here (the
+ * services check again, naming the file); 0, or -1 with a message */
 static int check_secure(const run_opts *o)
 {
   char file[1200];
   if (!o->secure)
     return 0;
-  if (o->dds_config) {
-    cli_error(CMD, "--secure and --dds-config exclude each other (--secure DIR uses DIR/SERVICE.xml)");
-    return -1;
-  }
   for (int i = -1; i < N_SERVICES; i++) {
     const char *name = i < 0 ? "launcher" : service_names[i];
     if (i >= 0 && !runs_here(o, name))
@@ -198,6 +210,31 @@ static int check_secure(const run_opts *o)
     }
   }
   return 0;
+}
+
+/* check the options handed on to the services as the services check them (the clock takes them
+ * all), before anything starts: a bad value is a usage error here rather than five services'
+ * start-up failures; 0, or -1 with a message */
+static int check_service_options(run_opts *o)
+{
+  char *argv[16];
+  int argc = 0;
+  argv[argc++] = "hexsim run";
+  argv[argc++] = "--scenario";
+  argv[argc++] = (char *)o->scenario;
+  const char *pairs[][2] = {{"--run-id", o->run_id_arg}, {"--domain", o->domain},
+                            {"--window", o->window}, {"--startup-timeout", o->startup_timeout},
+                            {"--deadline", o->deadline}};
+  for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++)
+    if (pairs[i][1]) {
+      argv[argc++] = (char *)pairs[i][0];
+      argv[argc++] = (char *)pairs[i][1];
+    }
+  argv[argc] = NULL;
+  optind = 0;   /* getopt starts over on this argv */
+  int rc = svc_args_parse(&o->svc, argc, argv, SVC_OPT_SCENARIO | SVC_OPT_CLOCK, "");
+  optind = 1;
+  return rc == 0 ? 0 : -1;
 }
 
 /* parse the command line; 0, 1 for --help, -1 on a usage error */
@@ -231,7 +268,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
         return -1;
       o->only = optarg;
       break;
-    case O_RUNID: snprintf(o->run_id, sizeof o->run_id, "%s", optarg); break;
+    case O_RUNID: o->run_id_arg = optarg; break;
     case O_DOMAIN: o->domain = optarg; break;
     case O_DDS: o->dds_config = optarg; break;
     case O_SECURE: o->secure = optarg; break;
@@ -256,6 +293,28 @@ static int parse_args(int argc, char **argv, run_opts *o)
     cli_error(CMD, "--controller and --controller-cmd exclude each other");
     return -1;
   }
+  if (o->inprocess && (o->only || o->dds_config || o->secure || o->domain || o->window ||
+                       o->controller_cmd)) {
+    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
+              "--controller-cmd");
+    return -1;
+  }
+  if (o->only && !o->run_id_arg) {
+    cli_error(CMD, "--only needs --run-id: the services on every host of the run must name the "
+              "same run (the default id differs from host to host)");
+    return -1;
+  }
+  if (o->secure && o->dds_config) {
+    cli_error(CMD, "--secure and --dds-config exclude each other (--secure DIR uses DIR/SERVICE.xml)");
+    return -1;
+  }
+  return check_service_options(o);
+}
+
+/* check the files the options name (the DDS configuration, the security set); 0, or -1 with a
+ * message */
+static int check_files(const run_opts *o)
+{
   if (o->dds_config && access(o->dds_config, R_OK) != 0) {
     cli_error(CMD, "--dds-config %s: %s", o->dds_config, strerror(errno));
     return -1;
@@ -478,14 +537,26 @@ static void supervise(cli_proc *procs, int n, run_watch *w)
   for (int i = 0; i < n && w->t_death == 0; i++)
     if (!procs[i].running && !cli_proc_ok(&procs[i]))
       w->t_death = procs[i].t_exit;
+  if (w->t_abort == 0 && w->seen && w->last.state == hexsim_RUN_ABORTED)
+    w->t_abort = now;
   double since_stop = w->t_stop > 0 ? now - w->t_stop : 0;
   double since_death = w->t_death > 0 ? now - w->t_death : 0;
-  static int termed, killed;
-  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH)) {
+  double since_abort = w->t_abort > 0 ? now - w->t_abort : 0;
+  static int termed, killed, others_killed;
+  if (!termed && (since_stop > GRACE_AFTER_STOP || since_death > GRACE_AFTER_DEATH ||
+                  since_abort > GRACE_ABORT_TERM)) {
     termed = 1;
     cli_proc_signal_all(procs, n, SIGTERM);
   }
-  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL)) {
+  /* after an abort, what is frozen or stuck is killed, the logger last */
+  if (!others_killed && since_abort > GRACE_ABORT_KILL) {
+    others_killed = 1;
+    for (int i = 0; i < n; i++)
+      if (strcmp(procs[i].name, "logger") != 0)
+        cli_proc_signal_all(&procs[i], 1, SIGKILL);
+  }
+  if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL ||
+                  since_abort > GRACE_ABORT_KILL_LOGGER)) {
     killed = 1;
     cli_proc_signal_all(procs, n, SIGKILL);
   }
@@ -575,6 +646,16 @@ static void report_services(const cli_proc *procs, int n)
   }
 }
 
+/* the logger's summary.json missing after a run that was not completed: say so here, where it
+ * is seen (the logger's own message may be in a log on the same full disk) */
+static void report_no_summary(const run_opts *o)
+{
+  char path[1200];
+  snprintf(path, sizeof path, "%s/summary.json", o->out);
+  if (runs_here(o, "logger") && access(path, F_OK) != 0)
+    fprintf(stderr, "hexsim run: no %s: the logger could not write it\n", path);
+}
+
 /* the outcome line and exit status */
 static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_watch *w)
 {
@@ -613,9 +694,10 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
       if (!o->no_report)
         cli_report_write(o->out, o->quiet);
     }
-    return 0;
+    return CLI_EXIT_OK;
   }
   report_services(procs, n);
+  report_no_summary(o);
   if (w->seen && w->last.state == hexsim_RUN_ABORTED)
     fprintf(stderr, "hexsim run: run %s aborted at step %lld%s%s: %s\n", o->run_id,
             (long long)w->last.step, w->last.culprit[0] ? ", culprit: " : "", w->last.culprit,
@@ -624,12 +706,12 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
     fprintf(stderr, "hexsim run: run %s did not complete (%.1f s)%s\n", o->run_id, wall,
             clock ? "" : "; the clock runs elsewhere");
   if (run_stop_flag)
-    return 3;
+    return CLI_EXIT_SIGNAL;
   /* 1 only when a service failed to set up (its exit status 1) and the run was not aborted;
      a service that aborted (2), was interrupted (3) or was killed makes the run aborted (2) */
   if (w->seen && w->last.state == hexsim_RUN_ABORTED)
-    return 2;
-  return setup_failed ? 1 : 2;
+    return CLI_EXIT_ABORT;
+  return setup_failed ? CLI_EXIT_INPUT : CLI_EXIT_ABORT;
 }
 
 /* launch, watch until every local service has ended, conclude */
@@ -638,12 +720,12 @@ static int launch(run_opts *o, const hx_scenario *sc)
   cli_proc procs[CLI_PROC_MAX];
   int n = plan_services(o, sc, procs);
   if (n < 0)
-    return 1;
+    return CLI_EXIT_INPUT;
   svc_args a;
   memset(&a, 0, sizeof a);
   a.prog = "hexsim run";
   snprintf(a.run_id, sizeof a.run_id, "%s", o->run_id);
-  a.domain = o->domain ? atoi(o->domain) : 0;
+  a.domain = o->svc.domain;
   a.dds_config = o->dds_config;
   a.secure = o->secure;
   dds_entity_t pp, rd = status_reader(&a, &pp);
@@ -673,6 +755,7 @@ static int launch(run_opts *o, const hx_scenario *sc)
     supervise(procs, n, &w);
     usleep(20000);
   }
+  cli_proc_end_groups(procs, n);
   poll_status(rd, &w, o->run_id);
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
@@ -683,11 +766,6 @@ static int launch(run_opts *o, const hx_scenario *sc)
 /* the run in this process (hx_cosim): the outcome line, the table and the report as for a distributed run */
 static int run_inprocess(const run_opts *o, const hx_scenario *sc)
 {
-  if (o->only || o->dds_config || o->secure || o->domain || o->window || o->controller_cmd) {
-    cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
-              "--controller-cmd");
-    return 2;
-  }
   if (!o->quiet)
     fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s, in process\n", sc->name, o->run_id,
             sc->steps, sc->dt);
@@ -699,7 +777,7 @@ static int run_inprocess(const run_opts *o, const hx_scenario *sc)
     }
     fprintf(stderr, "hexsim run: run %s aborted at step %lld: %s\n", o->run_id, (long long)res.steps,
             res.reason);
-    return 2;
+    return CLI_EXIT_ABORT;
   }
   printf("run %s completed: %lld steps, %.3f s simulated in %.2f s (%.0f steps/s), in process; "
          "output in %s\n", o->run_id, (long long)res.steps, (double)res.steps * sc->dt, res.wall_time,
@@ -718,16 +796,20 @@ int cli_run_main(int argc, char **argv)
   int rc = parse_args(argc, argv, &o);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   static hx_scenario sc;
-  if (cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
-    return 1;
   /* the controller named (--controller, else the scenario's) must be a table entry, in process
    * or not, before anything starts; a --controller-cmd program is the user's own */
-  if (!o.controller_cmd && cli_controller(CMD, &sc, o.controller) != 0)
-    return 1;
-  if (!o.run_id[0])
+  if (o.controller && cli_controller_option(CMD, o.controller, &o.sets) != 0)
+    return CLI_EXIT_INPUT;
+  if (check_files(&o) < 0 || cli_load_scenario(o.scenario, &o.sets, &sc) != 0)
+    return CLI_EXIT_INPUT;
+  if (!o.controller_cmd && cli_controller(CMD, &sc) != 0)
+    return CLI_EXIT_INPUT;
+  if (o.run_id_arg)
+    snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */
+  else
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/%s", o.run_id);

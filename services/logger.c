@@ -8,7 +8,8 @@
  * partial line, whatever happens to any process. Each file has one source
  * topic, read in step order, so no join is needed. At the end, summary.json:
  * status, abort reason, steps, times and the step-response figures. */
-#include "svc.h"
+#include "svc_peer.h"
+#include "svc_val.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,6 +28,7 @@ typedef struct {
   hx_plant_record recs[hexsim_MAX_BATCH]; /* one PlantRecords batch as taken */
   hx_arm_msg arms[hexsim_MAX_BATCH];      /* one ArmStates batch as taken */
   int draining;                    /* 1 after an early end: still take records, acknowledge nothing */
+  int write_failed;                /* 1 once a row could not be written: take nothing more */
 } logger;
 
 #define LG_DRAIN_QUIET 0.15  /* s without a new record that ends the drain after an early end */
@@ -56,6 +58,17 @@ static void lg_progress(void *arg)
     svc_peer_wait(&lg->peer, NULL);
 }
 
+/* a row of step k could not be written: the run aborts at once, naming the file and the step;
+ * the file keeps its whole rows (lock held) */
+static void lg_write_failed(logger *lg, int64_t k)
+{
+  char why[128];
+  if (hx_records_error(&lg->rec, why, sizeof(why)) < 0)
+    snprintf(why, sizeof(why), "a write failed");
+  lg->write_failed = 1;
+  svc_peer_fail(&lg->peer, "%s at step %lld", why, (long long)k);
+}
+
 /* one PlantRecords batch, rows only once the whole batch is valid: each record the next one
  * expected (lock held) */
 static void lg_take_records(logger *lg, const void *sample, const dds_sample_info_t *info)
@@ -65,7 +78,10 @@ static void lg_take_records(logger *lg, const void *sample, const dds_sample_inf
   if (!svc_take_records(&lg->peer, &lg->pin_rec, b, info, lg->rec_next, lg->rec_last, lg->recs, &n))
     return;
   for (uint32_t j = 0; j < n; j++) {
-    hx_records_plant(&lg->peer.sc, &lg->rec, &lg->recs[j]);
+    if (hx_records_plant(&lg->peer.sc, &lg->rec, &lg->recs[j]) < 0) {
+      lg_write_failed(lg, lg->recs[j].step);
+      return;
+    }
     lg->rec_last = lg->recs[j].step;
     lg->rec_next = hx_msg_record_next(&lg->peer.sc, lg->rec_last + 1);
   }
@@ -79,7 +95,10 @@ static void lg_take_arm(logger *lg, const void *sample, const dds_sample_info_t 
   if (!svc_take_arm(&lg->peer, &lg->pin_arm, b, info, lg->arm_next, lg->arm_last, lg->arms, &n))
     return;
   for (uint32_t j = 0; j < n; j++) {
-    hx_records_arm(&lg->peer.sc, &lg->rec, &lg->arms[j]);
+    if (hx_records_arm(&lg->peer.sc, &lg->rec, &lg->arms[j]) < 0) {
+      lg_write_failed(lg, lg->arms[j].step);
+      return;
+    }
     lg->arm_last = lg->arms[j].step;
     lg->arm_next = hx_msg_arm_next(&lg->peer.sc, lg->arm_last + 1);
   }
@@ -96,7 +115,7 @@ static void lg_on_batches(dds_entity_t rd, logger *lg,
   svc_peer_lock(&lg->peer);
   while ((n = svc_take_loan(rd, ptr, info)) > 0) {
     for (int i = 0; i < n; i++)
-      if (info[i].valid_data && (svc_peer_live(&lg->peer) || lg->draining))
+      if (info[i].valid_data && !lg->write_failed && (svc_peer_live(&lg->peer) || lg->draining))
         take(lg, ptr[i], &info[i]);
     dds_return_loan(rd, ptr, n);
   }
@@ -147,29 +166,17 @@ static int lg_setup(logger *lg)
 }
 
 /* counts as RunStatus carries them ([0] accepted) */
-static void lg_counts(const uint64_t *v, hx_val_counts *c)
-{
-  c->accepted = v[HX_VAL_OK];
-  memcpy(c->rejected, v, sizeof(c->rejected));
-  c->rejected[HX_VAL_OK] = 0;
-}
-
 /* every service's rejections for the summary: the others' as the clock last reported them
  * (each from its last StepAck), the logger's own as they are now (lock held) */
 static void lg_rejected(const logger *lg, hx_run_summary *sum)
 {
-  const svc_peer *p = &lg->peer;
-  sum->n_services = 0;
-  for (int i = 0; i < p->n_peers && sum->n_services < HX_SUM_SERVICES - 1; i++) {
-    hx_sum_service *s = &sum->rejected[sum->n_services++];
-    s->name = p->peers[i];
-    if (strcmp(p->peers[i], p->name) == 0)
-      s->counts = p->val;
-    else
-      lg_counts(p->run_rejected[i], &s->counts);
+  const char *names[HX_SUM_SERVICES];
+  hx_val_counts counts[HX_SUM_SERVICES];
+  sum->n_services = svc_peer_verdicts(&lg->peer, names, counts, HX_SUM_SERVICES);
+  for (int i = 0; i < sum->n_services; i++) {
+    sum->rejected[i].name = names[i];
+    sum->rejected[i].counts = counts[i];
   }
-  sum->rejected[sum->n_services].name = "clock";
-  lg_counts(p->clock_rejected, &sum->rejected[sum->n_services++].counts);
 }
 
 /* after an early end (abort, signal): take the last batches the plant and the arm write as they
@@ -200,17 +207,21 @@ static int lg_finish(logger *lg, int code)
   const svc_peer *p = &lg->peer;
   hx_run_summary sum;
   int completed = code == SVC_EXIT_OK;
+  char why[128] = "the logger stopped";
   svc_peer_lock(&lg->peer);
   if (hx_records_close(&lg->rec) < 0) {
-    svc_log(p->args->prog, "error: writing the CSV files in %s failed", lg->rec.dir);
+    if (hx_records_error(&lg->rec, why, sizeof(why)) < 0)
+      snprintf(why, sizeof(why), "closing a file failed");
+    svc_log(p->args->prog, "error: %s in %s", why, lg->rec.dir);
     code = SVC_EXIT_ABORT;
+    completed = 0;
   }
   memset(&sum, 0, sizeof(sum));
   sum.run_id = p->args->run_id;
   sum.completed = completed;
-  sum.reason = p->reason[0] ? p->reason : "the logger stopped";
+  sum.reason = svc_peer_reason(p)[0] ? svc_peer_reason(p) : why;
   sum.steps = completed ? p->steps : p->done + 1;
-  sum.wall_time = p->wall_time > 0 ? p->wall_time : (p->t_first > 0 ? svc_now() - p->t_first : 0);
+  sum.wall_time = svc_peer_run_time(p);
   sum.window = p->window;
   lg_rejected(lg, &sum);
   if (hx_records_summary(&p->sc, &lg->rec, &sum) < 0) {
@@ -245,7 +256,7 @@ int main(int argc, char **argv)
     return SVC_EXIT_SETUP;
   svc_signals_install();
   lg = calloc(1, sizeof(*lg));
-  lg->rec.state.fd = lg->rec.arm.fd = lg->rec.cmd.fd = -1;
+  lg->rec.state.fd = lg->rec.arm.fd = lg->rec.cmd.fd = lg->rec.summary_fd = -1;
   lg->rec_last = lg->arm_last = -1;
   svc_peer_init(&lg->peer, &a, "logger", 0, lg_progress, lg);
   if (svc_peer_params(&lg->peer) < 0 || lg_setup(lg) < 0) {
@@ -259,7 +270,7 @@ int main(int argc, char **argv)
     r = lg_finish(lg, r);
   }
   svc_peer_fini(&lg->peer);
-  hx_records_close(&lg->rec);
+  hx_records_release(&lg->rec);
   free(lg);
   return r;
 }

@@ -94,8 +94,8 @@ line=$(grep -n 'range: \[3, 0.1\]' "$TMP/range.yaml" | head -1 | cut -d: -f1)
 expect_error 1 "$TMP/range.yaml:$line: parameters[3].range: expected [lo, hi] with lo < hi" \
   scenarios/manipulator.yaml --tables "$TMP/range.yaml"
 expect_error 1 "$TMP/none.yaml:0: (file): cannot read" scenarios/manipulator.yaml --tables "$TMP/none.yaml"
-expect_error 2 "--weight takes FIGURE=W" scenarios/manipulator.yaml --weight Q_B=1
-expect_error 2 "--inertia-about takes cg or o" scenarios/manipulator.yaml --inertia-about x
+expect_error 4 "--weight takes FIGURE=W" scenarios/manipulator.yaml --weight Q_B=1
+expect_error 4 "--inertia-about takes cg or o" scenarios/manipulator.yaml --inertia-about x
 "$HEXSIM" fit-geometry --help | grep -q "usage: hexsim fit-geometry SCENARIO" || fail "fit-geometry --help printed no usage"
 
 [ "$FAILED" -eq 0 ] && echo PASS

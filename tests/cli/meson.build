@@ -5,6 +5,9 @@ test('cli-pendulum', find_program('pendulum.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 test('cli-fit-geometry', find_program('fit.sh'), suite : 'cli', timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
+# The scenario loader's limits: alias bombs, huge files, devices and FIFOs refused at once.
+test('cli-limits', find_program('limits.sh'), suite : 'cli', timeout : 180,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 test('cli-tune', find_program('tune.sh'), suite : 'cli', timeout : 180,
   env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim])
 # `hexsim report` after a short real run over DDS (loopback-only configuration).
@@ -16,3 +19,6 @@ security_probe = executable('security_probe', 'security_probe.c', dependencies :
 test('cli-security', find_program('security.sh'), suite : 'cli', timeout : 60,
   env : ['HEXSIM=' + hexsim.full_path(), 'SECURITY_PROBE=' + security_probe.full_path()],
   depends : [hexsim, security_probe])
+# The exit-status table of every subcommand; usage errors refused before anything starts.
+test('cli-exit-status', find_program('exit-status.sh'), suite : 'cli', timeout : 120,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)

@@ -5,7 +5,8 @@
 # mass-property-aware cascade must at least halve the plain cascade's position RMSE during the
 # arm's motion, and in still air the best of INDI and the geometric controller must at least
 # halve the mass-property-aware cascade's; in turbulence every run completes with finite
-# figures. Also: a bad setting is refused with its key.
+# figures. Also: --inprocess gives the same tables; a bad setting is refused with its key, an
+# unknown controller with the known names.
 source "$(dirname "$0")/lib.sh"
 
 out=$TMP/cmp
@@ -51,6 +52,20 @@ for name in indi geometric; do
   awk -v r="$r" -v a="$att" 'BEGIN { exit !(r > 0 && r < 0.5 && a < 20) }' ||
     fail "moderate turbulence, $name: RMSE $r m, attitude error $att deg: not bounded"
 done
+
+# --inprocess: the same controllers from the same table in one process, the same figures
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --inprocess --out "$TMP/cmp-in" \
+  --quiet > /dev/null 2> "$TMP/compare-in.stderr" || { fail "compare --inprocess failed"; cat "$TMP/compare-in.stderr" >&2; }
+for cond in still moderate; do
+  cmp -s "$out/$cond/comparison.csv" "$TMP/cmp-in/$cond/comparison.csv" ||
+    fail "compare --inprocess: $cond/comparison.csv differs from the distributed runs'"
+done
+grep -q 'in one process' "$TMP/cmp-in/comparison.md" || fail "compare --inprocess: comparison.md does not say so"
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --inprocess --domain 3 \
+  --out "$TMP/bad3" > /dev/null 2>&1 && fail "compare --inprocess --domain accepted"
+"$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --controllers pid-massprops \
+  --out "$TMP/bad4" > /dev/null 2> "$TMP/bad4.stderr" && fail "compare accepted pid-massprops"
+grep -q "only the cascade takes the arm's mass properties" "$TMP/bad4.stderr" || fail "pid-massprops: $(cat "$TMP/bad4.stderr")"
 
 # a bad key is refused before anything runs, naming the setting and the key
 "$HEXSIM" compare scenarios/controllers-arm-disturbance.yaml --out "$TMP/bad" \
