@@ -409,6 +409,13 @@ static const char *controller_note(const char *name)
               : "cascade, use_massprops: false (the arm is a disturbance for the integrators)";
   if (strcmp(base, "openloop") == 0)
     return "hover trim held, no feedback";
+  if (strcmp(base, "indi") == 0)
+    return "incremental nonlinear dynamic inversion: angular-acceleration feedback on rotor-speed "
+           "increments, incremental position loop, flat feed-forward, the arm's mass, inertia and "
+           "CG acceleration";
+  if (strcmp(base, "geometric") == 0)
+    return "geometric tracking on SE(3) (Lee, Leok and McClamroch), flat feed-forward, the arm's "
+           "mass, inertia, CG and coupling torque";
   const hx_ctl_entry *e = hx_ctl_find(base);
   return e ? e->summary : "";
 }

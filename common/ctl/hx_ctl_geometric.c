@@ -52,8 +52,7 @@ static int geometric_step(const hx_scenario *sc, void *state, const hx_vehicle_m
 
 const hx_ctl_entry hx_ctl_geometric = {
   .name = "geometric",
-  .summary = "geometric tracking on SE(3) (Lee, Leok and McClamroch) with flat feed-forward and "
-             "the arm's mass properties",
+  .summary = "geometric tracking on SE(3), flat feed-forward",
   .state_size = sizeof(geometric_state),
   .init = geometric_init,
   .step = geometric_step,

@@ -53,8 +53,7 @@ static int indi_step(const hx_scenario *sc, void *state, const hx_vehicle_msg *s
 
 const hx_ctl_entry hx_ctl_indi = {
   .name = "indi",
-  .summary = "incremental nonlinear dynamic inversion: angular-acceleration feedback on rotor-speed "
-             "increments, incremental position loop, the arm's mass properties",
+  .summary = "INDI: angular-acceleration feedback, rotor increments",
   .state_size = sizeof(indi_state),
   .init = indi_init,
   .step = indi_step,
