@@ -56,9 +56,14 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 
+/* print "FILE:LINE: KEY: msg" for a key of a loaded scenario, at the file (or --set setting) and
+ * line its value came from (the scenario loaded again from sc->path with sets; line 0 when the
+ * key is absent) */
+void cli_key_error(const hx_scenario *sc, const cli_sets *sets, const char *key, const char *msg);
+
 /* 0 if the scenario's controller.name is an entry of the controller table, else -1 after
- * "FILE: controller.name: unknown controller 'NAME' (known: ...)" */
-int cli_controller(const char *cmd, const hx_scenario *sc);
+ * "FILE:LINE: controller.name: unknown controller 'NAME' (known: ...)" */
+int cli_controller(const hx_scenario *sc, const cli_sets *sets);
 
 /* --controller NAME: 0 if NAME is an entry of the controller table, added to sets as
  * controller.name=NAME (so that the scenario every runner and service loads names it); else -1
@@ -67,6 +72,9 @@ int cli_controller_option(const char *cmd, const char *name, cli_sets *sets);
 
 /* the last non-empty line of a file (at most len - 1 characters of it), or "" */
 void cli_last_line(const char *path, char *line, size_t len);
+
+/* mkdir -p path; 0, or -1 with a message */
+int cli_make_dirs(const char *cmd, const char *path);
 
 /* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
 int cli_gnuplot(const char *cmd, const char *dir, const char *script);
@@ -96,6 +104,15 @@ int cli_tune_main(int argc, char **argv);
 
 /* the compare subcommand */
 int cli_compare_main(int argc, char **argv);
+
+/* the sweep subcommand */
+int cli_sweep_main(int argc, char **argv);
+
+/* the maps (DIR/maps/, PNG and SVG, by gnuplot) and DIR/sweep.html of a sweep's DIR/sweep.csv,
+ * over the swept keys map ("KX,KY"; NULL: the first two); doc (NULL: none): also a Markdown page
+ * with the maps beside it, naming the command (args[0..nargs), after `hexsim sweep`) that made
+ * it. 0, or -1 with a message */
+int cli_sweep_report(const char *dir, const char *map, const char *doc, char *const *args, int nargs);
 
 /* the security subcommand */
 int cli_security_main(int argc, char **argv);

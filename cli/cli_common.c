@@ -1,6 +1,7 @@
 /* cli_common: argument, file and gnuplot helpers shared by the subcommands. */
 #include "cli.h"
 #include "hx_ctl.h"
+#include "hx_yoverlay.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -9,6 +10,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -166,12 +168,27 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
 }
 
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
-int cli_controller(const char *cmd, const hx_scenario *sc)
+void cli_key_error(const hx_scenario *sc, const cli_sets *sets, const char *key, const char *msg)
+{
+  char out[1024] = "";
+  hx_yld ld;
+  hx_yld_init(&ld, out, sizeof out);
+  hx_ynode *root = hx_yload_tree(&ld, sc->path, sets->item, sets->n);
+  hx_ynode *n = root ? hx_yat_path(root, key) : NULL;
+  if (n)
+    hx_yerr_at(&ld, n->src, n->line, key, "%s", msg);
+  else
+    snprintf(out, sizeof out, "%s:0: %s: %s", sc->path, key, msg);
+  fprintf(stderr, "%s\n", out);
+  hx_yld_free(&ld);
+}
+
+int cli_controller(const hx_scenario *sc, const cli_sets *sets)
 {
   char err[512];
   if (hx_ctl_check(sc->controller, err, sizeof err) == 0)
     return 0;
-  cli_error(cmd, "%s: controller.name: %s", sc->path, err);
+  cli_key_error(sc, sets, "controller.name", err);
   return -1;
 }
 
@@ -194,4 +211,27 @@ int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc)
     return 0;
   fprintf(stderr, "%s\n", err);
   return 1;
+}
+
+/* mkdir -p path; 0, or -1 with a message */
+int cli_make_dirs(const char *cmd, const char *path)
+{
+  char buf[PATH_MAX];
+  if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) {
+    cli_error(cmd, "path too long: %s", path);
+    return -1;
+  }
+  for (char *p = buf + 1;; p++) {
+    if (*p != '/' && *p != '\0')
+      continue;
+    char c = *p;
+    *p = '\0';
+    if (mkdir(buf, 0777) < 0 && errno != EEXIST) {
+      cli_error(cmd, "cannot create %s: %s", buf, strerror(errno));
+      return -1;
+    }
+    *p = c;
+    if (c == '\0')
+      return 0;
+  }
 }

@@ -101,6 +101,11 @@ for mode in --inprocess ""; do
     rm -rf "$TMP/unknown"
   done
 done
+# the scenario's own key: named with its file and line
+printf 'base: %s/scenarios/hover-arm.yaml\ncontroller:\n  name: nope\n' "$ROOT" > "$TMP/nope.yaml"
+"$HEXSIM" run --inprocess --quiet --no-report "$TMP/nope.yaml" --out "$TMP/unknown" > /dev/null 2> "$TMP/err-nope"
+grep -q "^$TMP/nope.yaml:3: controller.name: unknown controller 'nope' (known: pid," "$TMP/err-nope" \
+  || { fail "an unknown controller.name in a file: not named FILE:LINE: KEY"; cat "$TMP/err-nope" >&2; }
 same_as_inprocess wind scenarios/hover-arm.yaml --set run.duration=2 \
   --set 'plant.wind={steady: [2, 1, 0], turbulence: {level: moderate}, gusts: [{start: 0.5, length: 0.5, amplitude: [0, 3, 0]}]}'
 finish
