@@ -1,30 +1,49 @@
-# hexsim on Debian 12, built from Debian's own packages (scripts/install-deps).
+# hexsim on Debian 12, in two stages: the first builds the project from
+# Debian's packages (scripts/install-deps --build), the second holds only the
+# installed programs, the shared libraries they load (their Debian packages,
+# found by ldd and dpkg in the first stage), the scenarios and the shipped
+# configurations. No compiler, header or build folder reaches the image.
 #
 # Build from the repository root (the build context is the whole tree):
 #   docker build -f docker/Dockerfile -t hexsim:0.1 .
-#   podman build -f docker/Dockerfile -t hexsim:0.1 .
+# or, with podman and no registry (a debootstrapped base, the checkout's
+# tracked files as the context):
+#   docker/build-images
 # One image serves every service: the command picks hexsim-clock, -plant, -arm,
 # -controller-pid or -logger (docker/compose.yaml), or `hexsim run ... --only`.
-FROM debian:12
+ARG BASE=debian:12
 
+FROM ${BASE} AS build
 ENV DEBIAN_FRONTEND=noninteractive LANG=C.UTF-8
-
-# the build and run dependencies first, so that a change of the sources
-# does not invalidate this layer
+# the build dependencies first, so that a change of the sources does not invalidate this layer
 COPY scripts/install-deps /opt/hexsim/src/scripts/install-deps
-RUN /opt/hexsim/src/scripts/install-deps \
- && rm -rf /var/lib/apt/lists/*
-
+RUN /opt/hexsim/src/scripts/install-deps --build && rm -rf /var/lib/apt/lists/*
 COPY . /opt/hexsim/src
+# the sources sit at /opt/hexsim/src in both stages: the services' default
+# Cyclone configuration is compiled in as a path into the source tree
 RUN rm -rf /opt/hexsim/src/build* \
- && meson setup /opt/hexsim/build /opt/hexsim/src --buildtype=release --prefix=/usr/local \
- && meson compile -C /opt/hexsim/build \
- && meson install -C /opt/hexsim/build \
- && rm -rf /opt/hexsim/build
+ && meson setup /opt/hexsim/build /opt/hexsim/src --prefix=/usr/local \
+ && meson compile -C /opt/hexsim/build -j 2 \
+ && DESTDIR=/opt/hexsim/root meson install -C /opt/hexsim/build --quiet \
+ && find /opt/hexsim/root -type f -perm -u+x -exec ldd {} + 2>/dev/null \
+    | awk '$2 == "=>" && $3 ~ /^\// { n = split($3, p, "/"); print "*/" p[n - 1] "/" p[n] }' | sort -u \
+    | xargs -r dpkg -S 2>/dev/null | cut -d: -f1 | sort -u \
+    > /opt/hexsim/runtime-packages \
+ && echo "runtime packages: $(tr '\n' ' ' < /opt/hexsim/runtime-packages)"
 
-# the scenarios and the shipped configurations stay in /opt/hexsim/src;
-# the logger writes to /out (a bind mount in docker/compose.yaml, so the
-# services run as root inside the container, as the mount's owner on the host)
+FROM ${BASE}
+ENV DEBIAN_FRONTEND=noninteractive LANG=C.UTF-8
+COPY --from=build /opt/hexsim/runtime-packages /tmp/runtime-packages
+# libddsc0debian: Cyclone and its DDS Security plugins (loaded by path, so ldd does not see them)
+RUN apt-get update -qq \
+ && apt-get install -y -qq --no-install-recommends libddsc0debian $(cat /tmp/runtime-packages) \
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /tmp/runtime-packages
+COPY --from=build /opt/hexsim/root/usr/local /usr/local
+COPY --from=build /opt/hexsim/src/scenarios /opt/hexsim/src/scenarios
+COPY --from=build /opt/hexsim/src/config /opt/hexsim/src/config
+
+# the logger writes to /out (a volume in docker/compose.yaml); the services run
+# as root inside the container
 RUN mkdir -p /out
 WORKDIR /opt/hexsim/src
 
