@@ -1,20 +1,26 @@
-# hexsim as five containers, one per service, on a user-defined network whose
-# subnet lies inside the benchmarking range 198.18.0.0/15. Each container has
-# a fixed address and its own Cyclone DDS configuration (docker/cyclonedds/),
-# bound to that address, multicast off, the other four as unicast peers.
+# hexsim as five containers, one per service, on a user-defined internal network
+# whose subnet lies inside the benchmarking range 198.18.0.0/15 (nothing routes
+# out of it). Each container has a fixed address and its own Cyclone DDS
+# configuration (docker/cyclonedds/), bound to that address, multicast off, the
+# other four as unicast peers.
 #
 #   docker build -f docker/Dockerfile -t hexsim:0.1 .      # from the repository root
 #   HEXSIM_RUN_ID=demo docker compose -p hexsim -f docker/compose.yaml up --abort-on-container-exit
-#   cat docker/out/demo/summary.json
+#   docker compose -p hexsim -f docker/compose.yaml cp logger:/out/demo ./demo
+#   docker compose -p hexsim -f docker/compose.yaml down -v
+#
+# With podman (Debian 12's podman-compose ignores ipam and ipv4_address):
+#   docker/build-images && HEXSIM_RUN_ID=demo docker/compose-podman -p hexsim up
 #
 # The clock publishes the scenario (the others need no files), waits for the
 # four participants, runs, and every container exits: 0 when the run completed,
 # 2 when it was aborted. Settings: HEXSIM_RUN_ID (default compose),
 # HEXSIM_SCENARIO (a path inside the image, default the shipped hover-arm),
 # HEXSIM_DURATION (simulated s, default 20), HEXSIM_DOMAIN (default 0).
-# The logger writes to docker/out/RUN_ID on the host. Give the project a name
-# with `-p hexsim` (the file has no top-level `name:`, which docker-compose 1.x
-# refuses).
+# The logger writes to /out/RUN_ID on the named volume `out` (PROJECT_out).
+# docker/compose.secure.yaml, given as a second -f, runs it with DDS Security.
+# Give the project a name with `-p hexsim` (the file has no top-level `name:`,
+# which docker-compose 1.x refuses).
 
 x-hexsim: &hexsim
   image: hexsim:0.1
@@ -61,13 +67,17 @@ services:
               "--dds-config", "/etc/hexsim/cyclonedds.xml", "--out", "/out/${HEXSIM_RUN_ID:-compose}"]
     volumes:
       - "./cyclonedds/logger.xml:/etc/hexsim/cyclonedds.xml:ro"
-      - "./out:/out"
+      - "out:/out"
     networks: {hexsim: {ipv4_address: 198.18.10.14}}
 
 networks:
   hexsim:
     driver: bridge
+    internal: true
     ipam:
       config:
         - subnet: 198.18.10.0/24
           gateway: 198.18.10.1
+
+volumes:
+  out:

@@ -41,6 +41,7 @@ subdir('integration')
 subdir('crash')
 subdir('multihost')
 subdir('security')
+subdir('container')
 
 # Benchmarks that print figures (tests/bench/); built, never run as tests.
 executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_sim_dep)
