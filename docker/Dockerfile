@@ -30,6 +30,8 @@ RUN rm -rf /opt/hexsim/src/build* \
     | xargs -r dpkg -S 2>/dev/null | cut -d: -f1 | sort -u \
     > /opt/hexsim/runtime-packages \
  && echo "runtime packages: $(tr '\n' ' ' < /opt/hexsim/runtime-packages)"
+# marks the end of this stage: docker/build-images keeps it as its layer cache
+LABEL org.hexsim.stage=build
 
 FROM ${BASE}
 ENV DEBIAN_FRONTEND=noninteractive LANG=C.UTF-8
