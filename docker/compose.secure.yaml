@@ -4,7 +4,7 @@
 #
 #   hexsim security init "$PWD/sec" --hosts 198.18.10.10,198.18.10.11,198.18.10.12,198.18.10.13,198.18.10.14
 #   HEXSIM_SECURITY=$PWD/sec HEXSIM_RUN_ID=demo \
-#     docker compose -p hexsim -f docker/compose.yaml -f docker/compose.secure.yaml up --abort-on-container-exit
+#     docker compose -p hexsim -f docker/compose.yaml -f docker/compose.secure.yaml up
 #
 # The set is mounted read-only at the same path in every container, since each
 # SERVICE.xml names its certificates and keys by absolute paths into the set.

@@ -5,9 +5,14 @@
 # other four as unicast peers.
 #
 #   docker build -f docker/Dockerfile -t hexsim:0.1 .      # from the repository root
-#   HEXSIM_RUN_ID=demo docker compose -p hexsim -f docker/compose.yaml up --abort-on-container-exit
+#   HEXSIM_RUN_ID=demo docker compose -p hexsim -f docker/compose.yaml up
+#   docker compose -p hexsim -f docker/compose.yaml ps -a   # every container's exit status
 #   docker compose -p hexsim -f docker/compose.yaml cp logger:/out/demo ./demo
 #   docker compose -p hexsim -f docker/compose.yaml down -v
+#
+# `up` returns once every container has exited (none restarts). Not
+# --abort-on-container-exit: the first service to finish would stop the others
+# while the logger may still be writing.
 #
 # With podman (Debian 12's podman-compose ignores ipam and ipv4_address):
 #   docker/build-images && HEXSIM_RUN_ID=demo docker/compose-podman -p hexsim up
