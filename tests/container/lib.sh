@@ -37,6 +37,8 @@ ct_remove_project() {
   [ -z "$names" ] || podman network rm -f $names > /dev/null 2>&1
   names=$(podman volume ls -q --filter "$label" 2>/dev/null)
   [ -z "$names" ] || podman volume rm -f $names > /dev/null 2>&1
+  # the CNI host-local IPAM's state of the project's network, which podman 4.3 leaves
+  rm -rf "/var/lib/cni/networks/$1_"*
 }
 
 # remove the projects of earlier container tests whose process is gone
@@ -44,7 +46,8 @@ ct_remove_stale() {
   local p pid
   for p in $( { podman ps -a --format '{{index .Labels "io.podman.compose.project"}}'
                 podman network ls --format '{{index .Labels "io.podman.compose.project"}}'
-                podman volume ls --format '{{index .Labels "io.podman.compose.project"}}'; } 2>/dev/null |
+                podman volume ls --format '{{index .Labels "io.podman.compose.project"}}'
+                ls /var/lib/cni/networks | sed -n 's/_hexsim$//p'; } 2>/dev/null |
               grep -E '^hxct[0-9]+$' | sort -u); do
     pid=${p#hxct}
     kill -0 "$pid" 2>/dev/null || ct_remove_project "$p"
