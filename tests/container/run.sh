@@ -35,6 +35,12 @@ for s in "${CT_SERVICES[@]}"; do
   [ "${CT_RC[$s]}" = 0 ] || fail "the $s container exited ${CT_RC[$s]}"
 done
 out=$(ct_out "$id")
+if [ "$variant" = secure ]; then
+  for s in "${CT_SERVICES[@]}"; do
+    podman inspect --format '{{join .Config.Cmd " "}}' "$(ct_name "$s")" | grep -q -- "--secure $TMP/sec" ||
+      fail "the $s container did not run with --secure $TMP/sec"
+  done
+fi
 podman logs "$(ct_name clock)" 2>&1 | grep -q "completed" || fail "no 'completed' line from the clock"
 grep -q '"status": "completed"' "$out/summary.json" 2>/dev/null || fail "summary.json on the volume does not say completed"
 check_steps "$out/state.csv" 0 10 $((duration * 1000))
