@@ -35,7 +35,8 @@
  * that does not is frozen or stuck, and the run must end within the deadline + 2 s */
 #define GRACE_ABORT_TERM 0.3    /* s after the abort was seen before SIGCONT and SIGTERM */
 #define GRACE_ABORT_KILL 0.8    /* s after it before SIGKILL */
-#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's: time to write every row it acknowledged */
+#define GRACE_ABORT_KILL_LOGGER 1.8 /* s, the logger's and the clock's: time to write every row
+                                     * acknowledged, and to see the others leave */
 
 static const char *const service_names[N_SERVICES] = {"logger", "plant", "arm", "controller", "clock"};
 
@@ -62,6 +63,7 @@ typedef struct {
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
   svc_args svc;                 /* the options the services take, checked as they check them */
+  char instance[17];            /* this launch of the run, 16 hex digits (the clock's --instance) */
 } run_opts;
 
 /* what the launcher knows of the run */
@@ -379,6 +381,8 @@ static void clock_args(cli_proc *p, run_opts *o)
     cli_proc_arg(p, "--deadline");
     cli_proc_arg(p, (char *)o->deadline);
   }
+  cli_proc_arg(p, "--instance");
+  cli_proc_arg(p, o->instance);
 }
 
 /* find a command word without a slash on PATH, like the shell; 0, or -1 */
@@ -476,11 +480,26 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
 }
 
 /* the DDS side of the launcher: a reader of RunStatus in the run's partition */
-static dds_entity_t status_reader(const svc_args *a, dds_entity_t *pp)
+static dds_entity_t status_reader(const svc_args *a, dds_entity_t pp)
 {
-  *pp = svc_participant(a, "launcher");
-  dds_entity_t topic = svc_topic(a, *pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
-  return svc_reader(a, *pp, topic, SVC_QOS_STATE, NULL);
+  dds_entity_t topic = svc_topic(a, pp, &hexsim_RunStatus_desc, "hexsim_RunStatus", SVC_QOS_STATE);
+  return svc_reader(a, pp, topic, SVC_QOS_STATE, NULL);
+}
+
+/* with the clock elsewhere: the launch's instance from the first RunParams of the run id, and
+ * then the RunStatus reader of that launch (*rd, once known) */
+static void find_launch(svc_args *a, dds_entity_t pp, dds_entity_t rd_params, dds_entity_t *rd)
+{
+  void *ptr[1] = {NULL};
+  dds_sample_info_t info;
+  while (*rd == 0 && dds_take(rd_params, ptr, &info, 1, 1) > 0) {
+    const hexsim_RunParams *rp = ptr[0];
+    if (info.valid_data && strcmp(rp->run_id, a->run_id) == 0 && rp->instance != 0) {
+      a->instance = rp->instance;
+      *rd = status_reader(a, pp);
+    }
+    dds_return_loan(rd_params, ptr, 1);
+  }
 }
 
 /* take any new RunStatus into the watch */
@@ -548,11 +567,12 @@ static void supervise(cli_proc *procs, int n, run_watch *w)
     termed = 1;
     cli_proc_signal_all(procs, n, SIGTERM);
   }
-  /* after an abort, what is frozen or stuck is killed, the logger last */
+  /* after an abort, what is frozen or stuck is killed; the logger and the clock last, which still
+   * write the files and see the others leave */
   if (!others_killed && since_abort > GRACE_ABORT_KILL) {
     others_killed = 1;
     for (int i = 0; i < n; i++)
-      if (strcmp(procs[i].name, "logger") != 0)
+      if (strcmp(procs[i].name, "logger") != 0 && strcmp(procs[i].name, "clock") != 0)
         cli_proc_signal_all(&procs[i], 1, SIGKILL);
   }
   if (!killed && (since_stop > GRACE_KILL || since_death > GRACE_AFTER_DEATH + GRACE_KILL ||
@@ -728,7 +748,16 @@ static int launch(run_opts *o, const hx_scenario *sc)
   a.domain = o->svc.domain;
   a.dds_config = o->dds_config;
   a.secure = o->secure;
-  dds_entity_t pp, rd = status_reader(&a, &pp);
+  /* the launch's instance: drawn here and handed to the clock, or, with the clock elsewhere, read
+   * from its RunParams (the RunStatus reader follows once it is known) */
+  dds_entity_t pp = svc_participant(&a, "launcher"), rd = 0, rd_params = 0;
+  if (runs_here(o, "clock")) {
+    a.instance = o->svc.instance;
+    rd = status_reader(&a, pp);
+  } else {
+    rd_params = svc_reader_of(&a, pp, &hexsim_RunParams_desc, "hexsim_RunParams", SVC_QOS_STATE,
+                              NULL, NULL);
+  }
   run_watch w;
   memset(&w, 0, sizeof w);
   w.t_start = cli_now();
@@ -750,13 +779,17 @@ static int launch(run_opts *o, const hx_scenario *sc)
     }
   while (cli_proc_running(procs, n) > 0) {
     cli_proc_reap(procs, n);
-    poll_status(rd, &w, o->run_id);
+    if (rd == 0)
+      find_launch(&a, pp, rd_params, &rd);
+    if (rd != 0)
+      poll_status(rd, &w, o->run_id);
     show_progress(&w, sc, o->quiet);
     supervise(procs, n, &w);
     usleep(20000);
   }
   cli_proc_end_groups(procs, n);
-  poll_status(rd, &w, o->run_id);
+  if (rd != 0)
+    poll_status(rd, &w, o->run_id);
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
   svc_participant_delete(pp);
@@ -807,6 +840,8 @@ int cli_run_main(int argc, char **argv)
     return CLI_EXIT_INPUT;
   if (!o.controller_cmd && cli_controller(&sc, &o.sets) != 0)
     return CLI_EXIT_INPUT;
+  o.svc.instance = svc_new_instance();
+  snprintf(o.instance, sizeof o.instance, "%016llx", (unsigned long long)o.svc.instance);
   if (o.run_id_arg)
     snprintf(o.run_id, sizeof o.run_id, "%s", o.run_id_arg);   /* checked: at most 63 characters */
   else
