@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# SIGKILL of the controller mid-run: `hexsim run` exits non-zero within 3 s,
-# naming the controller; no service is left behind; every CSV line is complete.
+# SIGKILL of the controller mid-run: `hexsim run` exits non-zero within the documented bound
+# (the step deadline, 5 s by default, + 2 s: docs/running.md), # naming the controller;
+# no service is left behind; every CSV line is complete.
 source "$(dirname "$0")/lib.sh"
 
 id=$(run_id kill)
@@ -37,7 +38,7 @@ t1=$(now)
 elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
 echo "hexsim run exited $rc, $elapsed s after SIGKILL of the controller"
 [ "$rc" -ne 0 ] || fail "hexsim run exited 0 after the controller was killed"
-awk -v e="$elapsed" 'BEGIN { exit !(e < 3.0) }' || fail "took $elapsed s to exit (limit 3 s)"
+awk -v e="$elapsed" 'BEGIN { exit !(e < 7.0) }' || fail "took $elapsed s to exit (limit: deadline 5 s + 2 s)"
 grep -q "controller" "$TMP/stderr" || fail "the error output does not name the controller"
 grep -i "abort" "$TMP/stderr" | head -3
 grep -q '"status": "aborted"' "$out/summary.json" || fail "summary.json does not say aborted"
