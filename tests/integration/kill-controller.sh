@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SIGKILL of the controller mid-run: `hexsim run` exits non-zero within the documented bound
-# (the step deadline, 5 s by default, + 2 s: docs/running.md), # naming the controller;
+# (the step deadline, 5 s by default, + 2 s: docs/running.md), naming the controller;
 # no service is left behind; every CSV line is complete.
 source "$(dirname "$0")/lib.sh"
 
