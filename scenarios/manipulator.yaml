@@ -78,7 +78,7 @@ plant:
   k_r: 0.05                       # N m s/rad (our estimate)
   wind: [0, 0, 0]                 # m/s, NED
   coupling: full                  # the exact equations of MODEL.md section 4
-  arm_hold: zoh
+  arm_hold: exact                 # mass properties from the joints at every instant the integrator asks for
   rotors:
     geometry:                     # the paper's hexacopter, as in paper-table7.yaml
       - {angle: 0, spin: 1}

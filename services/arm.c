@@ -1,9 +1,10 @@
 /* hexsim-arm: the arm as a disturbance generator over DDS.
  *
  * A thin adapter over common/sim/hx_armsim (docs/protocol.md). The arm's motion
- * is prescribed, so it computes the mass properties of every granted step
- * ahead of the plant and sends them in batches (ArmMassProps: one sample for
- * all the steps a grant opens, at most MAX_BATCH). For each batch of the
+ * is prescribed, so it computes the joints' motion over every granted step
+ * (angles, rates, accelerations at both ends) ahead of the plant and sends
+ * it in batches (ArmMotion: one sample for all the steps a grant opens, at
+ * most MAX_BATCH); the plant evaluates the mass properties from it. For each batch of the
  * plant's records (PlantRecords: they carry the vehicle's motion at the logged
  * steps) it answers with one batch of its own records (ArmStates): joints,
  * mass properties and the disturbance wrench at each logged step, which only
@@ -19,36 +20,36 @@
 typedef struct {
   svc_peer peer;                 /* protocol side */
   dds_entity_t rd_rec;           /* PlantRecords reader */
-  dds_entity_t wr_mp;            /* ArmMassProps writer */
+  dds_entity_t wr_mp;            /* ArmMotion writer */
   dds_entity_t wr_arm;           /* ArmStates writer */
-  int64_t mp_next;               /* next step whose mass properties are to be sent */
+  int64_t mp_next;               /* next step whose motion is to be sent */
   int64_t rec_next;              /* next PlantRecord step expected */
   int64_t rec_last;              /* step of the last PlantRecord taken, -1 before */
   svc_pin pin_rec;               /* the plant's PlantRecords writer */
   hx_plant_record recs[hexsim_MAX_BATCH];   /* one PlantRecords batch as taken */
-  hexsim_MassProps batch[hexsim_MAX_BATCH]; /* the sequence buffer of one ArmMassProps sample */
+  hexsim_JointMotion batch[hexsim_MAX_BATCH]; /* the sequence buffer of one ArmMotion sample */
   hexsim_ArmState states[hexsim_MAX_BATCH];  /* the sequence buffer of one ArmStates sample */
 } armsvc;
 
-/* compute and write the mass properties of steps mp_next..last in one sample (lock held); 0 or -1 */
+/* compute and write the motion of steps mp_next..last in one sample (lock held); 0 or -1 */
 static int arm_write_batch(armsvc *s, int64_t last)
 {
-  hexsim_ArmMassProps b;
+  hexsim_ArmMotion b;
   dds_return_t rc;
   uint32_t n = (uint32_t)(last - s->mp_next + 1);
   memset(&b, 0, sizeof(b));
   snprintf(b.run_id, sizeof(b.run_id), "%s", s->peer.args->run_id);
   b.step = s->mp_next;
   for (uint32_t j = 0; j < n; j++) {
-    hx_massprops mp;
-    hx_armsim_massprops(&s->peer.sc, s->mp_next + (int64_t)j, &mp);
-    svc_mp_to(&mp, &s->batch[j]);
+    hx_arm_motion m;
+    hx_armsim_motion(&s->peer.sc, s->mp_next + (int64_t)j, &m);
+    svc_motion_to(&m, &s->batch[j]);
   }
-  b.mp._buffer = s->batch;
-  b.mp._length = b.mp._maximum = n;
-  b.mp._release = false;
+  b.motion._buffer = s->batch;
+  b.motion._length = b.motion._maximum = n;
+  b.motion._release = false;
   if ((rc = dds_write(s->wr_mp, &b)) < 0) {
-    svc_peer_fail(&s->peer, "writing ArmMassProps %lld: %s", (long long)b.step, dds_strretcode(-rc));
+    svc_peer_fail(&s->peer, "writing ArmMotion %lld: %s", (long long)b.step, dds_strretcode(-rc));
     return -1;
   }
   s->mp_next += n;
@@ -89,7 +90,7 @@ static int arm_answer_batch(armsvc *s, const hexsim_PlantRecords *b, const dds_s
   return 0;
 }
 
-/* acknowledge: done through k when the mass properties through k are out and so is the record
+/* acknowledge: done through k when the motion through k is out and so is the record
  * of every logged step <= k (lock held) */
 static void arm_progress(armsvc *s)
 {
@@ -99,14 +100,14 @@ static void arm_progress(armsvc *s)
     d = r;
   if (d > s->peer.done)
     svc_peer_done(&s->peer, d);
-  /* held back by the plant's records (the mass properties only wait for the clock's grant) */
+  /* held back by the plant's records (the motion only waits for the clock's grant) */
   if (by_records && d < s->peer.steps - 1)
     svc_peer_wait_for(&s->peer, "plant", "PlantRecords", s->rec_next);
   else
     svc_peer_wait(&s->peer, NULL);
 }
 
-/* pump: the mass properties as far as granted, in batches (lock held) */
+/* pump: the motion as far as granted, in batches (lock held) */
 static void arm_pump(void *arg)
 {
   armsvc *s = arg;
@@ -145,13 +146,13 @@ static int arm_endpoints(armsvc *s)
   dds_entity_t pp = s->peer.pp;
   int depth = SVC_DEPTH(s->peer.window);
   svc_match m[3];
-  s->wr_mp = svc_writer_of(a, pp, &hexsim_ArmMassProps_desc, "hexsim_ArmMassProps",
+  s->wr_mp = svc_writer_of(a, pp, &hexsim_ArmMotion_desc, "hexsim_ArmMotion",
                            SVC_QOS_STREAM, depth);
   s->wr_arm = svc_writer_of(a, pp, &hexsim_ArmStates_desc, "hexsim_ArmStates",
                             SVC_QOS_STREAM, depth);
   s->rd_rec = svc_reader_of(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
                             SVC_QOS_STREAM, arm_on_rec, s);
-  m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMassProps"};
+  m[0] = (svc_match){s->wr_mp, 1, {"plant", NULL}, "ArmMotion"};
   m[1] = (svc_match){s->wr_arm, 1, {"logger", NULL}, "ArmStates"};
   m[2] = (svc_match){s->rd_rec, 0, {"plant", NULL}, "PlantRecords"};
   return svc_peer_ready(&s->peer, m, 3);
@@ -162,8 +163,8 @@ int main(int argc, char **argv)
   svc_args a;
   armsvc *s;
   int r = svc_args_parse(&a, argc, argv, 0,
-                         "The hexsim arm: joint trajectories, composite mass properties\n"
-                         "(ArmMassProps, ahead of the plant) and the logged ArmStates with the\n"
+                         "The hexsim arm: joint trajectories, their motion over each step\n"
+                         "(ArmMotion, ahead of the plant) and the logged ArmStates with the\n"
                          "disturbance wrench.");
   if (r)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;

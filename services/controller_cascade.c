@@ -9,7 +9,7 @@
  *
  * use_massprops (`cascade: {use_massprops: true}`, or --massprops, which overrides the
  * scenario) feeds the arm's mass properties forward, with the arm's mass properties of step k computed here by
- * hx_armsim_massprops, the very function the arm calls for its ArmMassProps samples (the arm's
+ * hx_armsim_massprops (those at t_k of the motion the arm sends as ArmMotion; the arm's
  * motion is prescribed by the scenario), rather than read from that topic: the start-up
  * barrier makes only the arm's writer match the plant (docs/controllers.md, "Mass properties"). */
 #include "svc_ctl.h"

@@ -1,14 +1,14 @@
 /* hexsim-plant: the vehicle's equations of motion over DDS.
  *
  * A thin adapter over common/sim/hx_plantsim (docs/protocol.md). Step k needs
- * the grant, the arm's mass properties of step k (ArmMassProps, batched) and,
+ * the grant, the arm's joint motion over step k (ArmMotion, batched) and,
  * where the held command runs out, the ActuatorCommand that starts at k; it
  * integrates [t_k, t_k+1] and writes what hx_plantsim says is due: the state
  * at t_k+1 for the controller (VehicleState, only where the next command
  * starts, and only once that step is granted: the plant answers a command
  * with the next state the controller needs), and the log records of the
  * logged steps and of the final state (PlantRecords, in batches). The start
- * (initial state, hover trim) waits for step 0's grant and mass properties. */
+ * (initial state, hover trim) waits for step 0's grant and motion. */
 #include "svc.h"
 
 #include <stdio.h>
@@ -23,22 +23,22 @@
 typedef enum {
   PLANT_STEPPED = 0,   /* it did a step: go on */
   PLANT_NO_COMMAND,    /* the step needs a command that has not come yet */
-  PLANT_NO_WINDOW,     /* the step is not granted, or its mass properties have not come */
+  PLANT_NO_WINDOW,     /* the step is not granted, or its motion has not come */
   PLANT_STOPPED        /* the run is over, or the plant failed */
 } plant_wait;
 
 typedef struct {
   svc_peer peer;                       /* protocol side */
-  dds_entity_t rd_mp;                  /* ArmMassProps reader */
+  dds_entity_t rd_mp;                  /* ArmMotion reader */
   dds_entity_t rd_cmd;                 /* ActuatorCommand reader */
   dds_entity_t wr_state;               /* VehicleState writer (to the controller) */
   dds_entity_t wr_rec;                 /* PlantRecords writer (to the arm and the logger) */
   hx_plantsim sim;                     /* the plant's state and integrator */
-  svc_pin pin_mp;                      /* the arm's ArmMassProps writer */
+  svc_pin pin_mp;                      /* the arm's ArmMotion writer */
   svc_pin pin_cmd;                     /* the controller's ActuatorCommand writer */
-  int64_t mp_next;                     /* next step whose mass properties are expected */
-  hx_massprops mp[SVC_RING];           /* mass properties by step (ring) */
-  hx_massprops mp_in[hexsim_MAX_BATCH]; /* one batch as taken, before it is accepted */
+  int64_t mp_next;                     /* next step whose motion is expected */
+  hx_arm_motion mp[SVC_RING];          /* the arm's motion by step (ring) */
+  hx_arm_motion mp_in[hexsim_MAX_BATCH]; /* one batch as taken, before it is accepted */
   int64_t cmd_next;                    /* step the next command received must start at */
   int64_t cmd_last;                    /* step of the last command accepted, -1 before */
   hx_cmd_msg cmd[SVC_RING];            /* commands by the step they start at (ring), accepted only */
@@ -121,7 +121,7 @@ static int plant_write(plant *p, const hx_plantsim_out *out)
   return plant_queue(p, out);
 }
 
-/* initial state from step 0's mass properties; VehicleState 0 out (lock held) */
+/* initial state from step 0's motion; VehicleState 0 out (lock held) */
 static void plant_start(plant *p)
 {
   hx_plantsim_out out;
@@ -176,15 +176,15 @@ static void plant_pump(void *arg)
     return;
   while ((w = plant_step(p)) == PLANT_STEPPED)
     ;
-  /* whom the plant waits for, should it stay stuck: the controller's command, or the arm's mass
-   * properties (a missing grant is the clock's to know) */
+  /* whom the plant waits for, should it stay stuck: the controller's command, or the arm's
+   * motion (a missing grant is the clock's to know) */
   if (w == PLANT_NO_COMMAND)
     svc_peer_wait_for(&p->peer, "controller", "ActuatorCommand", p->sim.next);
   else if (w == PLANT_NO_WINDOW && p->sim.next >= 0 && p->sim.next <= p->peer.grant &&
            p->sim.next >= p->mp_next)
-    svc_peer_wait_for(&p->peer, "arm", "ArmMassProps", p->mp_next);
+    svc_peer_wait_for(&p->peer, "arm", "ArmMotion", p->mp_next);
   else if (p->sim.next < 0 && p->peer.grant >= 0 && p->mp_next == 0)
-    svc_peer_wait_for(&p->peer, "arm", "ArmMassProps", 0);
+    svc_peer_wait_for(&p->peer, "arm", "ArmMotion", 0);
   else
     svc_peer_wait(&p->peer, NULL);
   if (svc_peer_live(&p->peer) && p->n_pend > 0 &&
@@ -192,19 +192,19 @@ static void plant_pump(void *arg)
     plant_flush(p);
 }
 
-/* one ArmMassProps batch: steps step..step+n-1, in order after the last one; stored only once
+/* one ArmMotion batch: steps step..step+n-1, in order after the last one; stored only once
  * the whole batch is valid (lock held) */
-static void plant_take_batch(plant *p, const hexsim_ArmMassProps *b, const dds_sample_info_t *info)
+static void plant_take_batch(plant *p, const hexsim_ArmMotion *b, const dds_sample_info_t *info)
 {
   uint32_t n;
-  if (!svc_take_mp(&p->peer, &p->pin_mp, b, info, p->mp_next, p->mp_in, &n))
+  if (!svc_take_motion(&p->peer, &p->pin_mp, b, info, p->mp_next, p->mp_in, &n))
     return;
   for (uint32_t j = 0; j < n; j++)
     p->mp[(b->step + (int64_t)j) % SVC_RING] = p->mp_in[j];
   p->mp_next += n;
 }
 
-/* listener: ArmMassProps batches (a sequence, so taken on loan) */
+/* listener: ArmMotion batches (a sequence, so taken on loan) */
 static void plant_on_mp(dds_entity_t rd, void *arg)
 {
   plant *p = arg;
@@ -260,13 +260,13 @@ static int plant_endpoints(plant *p)
                               SVC_QOS_STREAM, depth);
   p->wr_rec = svc_writer_of(a, pp, &hexsim_PlantRecords_desc, "hexsim_PlantRecords",
                             SVC_QOS_STREAM, depth);
-  p->rd_mp = svc_reader_of(a, pp, &hexsim_ArmMassProps_desc, "hexsim_ArmMassProps",
+  p->rd_mp = svc_reader_of(a, pp, &hexsim_ArmMotion_desc, "hexsim_ArmMotion",
                            SVC_QOS_STREAM, plant_on_mp, p);
   p->rd_cmd = svc_reader_of(a, pp, &hexsim_ActuatorCommand_desc, "hexsim_ActuatorCommand",
                             SVC_QOS_STREAM, plant_on_cmd, p);
   m[0] = (svc_match){p->wr_state, 1, {"controller", NULL}, "VehicleState"};
   m[1] = (svc_match){p->wr_rec, 1, {"arm", "logger", NULL}, "PlantRecords"};
-  m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMassProps"};
+  m[2] = (svc_match){p->rd_mp, 0, {"arm", NULL}, "ArmMotion"};
   m[3] = (svc_match){p->rd_cmd, 0, {"controller", NULL}, "ActuatorCommand"};
   return svc_peer_ready(&p->peer, m, 4);
 }

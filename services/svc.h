@@ -282,9 +282,9 @@ int svc_take_vehicle(svc_peer *p, svc_pin *pin, const hexsim_VehicleState *s,
 /* an ActuatorCommand */
 int svc_take_cmd(svc_peer *p, svc_pin *pin, const hexsim_ActuatorCommand *s,
                  const dds_sample_info_t *info, int64_t expect, int64_t last, hx_cmd_msg *cmd);
-/* an ArmMassProps batch: steps expect.. in order; out holds MAX_BATCH */
-int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
-                const dds_sample_info_t *info, int64_t expect, hx_massprops *out, uint32_t *n);
+/* an ArmMotion batch: steps expect.. in order; out holds MAX_BATCH */
+int svc_take_motion(svc_peer *p, svc_pin *pin, const hexsim_ArmMotion *b,
+                    const dds_sample_info_t *info, int64_t expect, hx_arm_motion *out, uint32_t *n);
 /* a PlantRecords batch: the record steps from expect on (hx_msg_record_next); out holds MAX_BATCH */
 int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
                      const dds_sample_info_t *info, int64_t expect, int64_t last,
@@ -312,6 +312,10 @@ void svc_record_from(const hexsim_PlantRecord *s, hx_plant_record *m);
 void svc_mp_to(const hx_massprops *m, hexsim_MassProps *s);
 /* mass properties from MassProps (IDL) */
 void svc_mp_from(const hexsim_MassProps *s, hx_massprops *m);
+/* JointMotion (an element of ArmMotion) from a step's joint motion */
+void svc_motion_to(const hx_arm_motion *m, hexsim_JointMotion *s);
+/* a step's joint motion from a JointMotion element */
+void svc_motion_from(const hexsim_JointMotion *s, hx_arm_motion *m);
 /* ArmState (an element of ArmStates) from an arm record */
 void svc_arm_to(const hx_arm_msg *m, hexsim_ArmState *s);
 /* arm record from an ArmState element */

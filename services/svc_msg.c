@@ -136,6 +136,26 @@ void svc_mp_from(const hexsim_MassProps *s, hx_massprops *m)
   SVC_COPY(m->h_rel_dot, s->h_rel_dot);
 }
 
+void svc_motion_to(const hx_arm_motion *m, hexsim_JointMotion *s)
+{
+  SVC_COPY(s->q0, m->q0);
+  SVC_COPY(s->qd0, m->qd0);
+  SVC_COPY(s->qdd0, m->qdd0);
+  SVC_COPY(s->q1, m->q1);
+  SVC_COPY(s->qd1, m->qd1);
+  SVC_COPY(s->qdd1, m->qdd1);
+}
+
+void svc_motion_from(const hexsim_JointMotion *s, hx_arm_motion *m)
+{
+  SVC_COPY(m->q0, s->q0);
+  SVC_COPY(m->qd0, s->qd0);
+  SVC_COPY(m->qdd0, s->qdd0);
+  SVC_COPY(m->q1, s->q1);
+  SVC_COPY(m->qd1, s->qd1);
+  SVC_COPY(m->qdd1, s->qdd1);
+}
+
 void svc_arm_to(const hx_arm_msg *m, hexsim_ArmState *s)
 {
   memset(s, 0, sizeof(*s));

@@ -106,22 +106,22 @@ static hx_val_reason svc_val_length(uint32_t n)
   return n >= 1 && n <= hexsim_MAX_BATCH ? HX_VAL_OK : HX_VAL_RANGE;
 }
 
-int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
-                const dds_sample_info_t *info, int64_t expect, hx_massprops *out, uint32_t *n)
+int svc_take_motion(svc_peer *p, svc_pin *pin, const hexsim_ArmMotion *b,
+                    const dds_sample_info_t *info, int64_t expect, hx_arm_motion *out, uint32_t *n)
 {
   hx_val_reason r = SVC_VAL_RUN(p, b);
-  *n = b->mp._length;
+  *n = b->motion._length;
   if (r == HX_VAL_OK)
     r = svc_val_length(*n);
   for (uint32_t j = 0; r == HX_VAL_OK && j < *n; j++) {
-    svc_mp_from(&b->mp._buffer[j], &out[j]);
-    r = hx_validate_massprops(&out[j]);
+    svc_motion_from(&b->motion._buffer[j], &out[j]);
+    r = hx_validate_motion(&p->sc, &out[j]);
   }
   if (r == HX_VAL_OK && (b->step < 0 || b->step + (int64_t)*n > p->steps))
     r = HX_VAL_RANGE;
   if (r == HX_VAL_OK)
     r = hx_validate_step(b->step, expect, expect - 1);   /* every step comes once, in order */
-  return SVC_VAL_END(p, pin, info, "ArmMassProps", b->step, r);
+  return SVC_VAL_END(p, pin, info, "ArmMotion", b->step, r);
 }
 
 /* one plant record of a run of N steps: its state of its step, and the command in force over

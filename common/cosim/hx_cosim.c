@@ -45,31 +45,31 @@ static void cosim_deliver(const hx_scenario *sc, cosim *c, const hx_plantsim_out
   }
 }
 
-/* step k: the controller where a command starts, the arm's mass properties, the plant; 0 or -1 */
+/* step k: the controller where a command starts, the arm's motion over the step, the plant; 0 or -1 */
 static int cosim_step(const hx_scenario *sc, cosim *c, int64_t k, char *err, size_t errlen)
 {
-  hx_massprops mp;
+  hx_arm_motion m;
   hx_plantsim_out out;
   if (hx_plantsim_needs_command(&c->plant) &&
       hx_ctlsim_update(sc, &c->ctl, &c->to_ctl, &c->cmd, err, errlen) < 0)
     return -1;
-  hx_armsim_massprops(sc, k, &mp);
-  if (hx_plantsim_step(sc, &c->plant, &c->cmd, &mp, &out, err, errlen) < 0)
+  hx_armsim_motion(sc, k, &m);
+  if (hx_plantsim_step(sc, &c->plant, &c->cmd, &m, &out, err, errlen) < 0)
     return -1;
   cosim_deliver(sc, c, &out);
   return 0;
 }
 
-/* start: step 0's mass properties, the plant's initial state; 0 or -1 */
+/* start: step 0's motion, the plant's initial state; 0 or -1 */
 static int cosim_start(const hx_scenario *sc, cosim *c, char *err, size_t errlen)
 {
-  hx_massprops mp0;
+  hx_arm_motion m0;
   hx_plantsim_out out;
   hx_ctlsim_init(sc, &c->ctl);
   if (hx_plantsim_init(sc, &c->plant, err, errlen) < 0)
     return -1;
-  hx_armsim_massprops(sc, 0, &mp0);
-  if (hx_plantsim_start(sc, &c->plant, &mp0, &out, err, errlen) < 0)
+  hx_armsim_motion(sc, 0, &m0);
+  if (hx_plantsim_start(sc, &c->plant, &m0, &out, err, errlen) < 0)
     return -1;
   cosim_deliver(sc, c, &out);
   return 0;

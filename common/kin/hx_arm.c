@@ -255,6 +255,39 @@ void hx_arm_massprops(const hx_arm_cfg *cfg, const double *q, const double *qd,
   hx_arm_massprops_kin(cfg, &kin, mp);
 }
 
+//---------------------------------- motion over a step --------------------------------------------
+
+/* y(s) = y0 + h v0 s + h^2 a0 s^2 / 2 + c3 s^3 + c4 s^4 + c5 s^5 on [0, 1]: the coefficients
+ * follow from the misfits of the quadratic Taylor part at s = 1 (D value, V rate, A acceleration,
+ * all in units of s), so that y, y' and y'' meet the far end exactly */
+static void hermite5(double y0, double v0, double a0, double y1, double v1, double a1, double h,
+                     double s, double *y, double *yd, double *ydd)
+{
+  double hv0 = h * v0, ha0 = h * h * a0;
+  double D = y1 - y0 - hv0 - 0.5 * ha0, V = h * v1 - hv0 - ha0, A = h * h * a1 - ha0;
+  double c3 = 10 * D - 4 * V + 0.5 * A, c4 = -15 * D + 7 * V - A, c5 = 6 * D - 3 * V + 0.5 * A;
+  double s2 = s * s;
+  *y = y0 + s * (hv0 + s * (0.5 * ha0 + s * (c3 + s * (c4 + s * c5))));
+  *yd = (hv0 + s * (ha0 + s2 * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / h;
+  *ydd = (ha0 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / (h * h);
+}
+
+void hx_arm_motion_at(const hx_arm_motion *m, int n, double h, double s, double *q, double *qd,
+                      double *qdd)
+{
+  int end = s >= 1.0;
+  for (int j = 0; j < n && j < HX_MAX_JOINTS; j++) {
+    if (s <= 0.0 || end || !(h > 0)) {
+      q[j] = end ? m->q1[j] : m->q0[j];
+      qd[j] = end ? m->qd1[j] : m->qd0[j];
+      qdd[j] = end ? m->qdd1[j] : m->qdd0[j];
+    } else {
+      hermite5(m->q0[j], m->qd0[j], m->qdd0[j], m->q1[j], m->qd1[j], m->qdd1[j], h, s, &q[j],
+               &qd[j], &qdd[j]);
+    }
+  }
+}
+
 //---------------------------------- disturbance wrench --------------------------------------------
 
 /* force and moment about O that the arm exerts on the airframe, in B (Newton-Euler of the arm) */

@@ -67,6 +67,19 @@ typedef struct {
   double h_rel_dot[3];  /* kg m^2/s^2, dh_rel/dt in B */
 } hx_massprops;
 
+/* The joints over one step [t_k, t_k + h]: angles (rad), rates (rad/s) and accelerations
+ * (rad/s^2) at both ends, each taken from inside the step (at t_k the limit from after it, at
+ * t_k + h from before it), so a motion that starts or stops at a step boundary is seen on the
+ * side where it runs. n_joints entries of each are used. */
+typedef struct {
+  double q0[HX_MAX_JOINTS];    /* rad, angles at t_k */
+  double qd0[HX_MAX_JOINTS];   /* rad/s, rates at t_k */
+  double qdd0[HX_MAX_JOINTS];  /* rad/s^2, accelerations at t_k */
+  double q1[HX_MAX_JOINTS];    /* rad, angles at t_k + h */
+  double qd1[HX_MAX_JOINTS];   /* rad/s, rates at t_k + h */
+  double qdd1[HX_MAX_JOINTS];  /* rad/s^2, accelerations at t_k + h */
+} hx_arm_motion;
+
 /* Pose and rates of every arm body at one instant, in B. */
 typedef struct {
   double r[HX_MAX_BODIES][3];     /* m, body CG */
@@ -98,6 +111,12 @@ void hx_arm_massprops_kin(const hx_arm_cfg *cfg, const hx_arm_kin *kin, hx_massp
  * (NULL q, qd or qdd: zero) */
 void hx_arm_massprops(const hx_arm_cfg *cfg, const double *q, const double *qd,
                       const double *qdd, hx_massprops *mp);
+
+/* joints at fraction s of a step of h s (0..1) of motion m (n joints): the quintic Hermite
+ * interpolant matching angle, rate and acceleration at both ends, and its two derivatives;
+ * the ends themselves exactly at s <= 0 and s >= 1 */
+void hx_arm_motion_at(const hx_arm_motion *m, int n, double h, double s, double *q, double *qd,
+                      double *qdd);
 
 /* force (N) and moment about O (N m) that the arm exerts on the airframe, in B,
  * given the airframe's motion: a_o the inertial acceleration of O minus gravity

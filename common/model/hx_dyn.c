@@ -45,14 +45,38 @@ void hx_dyn_couple(const hx_plant_cfg *cfg, const hx_massprops *sample, const hx
   drop_rates(cfg->coupling, out);
 }
 
-/* mass properties at time t. The first-order hold extrapolates c, J_c and
- * h_rel linearly with the rates published at t0 and keeps the rates; with
- * it, R (J_c w + h_rel) is conserved exactly inside a step of a free body,
- * since the extrapolated J_c and h_rel have exactly the rates the equations
- * use. The coupling mode's rates are dropped first, so a raw sample and a
- * coupled one give the same result: quasi-static moves c but holds J_c. */
+/* 1 if the mass properties at t come from the arm's motion (an exact hold of a moving arm) */
+static int from_motion(const hx_plant_cfg *cfg, const hx_plant_input *in)
+{
+  return cfg->arm_hold == HX_HOLD_EXACT && in->arm && cfg->coupling != HX_COUPLING_NONE;
+}
+
+/* the joints at t, interpolated over the step (q, qd, qdd of n_joints each, in key) */
+static void joints_at(const hx_plant_input *in, double t, double key[3 * HX_MAX_JOINTS])
+{
+  int n = in->arm->n_joints;
+  double s = in->dt > 0 ? (t - in->t0) / in->dt : 0.0;
+  memset(key, 0, sizeof(double) * 3 * HX_MAX_JOINTS);
+  hx_arm_motion_at(&in->motion, n, in->dt, s, key, key + HX_MAX_JOINTS, key + 2 * HX_MAX_JOINTS);
+}
+
+/* mass properties at time t. Exact: from the joints at t (interpolated by the quintic that
+ * matches angle, rate and acceleration at both ends of the step, so the rates are those of
+ * the interpolated motion itself), the coupling mode's rates dropped. The first-order hold
+ * extrapolates c, J_c and h_rel linearly with the rates published at t0 and keeps the rates;
+ * with it, R (J_c w + h_rel) is conserved exactly inside a step of a free body, since the
+ * extrapolated J_c and h_rel have exactly the rates the equations use. The coupling mode's
+ * rates are dropped first, so a raw sample and a coupled one give the same result:
+ * quasi-static moves c but holds J_c. */
 void hx_dyn_massprops_at(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, hx_massprops *mp)
 {
+  if (from_motion(cfg, in)) {
+    double key[3 * HX_MAX_JOINTS];
+    joints_at(in, t, key);
+    hx_arm_massprops(in->arm, key, key + HX_MAX_JOINTS, key + 2 * HX_MAX_JOINTS, mp);
+    drop_rates(cfg->coupling, mp);
+    return;
+  }
   *mp = in->mp;
   drop_rates(cfg->coupling, mp);
   if (cfg->arm_hold == HX_HOLD_FOH) {
@@ -61,6 +85,26 @@ void hx_dyn_massprops_at(const hx_plant_cfg *cfg, const hx_plant_input *in, doub
     hx_m3_addscl(mp->J_c, mp->J_c, mp->J_c_dot, tau);
     hx_v3_addscl(mp->h_rel, mp->h_rel, mp->h_rel_dot, tau);
   }
+}
+
+const hx_massprops *hx_dyn_massprops_cached(const hx_plant_cfg *cfg, const hx_plant_input *in,
+                                            double t, hx_dyn_cache *cache)
+{
+  if (!from_motion(cfg, in)) {
+    hx_dyn_massprops_at(cfg, in, t, &cache->mp);
+    cache->valid = 0;
+    return &cache->mp;
+  }
+  double key[3 * HX_MAX_JOINTS];
+  joints_at(in, t, key);
+  if (!cache->valid || cache->arm != in->arm || memcmp(key, cache->key, sizeof(key)) != 0) {
+    hx_arm_massprops(in->arm, key, key + HX_MAX_JOINTS, key + 2 * HX_MAX_JOINTS, &cache->mp);
+    drop_rates(cfg->coupling, &cache->mp);
+    memcpy(cache->key, key, sizeof(key));
+    cache->arm = in->arm;
+    cache->valid = 1;
+  }
+  return &cache->mp;
 }
 
 /* rotation matrix of a quaternion that may have drifted off unit length */
@@ -110,18 +154,16 @@ static int accelerations(const hx_plant_cfg *cfg, const hx_plant_input *in, cons
   return hx_m3_solve_spd(wd, mp->J_c, m_c);
 }
 
-/* state derivative xdot at time t; returns 0, or -1 if the result is not finite */
-int hx_dyn_deriv(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, const double *x,
-                 double *xdot)
+/* state derivative xdot at time t with mass properties mp; 0, or -1 if not finite */
+int hx_dyn_deriv_mp(const hx_plant_cfg *cfg, const hx_plant_input *in, const hx_massprops *mp,
+                    const double *x, double *xdot)
 {
   int nx = hx_dyn_nx(cfg);
-  hx_massprops mp;
   double R[9];
 
-  hx_dyn_massprops_at(cfg, in, t, &mp);
   rot_of(R, x + 6);
   hx_v3_copy(xdot, x + 3);
-  if (accelerations(cfg, in, &mp, x, R, xdot + 3, xdot + 10) != 0)
+  if (accelerations(cfg, in, mp, x, R, xdot + 3, xdot + 10) != 0)
     return -1;
   hx_q_deriv(xdot + 6, x + 6, x + 10);
   for (int i = HX_NX_BASE; i < nx; i++)
@@ -131,6 +173,15 @@ int hx_dyn_deriv(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, co
     if (!isfinite(xdot[i]))
       return -1;
   return 0;
+}
+
+/* state derivative xdot at time t; returns 0, or -1 if the result is not finite */
+int hx_dyn_deriv(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, const double *x,
+                 double *xdot)
+{
+  hx_massprops mp;
+  hx_dyn_massprops_at(cfg, in, t, &mp);
+  return hx_dyn_deriv_mp(cfg, in, &mp, x, xdot);
 }
 
 /* derived outputs of state x at time t */
@@ -148,14 +199,22 @@ void hx_dyn_output(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, 
   hx_q_to_m3(R, qn);
   hx_q_to_euler(out->euler, qn);
 
+  /* where O is: from the CG where it is at t, which under a hold is not the held one */
+  hx_massprops mp_t = mp;
+  if (cfg->arm_hold != HX_HOLD_EXACT && in->arm && cfg->coupling != HX_COUPLING_NONE) {
+    hx_plant_cfg exact = *cfg;
+    exact.arm_hold = HX_HOLD_EXACT;
+    hx_dyn_massprops_at(&exact, in, t, &mp_t);
+  }
+
   /* p_O = p_c - R c */
-  hx_m3_mulv(tmp, R, mp.c);
+  hx_m3_mulv(tmp, R, mp_t.c);
   hx_v3_sub(out->p_o, x, tmp);
   out->altitude = -out->p_o[2];
 
   /* v_O = v_c - R (c' + w x c) */
-  hx_v3_cross(tmp, w, mp.c);
-  hx_v3_add(rel, tmp, mp.cd);
+  hx_v3_cross(tmp, w, mp_t.c);
+  hx_v3_add(rel, tmp, mp_t.cd);
   hx_m3_mulv(tmp, R, rel);
   hx_v3_sub(out->v_o, x + 3, tmp);
 

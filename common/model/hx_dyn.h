@@ -8,6 +8,11 @@
  *   M_c    = sum (r_i - c) x (0, 0, -T_i) + sum s_i Q_i e_z - k_r w + M_ext.
  * Coupling modes: full (above); quasi-static (J_c', h_rel, h_rel' dropped);
  * none (the arm frozen at the first mass properties the plant is given).
+ * Arm holds: exact (the mass properties and their rates evaluated at every time
+ * the integrator asks for, from the joints interpolated over the step: the
+ * coupling is then as accurate as the integrator); zoh (held at their value at
+ * the step's start: first order in dt); foh (extrapolated linearly by the rates
+ * at the start, the rates held: also first order).
  *
  * State vector x (HX_NX_BASE + n rotors when tau_m > 0):
  *   x[0..2]  p_c, m, composite-CG position in W
@@ -26,7 +31,7 @@
 #define HX_NX_MAX (HX_NX_BASE + HX_MAX_ROTORS)
 
 typedef enum { HX_COUPLING_FULL = 0, HX_COUPLING_QUASI_STATIC, HX_COUPLING_NONE } hx_coupling;
-typedef enum { HX_HOLD_ZOH = 0, HX_HOLD_FOH } hx_hold;
+typedef enum { HX_HOLD_EXACT = 0, HX_HOLD_ZOH, HX_HOLD_FOH } hx_hold;
 
 typedef struct {
   hx_rotor_cfg rotor;     /* rotors, aerodynamic coefficients and the mixer geometry */
@@ -35,14 +40,18 @@ typedef struct {
   double k_r;             /* N m s/rad, linear rotational drag */
   double wind[3];         /* m/s, constant wind velocity in W */
   hx_coupling coupling;   /* how the arm's motion enters the equations */
-  hx_hold arm_hold;       /* mass properties held constant (zoh) or extrapolated by their rates (foh) over a step */
+  hx_hold arm_hold;       /* mass properties over a step: exact (from the joints' motion), held constant (zoh)
+                           * or extrapolated by their rates (foh) */
 } hx_plant_cfg;
 
-/* Inputs held over one macro step [t0, t0 + dt]. */
+/* Inputs over one macro step [t0, t0 + dt]. */
 typedef struct {
   double t0;                          /* s, start of the hold */
+  double dt;                          /* s, length of the step (the motion's interpolation) */
   double omega_cmd[HX_MAX_ROTORS];    /* rad/s, rotor speed commands, already clamped */
   hx_massprops mp;                    /* composite mass properties at t0, after the coupling mode */
+  const hx_arm_cfg *arm;              /* the arm whose joints move by `motion`; NULL: mp is held */
+  hx_arm_motion motion;               /* the joints over the step (used with arm_hold exact) */
   double f_ext[3];                    /* N, external force in B */
   double m_ext[3];                    /* N m, external moment about the composite CG in B */
 } hx_plant_input;
@@ -63,8 +72,28 @@ typedef struct {
 /* length of the state vector for this configuration */
 int hx_dyn_nx(const hx_plant_cfg *cfg);
 
-/* mass properties the equations use at time t: coupling mode applied, held or extrapolated from in->mp */
+/* mass properties the equations use at time t: coupling mode applied; exact (from in->motion),
+ * held or extrapolated from in->mp */
 void hx_dyn_massprops_at(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, hx_massprops *mp);
+
+/* the last mass properties evaluated from a motion, kept for the next evaluation at the same joints */
+typedef struct {
+  int valid;                          /* 1 once mp holds an evaluation */
+  const hx_arm_cfg *arm;              /* the arm it was evaluated for */
+  double key[3 * HX_MAX_JOINTS];      /* rad, rad/s, rad/s^2: the joints mp was evaluated at */
+  hx_massprops mp;                    /* the mass properties there, coupling mode applied */
+} hx_dyn_cache;
+
+/* hx_dyn_massprops_at through a cache: an exact hold re-evaluates the arm only where the
+ * joints differ from the last call's (stages at the same time, a step's end and the next's
+ * start); returns the mass properties, valid until the next call */
+const hx_massprops *hx_dyn_massprops_cached(const hx_plant_cfg *cfg, const hx_plant_input *in,
+                                            double t, hx_dyn_cache *cache);
+
+/* state derivative xdot at time t with mass properties mp (from hx_dyn_massprops_at at t);
+ * returns 0, or -1 if the result is not finite */
+int hx_dyn_deriv_mp(const hx_plant_cfg *cfg, const hx_plant_input *in, const hx_massprops *mp,
+                    const double *x, double *xdot);
 
 /* apply the coupling mode to a fresh sample: quasi-static zeroes J_c', h_rel, h_rel';
  * none replaces it by `frozen` with zero rates */

@@ -1,7 +1,10 @@
 /* hx_integ: one interface over the plant's integrators.
  *
- * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the input u held over each
- * macro step [t0, t0 + dt] (MODEL.md section 5).
+ * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the rotor commands held over
+ * each macro step [t0, t0 + dt] (MODEL.md section 5) and, under the exact arm
+ * hold, the arm's mass properties evaluated at each right-hand side's own time
+ * (through a cache: RK4's two mid-point stages share one evaluation, and a
+ * step's end is the next step's start).
  *
  * CVODE runs the variable-order Adams-Moulton method with fixed-point
  * (functional) iteration, not BDF with Newton, because the plant is not
@@ -52,6 +55,7 @@ struct hx_integ {
   char msg[HX_MSG_MAX];           /* last error, "" if none */
 
   const hx_plant_input *in;       /* input of the step in progress, read by the CVODE rhs */
+  hx_dyn_cache mp_cache;          /* the last mass properties evaluated from the arm's motion */
 
   SUNContext ctx;                 /* CVODE only: SUNDIALS context */
   N_Vector y;                     /* CVODE only: state vector (nx) */
@@ -103,8 +107,9 @@ static void cvode_err_handler(int error_code, const char *module, const char *fu
 static int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data)
 {
   hx_integ *ig = user_data;
-  return hx_dyn_deriv(&ig->pcfg, ig->in, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) == 0
-             ? 0 : 1;
+  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, ig->in, t, &ig->mp_cache);
+  return hx_dyn_deriv_mp(&ig->pcfg, ig->in, mp, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot))
+             == 0 ? 0 : 1;
 }
 
 /* create the CVODE objects: context, vector, fixed-point solver, memory (options, solver attached) */
@@ -256,7 +261,8 @@ static void axpy(double *res, const double *a, const double *b, double s, int n)
 static int rk_rhs(hx_integ *ig, const hx_plant_input *in, double t, const double *x, double *xdot)
 {
   ig->stats.rhs_evals++;
-  if (hx_dyn_deriv(&ig->pcfg, in, t, x, xdot) != 0) {
+  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, in, t, &ig->mp_cache);
+  if (hx_dyn_deriv_mp(&ig->pcfg, in, mp, x, xdot) != 0) {
     set_msg(ig->msg, sizeof(ig->msg), "non-finite derivative at t = %.9g s", t);
     return -1;
   }

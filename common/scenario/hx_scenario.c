@@ -1737,7 +1737,7 @@ static const hx_table arm_tab = TABLE(arm_f, NULL, check_arm);
 /* ------------------------------------------------------------------ plant */
 
 static const char *const coupling_names[] = {"full", "quasi-static", "none", NULL};
-static const char *const hold_names[] = {"zoh", "foh", NULL};
+static const char *const hold_names[] = {"exact", "zoh", "foh", NULL};
 
 /* one rotor of the geometry list, before it is stored in the parallel arrays */
 typedef struct {
@@ -1805,7 +1805,7 @@ static const hx_field plant_f[] = {
   REQ("k_r", FT_NUM, hx_plant_cfg, k_r, CK_NONNEG),
   REQ("wind", FT_VEC3, hx_plant_cfg, wind, CK_NONE),
   OPT("coupling", FT_ENUM, hx_plant_cfg, coupling, CK_NONE, HX_COUPLING_FULL, .names = coupling_names),
-  OPT("arm_hold", FT_ENUM, hx_plant_cfg, arm_hold, CK_NONE, HX_HOLD_ZOH, .names = hold_names),
+  OPT("arm_hold", FT_ENUM, hx_plant_cfg, arm_hold, CK_NONE, HX_HOLD_EXACT, .names = hold_names),
 };
 static const hx_table plant_tab = TABLE(plant_f, NULL, NULL);
 

@@ -75,13 +75,13 @@ static void smoothstep(double x, double *s, double *ds, double *dds)
   *dds = 60 * x * (1 + x * (-3 + 2 * x));
 }
 
-/* sine: offset + A sin(2 pi f tau + phase), tau = t - t0 >= 0 */
-static traj_val eval_sine(const hx_traj *tr, double tau)
+/* sine: offset + A sin(2 pi f tau + phase), tau = t - t0 >= 0; rates only once moving */
+static traj_val eval_sine(const hx_traj *tr, double tau, int moving)
 {
   double w = 2 * HX_PI * tr->freq;
   double arg = w * tau + tr->phase;
   traj_val r = {tr->offset + tr->amplitude * sin(arg), 0, 0};
-  if (tau > 0) {
+  if (moving) {
     r.vd = tr->amplitude * w * cos(arg);
     r.vdd = -tr->amplitude * w * w * sin(arg);
   }
@@ -130,8 +130,8 @@ static traj_val eval_waypoints(const hx_traj *tr, double tau, int n)
   return r;
 }
 
-/* random: the mid-range plus the prepared sinusoids */
-static traj_val eval_random(const hx_traj *tr, double tau)
+/* random: the mid-range plus the prepared sinusoids; rates only once moving */
+static traj_val eval_random(const hx_traj *tr, double tau, int moving)
 {
   traj_val r = {0.5 * (tr->lo + tr->hi), 0, 0};
   for (int k = 0; k < HX_TRAJ_RANDOM_TERMS; k++) {
@@ -139,7 +139,7 @@ static traj_val eval_random(const hx_traj *tr, double tau)
     double arg = w * tau + tr->r_phase[k];
     double a = tr->r_amp[k];
     r.v += a * sin(arg);
-    if (tau > 0) {
+    if (moving) {
       r.vd += a * w * cos(arg);
       r.vdd -= a * w * w * sin(arg);
     }
@@ -153,23 +153,38 @@ static int traj_points(const hx_traj *tr)
   return tr->n < 1 ? 0 : (tr->n > HX_TRAJ_MAX_POINTS ? HX_TRAJ_MAX_POINTS : tr->n);
 }
 
-/* value, rate and acceleration at time t (any of the outputs may be NULL) */
-void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vdd)
+/* value, rate and acceleration at t, the rates from after t (from_before 0) or from before it.
+ * Before t0 the function holds its t0 value with zero rates; at t0 itself the motion runs after
+ * it, so a sine that starts at rest with a non-zero acceleration has that acceleration there */
+static void traj_eval_side(const hx_traj *tr, double t, int from_before, double *v, double *vd,
+                           double *vdd)
 {
-  // before t0 the function holds its t0 value: rates are zero there
   double tau = t > tr->t0 ? t - tr->t0 : 0;
+  int moving = from_before ? t > tr->t0 : t >= tr->t0;
   int n = traj_points(tr);
   traj_val r = {tr->offset, 0, 0};
   switch (tr->kind) {
-  case HX_TRAJ_SINE:      r = eval_sine(tr, tau); break;
+  case HX_TRAJ_SINE:      r = eval_sine(tr, tau, moving); break;
   case HX_TRAJ_STEPS:     if (n) r = eval_steps(tr, tau, n); break;
   case HX_TRAJ_WAYPOINTS: if (n) r = eval_waypoints(tr, tau, n); break;
-  case HX_TRAJ_RANDOM:    r = eval_random(tr, tau); break;
+  case HX_TRAJ_RANDOM:    r = eval_random(tr, tau, moving); break;
   default: break;
   }
   if (v) *v = r.v;
   if (vd) *vd = r.vd;
   if (vdd) *vdd = r.vdd;
+}
+
+/* value, rate and acceleration at time t, rates from after t (any of the outputs may be NULL) */
+void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vdd)
+{
+  traj_eval_side(tr, t, 0, v, vd, vdd);
+}
+
+/* the same with the rates from before t */
+void hx_traj_eval_before(const hx_traj *tr, double t, double *v, double *vd, double *vdd)
+{
+  traj_eval_side(tr, t, 1, v, vd, vdd);
 }
 
 /* widen [*lo, *hi] to hold x */

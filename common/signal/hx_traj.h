@@ -39,8 +39,12 @@ typedef struct {
 /* derive the random terms from seed, lo, hi and freq (call once after filling a random trajectory) */
 void hx_traj_prepare(hx_traj *tr);
 
-/* value, rate and acceleration at time t (any of the outputs may be NULL) */
+/* value, rate and acceleration at time t, the rates as the motion runs after t (at the start
+ * time t0: those of the motion, not of the rest before it); any of the outputs may be NULL */
 void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vdd);
+
+/* the same with the rates as the motion ran before t (at t0: zero, the rest before it) */
+void hx_traj_eval_before(const hx_traj *tr, double t, double *v, double *vd, double *vdd);
 
 /* bounds of the value over [t_begin, t_end]: exact for const, sine, waypoints and steps whose
  * blends do not overlap (overlapping blends: the hull of the levels involved, which encloses it);

@@ -10,6 +10,15 @@ void hx_armsim_joints(const hx_scenario *sc, int64_t k, double *q, double *qd, d
     hx_traj_eval(&sc->joint[j], t, &q[j], &qd[j], &qdd[j]);
 }
 
+void hx_armsim_motion(const hx_scenario *sc, int64_t k, hx_arm_motion *m)
+{
+  double t1 = (double)(k + 1) * sc->dt;
+  memset(m, 0, sizeof(*m));
+  hx_armsim_joints(sc, k, m->q0, m->qd0, m->qdd0);
+  for (int j = 0; j < sc->arm.n_joints; j++)
+    hx_traj_eval_before(&sc->joint[j], t1, &m->q1[j], &m->qd1[j], &m->qdd1[j]);
+}
+
 void hx_armsim_massprops(const hx_scenario *sc, int64_t k, hx_massprops *mp)
 {
   double q[HX_MAX_JOINTS] = {0}, qd[HX_MAX_JOINTS] = {0}, qdd[HX_MAX_JOINTS] = {0};

@@ -4,9 +4,12 @@
  * (hx_traj), so everything it sends at step k is a function of k alone,
  * except the disturbance wrench, which also needs the vehicle's motion at
  * t_k (specific force at O, body rates and angular acceleration):
- *   - the composite mass properties of step k (hx_arm_massprops), which the
- *     plant needs before it integrates step k: the arm computes them ahead,
- *     as far as the clock's window allows, and sends them in batches;
+ *   - the joints' motion over step k (angles, rates and accelerations at t_k
+ *     and t_k+1, each from inside the step), which the plant needs before it
+ *     integrates step k: the plant interpolates it and evaluates the composite
+ *     mass properties (hx_arm_massprops) wherever its integrator asks; the arm
+ *     computes them ahead, as far as the clock's window allows, and sends them
+ *     in batches;
  *   - at the logged steps, once the vehicle's state at t_k is known, the
  *     arm's record: joints, mass properties and the wrench (hx_arm_wrench).
  * services/arm.c and the in-process runner (hx_cosim) call exactly these.
@@ -23,7 +26,10 @@
  * arm.n_joints of each */
 void hx_armsim_joints(const hx_scenario *sc, int64_t k, double *q, double *qd, double *qdd);
 
-/* composite mass properties of step k, in B */
+/* the joints over step k: at t_k with the rates from after it, at t_k+1 from before it */
+void hx_armsim_motion(const hx_scenario *sc, int64_t k, hx_arm_motion *m);
+
+/* composite mass properties of step k (at t_k, as the motion of step k starts), in B */
 void hx_armsim_massprops(const hx_scenario *sc, int64_t k, hx_massprops *mp);
 
 /* the arm's record of step k (ArmState): joints, mass properties and the wrench on the

@@ -53,14 +53,31 @@ int hx_plantsim_init(const hx_scenario *sc, hx_plantsim *p, char *err, size_t er
   return 0;
 }
 
-int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_massprops *mp0,
+void hx_plantsim_massprops0(const hx_scenario *sc, const hx_arm_motion *m, hx_massprops *mp)
+{
+  hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, mp);
+}
+
+void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double t0,
+                       const hx_arm_motion *m, hx_plant_input *in)
+{
+  hx_massprops sample;
+  memset(in, 0, sizeof(*in));
+  in->t0 = t0;
+  in->dt = sc->dt;
+  in->arm = &sc->arm;
+  in->motion = *m;
+  hx_plantsim_massprops0(sc, m, &sample);
+  hx_dyn_couple(&sc->plant, &sample, frozen, &in->mp);
+}
+
+int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m0,
                       hx_plantsim_out *out, char *err, size_t errlen)
 {
   double u[4], omega0[HX_MAX_ROTORS] = {0};
   memset(out, 0, sizeof(*out));
-  memset(&p->in, 0, sizeof(p->in));
-  p->frozen = *mp0;
-  hx_dyn_couple(&sc->plant, mp0, &p->frozen, &p->in.mp);
+  hx_plantsim_massprops0(sc, m0, &p->frozen);
+  hx_plantsim_input(sc, &p->frozen, 0.0, m0, &p->in);
   if (sc->init_trim) {
     if (hx_dyn_trim(&sc->plant, &p->in.mp, u, omega0) < 0) {
       snprintf(err, errlen, "no hover trim within the rotor limits (init.trim)");
@@ -114,7 +131,7 @@ static void plant_record(const hx_plantsim *p, int with_command, hx_plant_record
 }
 
 int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cmd,
-                     const hx_massprops *mp, hx_plantsim_out *out, char *err, size_t errlen)
+                     const hx_arm_motion *m, hx_plantsim_out *out, char *err, size_t errlen)
 {
   int64_t k = p->next;
   double t0 = (double)k * sc->dt;
@@ -125,10 +142,8 @@ int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cm
   }
   if (hx_plantsim_needs_command(p) && plant_take_command(sc, p, cmd, err, errlen) < 0)
     return -1;
-  memset(&p->in, 0, sizeof(p->in));
-  p->in.t0 = t0;
+  hx_plantsim_input(sc, &p->frozen, t0, m, &p->in);
   memcpy(p->in.omega_cmd, p->cmd.omega, sizeof(double) * (size_t)sc->plant.rotor.n);
-  hx_dyn_couple(&sc->plant, mp, &p->frozen, &p->in.mp);
   /* the record of a logged step holds the state at t_k: it must be taken before x moves on */
   if (hx_msg_record_next(sc, k) == k)
     plant_record(p, 1, &out->record[out->n_records++]);

@@ -2,8 +2,10 @@
  *
  * The plant holds the vehicle's state x_k and integrates it step by step:
  * step k takes the command in force at k (a new one whenever the last one's
- * hold has run out) and the arm's mass properties at t_k (after the
- * scenario's coupling mode, hx_dyn_couple), integrates [t_k, t_k+1]
+ * hold has run out) and the arm's joint motion over the step (hx_arm_motion:
+ * the joints at t_k and t_k+1), from which the equations take the mass
+ * properties at every time the integrator asks for (arm_hold exact), or at
+ * t_k alone (zoh, foh; after the scenario's coupling mode, hx_dyn_couple), integrates [t_k, t_k+1]
  * (hx_integ: CVODE, RK2 or RK4) and says which samples are due:
  *   - the state at t_k+1 for the controller, when the next command starts
  *     there (so the controller sees exactly the states it answers);
@@ -49,19 +51,27 @@ typedef struct {
 /* set up for the scenario (creates the integrator); 0, or -1 with a message in err */
 int hx_plantsim_init(const hx_scenario *sc, hx_plantsim *p, char *err, size_t errlen);
 
-/* initial state from the scenario and step 0's mass properties mp0 (as the arm sent them,
- * before coupling); out: the state at t_0 for the controller; 0, or -1 (no hover trim) with err */
-int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_massprops *mp0,
+/* initial state from the scenario and step 0's motion m0 (as the arm sent it); out: the state
+ * at t_0 for the controller; 0, or -1 (no hover trim) with err */
+int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m0,
                       hx_plantsim_out *out, char *err, size_t errlen);
 
 /* 1 if the step to integrate next starts a new command (the held one has run out) */
 int hx_plantsim_needs_command(const hx_plantsim *p);
 
 /* integrate step k = p->next: cmd is the command starting at k when hx_plantsim_needs_command
- * (else ignored, the held one goes on), mp the mass properties of step k as the arm sent them;
+ * (else ignored, the held one goes on), m the joints' motion over step k as the arm sent it;
  * out: the samples due; 0, or -1 with a message in err (bad command, integrator failure) */
 int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cmd,
-                     const hx_massprops *mp, hx_plantsim_out *out, char *err, size_t errlen);
+                     const hx_arm_motion *m, hx_plantsim_out *out, char *err, size_t errlen);
+
+/* the input of a step from t0 (s) over the scenario's dt: motion m, its mass properties at t0
+ * after the coupling mode (frozen: the pose of coupling "none"), rotor commands zero */
+void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double t0,
+                       const hx_arm_motion *m, hx_plant_input *in);
+
+/* composite mass properties at the start of motion m (before coupling), in B */
+void hx_plantsim_massprops0(const hx_scenario *sc, const hx_arm_motion *m, hx_massprops *mp);
 
 /* free the integrator */
 void hx_plantsim_free(hx_plantsim *p);

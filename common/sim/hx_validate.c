@@ -114,6 +114,32 @@ hx_val_reason hx_validate_massprops(const hx_massprops *mp)
   return HX_VAL_OK;
 }
 
+/* 1 if q lies within joint j's limits (to round-off: a motion may end on a limit) */
+static int hx_val_in_limits(const hx_joint_cfg *j, double q)
+{
+  double tol = 1e-9 * (1.0 + fabs(j->q_max) + fabs(j->q_min));
+  return q >= j->q_min - tol && q <= j->q_max + tol;
+}
+
+hx_val_reason hx_validate_motion(const hx_scenario *sc, const hx_arm_motion *m)
+{
+  hx_massprops mp0, mp1;
+  hx_val_reason r;
+  if (!HX_VAL_FINITE(m->q0) || !HX_VAL_FINITE(m->qd0) || !HX_VAL_FINITE(m->qdd0) ||
+      !HX_VAL_FINITE(m->q1) || !HX_VAL_FINITE(m->qd1) || !HX_VAL_FINITE(m->qdd1))
+    return HX_VAL_NONFINITE;
+  for (int j = 0; j < sc->arm.n_joints; j++)
+    if (!hx_val_in_limits(&sc->arm.joint[j], m->q0[j]) ||
+        !hx_val_in_limits(&sc->arm.joint[j], m->q1[j]))
+      return HX_VAL_RANGE;
+  /* rates so large that the mass properties overflow would fail the plant's right-hand side */
+  hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, &mp0);
+  hx_arm_massprops(&sc->arm, m->q1, m->qd1, m->qdd1, &mp1);
+  if ((r = hx_validate_massprops(&mp0)) != HX_VAL_OK)
+    return r;
+  return hx_validate_massprops(&mp1);
+}
+
 hx_val_reason hx_validate_arm(const hx_scenario *sc, const hx_arm_msg *arm)
 {
   hx_val_reason r;

@@ -55,6 +55,10 @@ hx_val_reason hx_validate_vehicle(const hx_scenario *sc, const hx_vehicle_msg *s
  * positive definite */
 hx_val_reason hx_validate_massprops(const hx_massprops *mp);
 
+/* a step's joint motion against the scenario's arm: every number finite, the angles at both
+ * ends within the joint limits, and the mass properties there valid (hx_validate_massprops) */
+hx_val_reason hx_validate_motion(const hx_scenario *sc, const hx_arm_motion *m);
+
 /* an arm state record (for the logger): finite, its mass properties as hx_validate_massprops,
  * n_joints = the arm's */
 hx_val_reason hx_validate_arm(const hx_scenario *sc, const hx_arm_msg *arm);

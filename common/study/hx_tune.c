@@ -293,14 +293,14 @@ static int tune_steps(const hx_tune_scenario *ts, const hx_scenario *sc, hx_plan
                       hx_tune_trace *tr, char *err, size_t errlen)
 {
   hx_ctlsim c;
-  hx_massprops mp;
+  hx_arm_motion m;
   hx_plantsim_out out;
   hx_vehicle_msg to_ctl;
   hx_cmd_msg cmd;
   char msg[256];
   hx_ctlsim_init(sc, &c);
-  hx_armsim_massprops(sc, 0, &mp);
-  if (hx_plantsim_start(sc, p, &mp, &out, err, errlen) < 0)
+  hx_armsim_motion(sc, 0, &m);
+  if (hx_plantsim_start(sc, p, &m, &out, err, errlen) < 0)
     return -1;
   to_ctl = out.state;
   for (int64_t k = 0; k < sc->steps && !tr->failed; k++) {
@@ -309,8 +309,8 @@ static int tune_steps(const hx_tune_scenario *ts, const hx_scenario *sc, hx_plan
       if (hx_ctlsim_update(sc, &c, &to_ctl, &cmd, msg, sizeof(msg)) < 0)
         tr->failed = 1;
     }
-    hx_armsim_massprops(sc, k, &mp);
-    if (!tr->failed && hx_plantsim_step(sc, p, &cmd, &mp, &out, msg, sizeof(msg)) < 0)
+    hx_armsim_motion(sc, k, &m);
+    if (!tr->failed && hx_plantsim_step(sc, p, &cmd, &m, &out, msg, sizeof(msg)) < 0)
       tr->failed = 1;
     if (out.send_state)
       to_ctl = out.state;

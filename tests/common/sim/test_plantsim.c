@@ -54,30 +54,30 @@ static hx_cmd_msg trim_cmd(const hx_scenario *sc, int64_t k, int hold)
   return c;
 }
 
-/* start the plant with step 0's mass properties; 0 or -1 */
+/* start the plant with step 0's motion; 0 or -1 */
 static int start(const hx_scenario *sc, hx_plantsim *p, hx_plantsim_out *out)
 {
   char err[ERRLEN];
-  hx_massprops mp0;
+  hx_arm_motion m0;
   if (hx_plantsim_init(sc, p, err, sizeof(err)) < 0) {
     fprintf(stderr, "%s\n", err);
     CHECK(0);
     return -1;
   }
-  hx_armsim_massprops(sc, 0, &mp0);
-  CHECK(hx_plantsim_start(sc, p, &mp0, out, err, sizeof(err)) == 0);
+  hx_armsim_motion(sc, 0, &m0);
+  CHECK(hx_plantsim_start(sc, p, &m0, out, err, sizeof(err)) == 0);
   return 0;
 }
 
-/* one step k with its own mass properties and, where due, a trim command of hold `hold` */
+/* one step k with its own motion and, where due, a trim command of hold `hold` */
 static int step(const hx_scenario *sc, hx_plantsim *p, int hold, hx_plantsim_out *out)
 {
   char err[ERRLEN];
-  hx_massprops mp;
+  hx_arm_motion m;
   hx_cmd_msg c = trim_cmd(sc, p->next, hold);
   int r;
-  hx_armsim_massprops(sc, p->next, &mp);
-  r = hx_plantsim_step(sc, p, &c, &mp, out, err, sizeof(err));
+  hx_armsim_motion(sc, p->next, &m);
+  r = hx_plantsim_step(sc, p, &c, &m, out, err, sizeof(err));
   if (r < 0)
     fprintf(stderr, "%s\n", err);
   return r;
@@ -144,9 +144,9 @@ static void test_schedule(void)
   CHECK(p.next == 25);
   {
     char err[ERRLEN];
-    hx_massprops mp;
-    hx_armsim_massprops(&sc, 24, &mp);
-    CHECK(hx_plantsim_step(&sc, &p, NULL, &mp, &out, err, sizeof(err)) < 0);
+    hx_arm_motion m;
+    hx_armsim_motion(&sc, 24, &m);
+    CHECK(hx_plantsim_step(&sc, &p, NULL, &m, &out, err, sizeof(err)) < 0);
   }
   hx_plantsim_free(&p);
 }
@@ -185,12 +185,12 @@ static void test_bad_commands(const hx_scenario *sc)
 {
   hx_plantsim p;
   hx_plantsim_out out;
-  hx_massprops mp;
+  hx_arm_motion mp;
   hx_cmd_msg c;
   char err[ERRLEN];
   if (start(sc, &p, &out) < 0)
     return;
-  hx_armsim_massprops(sc, 0, &mp);
+  hx_armsim_motion(sc, 0, &mp);
   CHECK(hx_plantsim_step(sc, &p, NULL, &mp, &out, err, sizeof(err)) < 0);
   CHECK(strstr(err, "needs a command") != NULL);
   c = trim_cmd(sc, 1, 10);
