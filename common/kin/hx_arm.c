@@ -266,9 +266,8 @@ static void hermite5(double y0, double v0, double a0, double y1, double v1, doub
   double hv0 = h * v0, ha0 = h * h * a0;
   double D = y1 - y0 - hv0 - 0.5 * ha0, V = h * v1 - hv0 - ha0, A = h * h * a1 - ha0;
   double c3 = 10 * D - 4 * V + 0.5 * A, c4 = -15 * D + 7 * V - A, c5 = 6 * D - 3 * V + 0.5 * A;
-  double s2 = s * s;
   *y = y0 + s * (hv0 + s * (0.5 * ha0 + s * (c3 + s * (c4 + s * c5))));
-  *yd = (hv0 + s * (ha0 + s2 * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / h;
+  *yd = (hv0 + s * (ha0 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / h;
   *ydd = (ha0 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / (h * h);
 }
 

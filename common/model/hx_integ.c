@@ -62,6 +62,10 @@ struct hx_integ {
   void *cvode_mem;                /* CVODE only: integrator memory */
   SUNNonlinearSolver nls;         /* CVODE only: fixed-point solver */
   double h_first;                 /* CVODE only: s, first step to try after a re-init; 0 = CVODE estimates */
+  int cv_live;                    /* CVODE only: 1 while its history may carry on into the next step */
+  double cv_t;                    /* CVODE only: s, where the last step ended */
+  double cv_x[HX_NX_MAX];         /* CVODE only: the state the last step returned */
+  hx_plant_input cv_in;           /* CVODE only: the last step's input */
 
   double xs[HX_NX_MAX];           /* the step's result (RK: the state being advanced) */
   double xt[HX_NX_MAX];           /* RK: stage state */
@@ -238,7 +242,7 @@ static int cvode_try(hx_integ *ig, double t0, double dt, const double *x, double
  * becomes the next macro step's first try: the state moves little in 1 ms, so
  * the guess carries over, and a wrong one costs an error-test retry. Should a
  * step still fail from that guess, it is retried once with CVODE's own. */
-static int cvode_step(hx_integ *ig, double t0, double dt, const double *x)
+static int cvode_restart(hx_integ *ig, double t0, double dt, const double *x)
 {
   double h0 = ig->h_first;
   if (cvode_try(ig, t0, dt, x, h0) == 0)
@@ -248,6 +252,70 @@ static int cvode_step(hx_integ *ig, double t0, double dt, const double *x)
     return cvode_try(ig, t0, dt, x, 0.0);
   }
   return -1;
+}
+
+/* 1 if the right-hand side of step `in` from t0 continues the last step's smoothly, so that
+ * CVODE's history stays valid: it starts where the last one ended, from the state it returned,
+ * with the same rotor commands and held mass properties and, under the exact hold, a motion
+ * whose start is the last one's end (angle, rate and acceleration) */
+static int cvode_continues(const hx_integ *ig, const hx_plant_input *in, double t0, const double *x)
+{
+  const hx_plant_input *p = &ig->cv_in;
+  const hx_arm_motion *a = &p->motion, *b = &in->motion;
+  size_t nj = sizeof(a->q0);
+  if (!ig->cv_live || t0 != ig->cv_t || memcmp(x, ig->cv_x, sizeof(double) * ig->nx) != 0 ||
+      memcmp(in->omega_cmd, p->omega_cmd, sizeof(in->omega_cmd)) != 0 ||
+      memcmp(in->f_ext, p->f_ext, sizeof(in->f_ext)) != 0 ||
+      memcmp(in->m_ext, p->m_ext, sizeof(in->m_ext)) != 0 || in->arm != p->arm)
+    return 0;
+  /* a first-order hold restarts its extrapolation at every step: a jump */
+  if (ig->pcfg.arm_hold == HX_HOLD_FOH)
+    return 0;
+  if (ig->pcfg.arm_hold != HX_HOLD_EXACT || !in->arm)
+    return memcmp(&in->mp, &p->mp, sizeof(in->mp)) == 0;
+  return memcmp(b->q0, a->q1, nj) == 0 && memcmp(b->qd0, a->qd1, nj) == 0 &&
+         memcmp(b->qdd0, a->qdd1, nj) == 0;
+}
+
+/* CVODE on from where the last step ended, its history kept, to t0 + dt exactly */
+static int cvode_carry_on(hx_integ *ig, double t0, double dt)
+{
+  double tout = t0 + dt;
+  sunrealtype tret = t0;
+  long nfe0 = 0, nfe = 0;
+  int retval = CVodeSetStopTime(ig->cvode_mem, tout);
+  if (check_retval(&retval, "CVodeSetStopTime", 1, ig->msg, sizeof(ig->msg)))
+    return -1;
+  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe0);
+  retval = CVode(ig->cvode_mem, tout, ig->y, &tret, CV_NORMAL);
+  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe);
+  ig->stats.rhs_evals += nfe - nfe0;
+  if (retval < 0)
+    return -1;
+  memcpy(ig->xs, N_VGetArrayPointer(ig->y), sizeof(double) * ig->nx);
+  return 0;
+}
+
+/* CVODE over one macro step: on from the last step where its right-hand side goes on smoothly
+ * (the same commands; under the exact hold the arm's motion is continuous across the step
+ * boundary), so that a multistep method keeps its order and step size instead of restarting at
+ * order 1 with a local error of about the tolerance at every step; re-initialised where the
+ * input jumps. A step carried on that fails is retried from a re-initialisation. */
+static int cvode_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt,
+                      const double *x)
+{
+  int rc = -1;
+  if (cvode_continues(ig, in, t0, x)) {
+    rc = cvode_carry_on(ig, t0, dt);
+    if (rc != 0)
+      ig->msg[0] = '\0';
+  }
+  if (rc != 0)
+    rc = cvode_restart(ig, t0, dt, x);
+  ig->cv_live = rc == 0;
+  ig->cv_in = *in;
+  ig->cv_t = t0 + dt;
+  return rc;
 }
 
 /* res = a + s * b over n entries */
@@ -319,7 +387,7 @@ int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, 
     set_msg(ig->msg, sizeof(ig->msg), "bad macro step t0 = %g s, dt = %g s", t0, dt);
     rc = -1;
   } else if (ig->cfg.kind == HX_INTEG_CVODE) {
-    rc = cvode_step(ig, t0, dt, x);
+    rc = cvode_step(ig, in, t0, dt, x);
   } else {
     rc = rk_step(ig, in, t0, dt, x);
   }
@@ -345,9 +413,11 @@ int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, 
   }
   if (rc != 0) {
     ig->stats.failures++;
+    ig->cv_live = 0;
     return rc;
   }
   memcpy(x, ig->xs, sizeof(double) * ig->nx);
+  memcpy(ig->cv_x, ig->xs, sizeof(double) * ig->nx);
   ig->msg[0] = '\0';
   return 0;
 }

@@ -67,6 +67,9 @@ void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double
   in->dt = sc->dt;
   in->arm = &sc->arm;
   in->motion = *m;
+  /* an exact hold of a moving arm never reads the sample: the integrator evaluates the motion */
+  if (sc->plant.arm_hold == HX_HOLD_EXACT && sc->plant.coupling != HX_COUPLING_NONE)
+    return;
   hx_plantsim_massprops0(sc, m, &sample);
   hx_dyn_couple(&sc->plant, &sample, frozen, &in->mp);
 }
@@ -75,18 +78,20 @@ int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion
                       hx_plantsim_out *out, char *err, size_t errlen)
 {
   double u[4], omega0[HX_MAX_ROTORS] = {0};
+  hx_massprops mp0;
   memset(out, 0, sizeof(*out));
   hx_plantsim_massprops0(sc, m0, &p->frozen);
   hx_plantsim_input(sc, &p->frozen, 0.0, m0, &p->in);
+  hx_dyn_massprops_at(&sc->plant, &p->in, 0.0, &mp0);
   if (sc->init_trim) {
-    if (hx_dyn_trim(&sc->plant, &p->in.mp, u, omega0) < 0) {
+    if (hx_dyn_trim(&sc->plant, &mp0, u, omega0) < 0) {
       snprintf(err, errlen, "no hover trim within the rotor limits (init.trim)");
       return -1;
     }
   } else {
     hx_rotor_clamp(&sc->plant.rotor, omega0);
   }
-  hx_dyn_init_state(&sc->plant, &p->in.mp, sc->init_pos, sc->init_euler, omega0, p->x);
+  hx_dyn_init_state(&sc->plant, &mp0, sc->init_pos, sc->init_euler, omega0, p->x);
   memcpy(p->in.omega_cmd, omega0, sizeof(p->in.omega_cmd));
   p->next = 0;
   p->cmd_next = 0;

@@ -65,8 +65,9 @@ int hx_plantsim_needs_command(const hx_plantsim *p);
 int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cmd,
                      const hx_arm_motion *m, hx_plantsim_out *out, char *err, size_t errlen);
 
-/* the input of a step from t0 (s) over the scenario's dt: motion m, its mass properties at t0
- * after the coupling mode (frozen: the pose of coupling "none"), rotor commands zero */
+/* the input of a step from t0 (s) over the scenario's dt: motion m and, where the hold reads
+ * them (zoh, foh, coupling none), its mass properties at t0 after the coupling mode (frozen:
+ * the pose of coupling "none"); rotor commands zero */
 void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double t0,
                        const hx_arm_motion *m, hx_plant_input *in);
 

@@ -8,7 +8,7 @@ unit_tests = {
             'cascade' : hx_ctl_dep},
   'scenario' : {'scenario' : hx_scen_dep},
   'sim' : {'msg' : hx_sim_dep, 'plantsim' : hx_sim_dep, 'armsim' : hx_sim_dep,
-           'records' : hx_sim_dep, 'validate' : hx_ctl_dep},
+           'records' : hx_sim_dep, 'validate' : hx_ctl_dep, 'coupling' : hx_ctl_dep},
   'ctl' : {'ctlsim' : hx_ctl_dep},
   'cosim' : {'cosim' : hx_cosim_dep},
   'ident' : {'pendulum' : hx_ident_dep, 'fit' : hx_ident_dep},

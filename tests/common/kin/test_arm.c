@@ -1023,6 +1023,70 @@ static void test_wrench_moving(const vehicle_t *v, rng_t *g)
 }
 
 /* run every check; exit code 0 when all pass */
+/* a quintic's value, rate and acceleration at t */
+static void quintic(const double c[6], double t, double *y, double *yd, double *ydd)
+{
+  *y = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+  *yd = c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5])));
+  *ydd = 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]));
+}
+
+/* the motion over a step is the quintic Hermite of its ends: a quintic motion is reproduced
+ * exactly (angle, rate and acceleration) anywhere in the step, and the ends come back bit for
+ * bit; a sine is matched to O(h^6), O(h^5), O(h^4) (the errors fall 64, 32, 16 times when the
+ * step halves) */
+static void test_motion_interp(void)
+{
+  const double c[3][6] = {{0.3, -1.2, 0.7, 2.1, -4.0, 3.3}, {-1.0, 0.4, -2.2, 0.9, 1.5, -0.8},
+                          {2.0, 0.0, 0.5, -3.0, 0.2, 6.0}};
+  double t0 = 0.4, h = 0.05, worst = 0;
+  hx_arm_motion m;
+  memset(&m, 0, sizeof(m));
+  for (int j = 0; j < 3; j++) {
+    quintic(c[j], t0, &m.q0[j], &m.qd0[j], &m.qdd0[j]);
+    quintic(c[j], t0 + h, &m.q1[j], &m.qd1[j], &m.qdd1[j]);
+  }
+  for (int i = 0; i <= 20; i++) {
+    double s = i / 20.0, q[3], qd[3], qdd[3];
+    hx_arm_motion_at(&m, 3, h, s, q, qd, qdd);
+    for (int j = 0; j < 3; j++) {
+      double y, yd, ydd;
+      quintic(c[j], t0 + s * h, &y, &yd, &ydd);
+      worst = fmax(worst, fmax(fabs(q[j] - y), fmax(fabs(qd[j] - yd) * h, fabs(qdd[j] - ydd) * h * h)));
+      if (i == 0)
+        CHECK(q[j] == m.q0[j] && qd[j] == m.qd0[j] && qdd[j] == m.qdd0[j]);
+      if (i == 20)
+        CHECK(q[j] == m.q1[j] && qd[j] == m.qd1[j] && qdd[j] == m.qdd1[j]);
+    }
+  }
+  printf("motion interpolation of a quintic: worst error %.2e (rates and accelerations scaled by h, h^2)\n",
+         worst);
+  CHECK(worst < 1e-14);
+
+  double err[2][3];
+  for (int r = 0; r < 2; r++) {
+    double hh = r ? 0.01 : 0.02, w = 3.0, q, qd, qdd;
+    memset(&m, 0, sizeof(m));
+    m.q0[0] = sin(w * t0), m.qd0[0] = w * cos(w * t0), m.qdd0[0] = -w * w * sin(w * t0);
+    m.q1[0] = sin(w * (t0 + hh)), m.qd1[0] = w * cos(w * (t0 + hh));
+    m.qdd1[0] = -w * w * sin(w * (t0 + hh));
+    err[r][0] = err[r][1] = err[r][2] = 0;
+    for (int i = 1; i < 20; i++) {
+      double t = t0 + hh * i / 20.0;
+      hx_arm_motion_at(&m, 1, hh, i / 20.0, &q, &qd, &qdd);
+      err[r][0] = fmax(err[r][0], fabs(q - sin(w * t)));
+      err[r][1] = fmax(err[r][1], fabs(qd - w * cos(w * t)));
+      err[r][2] = fmax(err[r][2], fabs(qdd + w * w * sin(w * t)));
+    }
+  }
+  printf("motion interpolation of a sine, h halved: errors fall x%.1f (angle), x%.1f (rate), "
+         "x%.1f (acceleration)\n", err[0][0] / err[1][0], err[0][1] / err[1][1],
+         err[0][2] / err[1][2]);
+  CHECK(err[0][0] / err[1][0] > 50);
+  CHECK(err[0][1] / err[1][1] > 25);
+  CHECK(err[0][2] / err[1][2] > 13);
+}
+
 int main(void)
 {
   rng_t g = {0x2545F4914F6CDD1DULL};
@@ -1034,6 +1098,7 @@ int main(void)
   test_wrench_still_arm(v, &g);
   test_wrench_still_airframe(v, &g);
   test_wrench_moving(v, &g);
+  test_motion_interp();
   vehicle_free(v);
   free(v);
   return hx_check_done();

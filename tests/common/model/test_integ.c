@@ -327,6 +327,44 @@ static void test_failures(void)
   hx_integ_destroy(ig);
 }
 
+/* CVODE carries its history on across macro steps only while the right-hand side goes on
+ * smoothly: a run whose commands change every 10 steps matches RK4 in fine sub-steps, and so
+ * does one whose caller changes the state between steps (the change is not lost to the
+ * history) */
+static void test_cvode_carry_on(void)
+{
+  hx_plant_cfg pc;
+  hx_massprops mp;
+  hx_plant_input in;
+  double xc[HX_NX_MAX], xr[HX_NX_MAX], u[4], w[6], p0[3] = {0, 0, -10}, e0[3] = {0.1, 0, 0};
+  int nx = HX_NX_BASE + 6;
+  plant(&pc, 9.806, 1);
+  pc.rotor.tau_m = 0.04;
+  heavy(&mp);
+  CHECK(hx_dyn_trim(&pc, &mp, u, w) == 0);
+  hx_dyn_init_state(&pc, &mp, p0, e0, w, xc);
+  memcpy(xr, xc, sizeof(xr));
+  memset(&in, 0, sizeof(in));
+  in.mp = mp;
+  hx_integ *cv = integ(&pc, HX_INTEG_CVODE, 1e-12, 1), *rk = integ(&pc, HX_INTEG_RK4, 0, 64);
+  for (int k = 0; k < 100; k++) {
+    double uk[4] = {u[0] + (k / 10 % 2 ? 5 : -5), u[1], u[2] + 2, u[3]};
+    hx_mix(&pc.rotor, uk, in.omega_cmd);
+    if (k == 55) {
+      xc[10] += 0.2;
+      xr[10] += 0.2;
+    }
+    CHECK(hx_integ_step(cv, &in, k * 1e-3, 1e-3, xc) == 0);
+    CHECK(hx_integ_step(rk, &in, k * 1e-3, 1e-3, xr) == 0);
+  }
+  printf("cvode carried on over 100 steps, commands changed every 10, state changed once: "
+         "|cvode - rk4(64)| %.2e\n", state_err(xc, xr, nx));
+  CHECK(state_err(xc, xr, nx) < 1e-9);
+  CHECK(xc[10] > 0.15);
+  hx_integ_destroy(cv);
+  hx_integ_destroy(rk);
+}
+
 /* the counters: macro steps and right-hand sides (RK2 2 per sub-step, RK4 4) */
 static void test_stats(void)
 {
@@ -354,7 +392,9 @@ static void test_stats(void)
   for (int k = 0; k < 10; k++)
     CHECK(hx_integ_step(ig, &in, k * 1e-3, 1e-3, x) == 0);
   CHECK(hx_integ_get_stats(ig)->macro_steps == 10);
-  CHECK(hx_integ_get_stats(ig)->rhs_evals >= 20);
+  /* at least one per macro step: the input is the same throughout, so after the first step
+   * CVODE carries on with its history instead of restarting (a restart costs two or more) */
+  CHECK(hx_integ_get_stats(ig)->rhs_evals >= 10);
   hx_integ_destroy(ig);
 }
 
@@ -422,6 +462,7 @@ int main(void)
   test_orders();
   test_failures();
   test_stats();
+  test_cvode_carry_on();
   test_cost();
   return hx_check_done();
 }

@@ -249,8 +249,49 @@ static void test_names(void)
   CHECK_STR(hx_traj_kind_name(HX_TRAJ_RANDOM), "random");
 }
 
+/* at a motion's start time its rates are the motion's own (hx_traj_eval: from after t0), and
+ * the rest's before it (hx_traj_eval_before): a sine that starts at rest at its crest has its
+ * acceleration -A w^2 from t0 on, the random kind likewise */
+static void test_start_side(void)
+{
+  hx_traj tr;
+  double v, vd, vdd, w = 2 * 3.141592653589793 * 0.15;
+  memset(&tr, 0, sizeof(tr));
+  tr.kind = HX_TRAJ_SINE;
+  tr.t0 = 0.2;
+  tr.amplitude = 1.5;
+  tr.freq = 0.15;
+  tr.phase = 3.141592653589793 / 2;
+  hx_traj_eval(&tr, 0.2, &v, &vd, &vdd);
+  CHECK_NEAR(v, 1.5, 1e-15);
+  CHECK_NEAR(vd, 0, 1e-15);
+  CHECK_NEAR(vdd, -1.5 * w * w, 1e-15);
+  hx_traj_eval_before(&tr, 0.2, &v, &vd, &vdd);
+  CHECK_NEAR(v, 1.5, 1e-15);
+  CHECK(vd == 0 && vdd == 0);
+  hx_traj_eval(&tr, 0.1, &v, &vd, &vdd);
+  CHECK(vd == 0 && vdd == 0);
+  /* a moment later both sides agree */
+  double a[3], b[3];
+  hx_traj_eval(&tr, 0.3, &a[0], &a[1], &a[2]);
+  hx_traj_eval_before(&tr, 0.3, &b[0], &b[1], &b[2]);
+  CHECK(memcmp(a, b, sizeof(a)) == 0);
+
+  tr.kind = HX_TRAJ_RANDOM;
+  tr.lo = -1;
+  tr.hi = 1;
+  tr.freq = 2;
+  tr.seed = 7;
+  hx_traj_prepare(&tr);
+  hx_traj_eval(&tr, 0.2, &v, &vd, &vdd);
+  CHECK(vd != 0 && vdd != 0);
+  hx_traj_eval_before(&tr, 0.2, &v, &vd, &vdd);
+  CHECK(vd == 0 && vdd == 0);
+}
+
 int main(void)
 {
+  test_start_side();
   test_derivatives();
   test_values();
   test_random();
