@@ -245,6 +245,18 @@ void hx_dyn_output(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, 
   hx_m3_mulTv(out->spec_force_o, R, tmp);
 }
 
+int hx_dyn_arm_jump(const hx_massprops *mp_before, const hx_massprops *mp_after, double *x)
+{
+  double H[3], w[3];
+  hx_m3_mulv(H, mp_before->J_c, x + 10);
+  hx_v3_add(H, H, mp_before->h_rel);
+  hx_v3_sub(H, H, mp_after->h_rel);
+  if (hx_m3_solve_spd(w, mp_after->J_c, H) != 0)
+    return -1;
+  hx_v3_copy(x + 10, w);
+  return 0;
+}
+
 /* initial state: O at p_o, airframe at rest (v_O = 0, w = 0), so v_c = R c' */
 void hx_dyn_init_state(const hx_plant_cfg *cfg, const hx_massprops *mp, const double p_o[3],
                        const double euler[3], const double *omega0, double *x)

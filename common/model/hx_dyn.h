@@ -108,6 +108,12 @@ int hx_dyn_deriv(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, co
 void hx_dyn_output(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, const double *x,
                    hx_dyn_out *out);
 
+/* the arm's rates jump (a motion that starts at speed): the internal impulse leaves the
+ * composite CG's position and velocity as they are and the angular momentum about it,
+ * J_c w + h_rel, too, so the body rates in x become J_c+^-1 (J_c- w + h_rel- - h_rel+) from the
+ * mass properties just before (mp_before) and after (mp_after); 0, or -1 if J_c+ is singular */
+int hx_dyn_arm_jump(const hx_massprops *mp_before, const hx_massprops *mp_after, double *x);
+
 /* initial state: O at p_o (W, m), at rest, attitude from Euler angles (rad), rotors at omega0 (rad/s, n) */
 void hx_dyn_init_state(const hx_plant_cfg *cfg, const hx_massprops *mp, const double p_o[3],
                        const double euler[3], const double *omega0, double *x);

@@ -135,6 +135,24 @@ static void plant_record(const hx_plantsim *p, int with_command, hx_plant_record
     r->command = p->cmd;
 }
 
+/* where the motion of the step starting now does not begin as the last one ended (a motion
+ * that starts at speed: its rates jump), the arm's impulse on the airframe: the body rates
+ * change so that the angular momentum about the composite CG is kept (hx_dyn_arm_jump). Only
+ * full coupling under the exact hold models it; the other modes are the approximations they
+ * are. 0, or -1 on a singular inertia */
+static int plant_arm_jump(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m)
+{
+  const hx_arm_motion *last = &p->in.motion;
+  size_t nj = sizeof(m->q0);
+  hx_massprops before, after;
+  if (sc->plant.arm_hold != HX_HOLD_EXACT || sc->plant.coupling != HX_COUPLING_FULL ||
+      (memcmp(m->q0, last->q1, nj) == 0 && memcmp(m->qd0, last->qd1, nj) == 0))
+    return 0;
+  hx_arm_massprops(&sc->arm, last->q1, last->qd1, last->qdd1, &before);
+  hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, &after);
+  return hx_dyn_arm_jump(&before, &after, p->x);
+}
+
 int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cmd,
                      const hx_arm_motion *m, hx_plantsim_out *out, char *err, size_t errlen)
 {
@@ -147,6 +165,10 @@ int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cm
   }
   if (hx_plantsim_needs_command(p) && plant_take_command(sc, p, cmd, err, errlen) < 0)
     return -1;
+  if (k > 0 && plant_arm_jump(sc, p, m) < 0) {
+    snprintf(err, errlen, "step %lld: the arm's motion jumps to a singular inertia", (long long)k);
+    return -1;
+  }
   hx_plantsim_input(sc, &p->frozen, t0, m, &p->in);
   memcpy(p->in.omega_cmd, p->cmd.omega, sizeof(double) * (size_t)sc->plant.rotor.n);
   /* the record of a logged step holds the state at t_k: it must be taken before x moves on */
