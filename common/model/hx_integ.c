@@ -1,7 +1,7 @@
 /* hx_integ: one interface over the plant's integrators.
  *
  * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the rotor commands held over
- * each macro step [t0, t0 + dt] (MODEL.md section 5) and, under the exact arm
+ * each macro step [t0, t0 + dt] (docs/model.md §5) and, under the exact arm
  * hold, the arm's mass properties evaluated at each right-hand side's own time
  * (through a cache: RK4's two mid-point stages share one evaluation, and a
  * step's end is the next step's start).

@@ -24,7 +24,7 @@
 
 #include "hx_armsim.h"
 #include "hx_check.h"
-#include "hx_ctlsim.h"
+#include "hx_ctl.h"
 #include "hx_math.h"
 #include "hx_plantsim.h"
 
@@ -45,7 +45,8 @@ static int run(const char *path, int div, const char *kind, const char *hold, tr
 {
   static hx_scenario sc;
   hx_plantsim p;
-  hx_ctlsim c;
+  hx_ctl c;
+  hx_massprops mp;
   hx_plantsim_out out;
   hx_vehicle_msg to_ctl;
   hx_cmd_msg cmd;
@@ -68,13 +69,17 @@ static int run(const char *path, int div, const char *kind, const char *hold, tr
     return -1;
   }
   memset(tr, 0, sizeof(*tr));
-  hx_ctlsim_init(&sc, &c);
   hx_armsim_motion(&sc, 0, &m);
+  if (hx_ctl_open(&c, "pid", &sc, err, sizeof(err)) < 0) {
+    hx_plantsim_free(&p);
+    goto fail_open;
+  }
   if (hx_plantsim_start(&sc, &p, &m, &out, err, sizeof(err)) < 0)
     goto fail;
   to_ctl = out.state;
   for (int64_t k = 0; k < sc.steps; k++) {
-    if (hx_plantsim_needs_command(&p) && hx_ctlsim_update(&sc, &c, &to_ctl, &cmd, err, sizeof(err)) < 0)
+    hx_armsim_massprops(&sc, k, &mp);
+    if (hx_plantsim_needs_command(&p) && hx_ctl_step(&c, &sc, &to_ctl, &mp, &cmd, err, sizeof(err)) < 0)
       goto fail;
     hx_armsim_motion(&sc, k, &m);
     if (hx_plantsim_step(&sc, &p, &cmd, &m, &out, err, sizeof(err)) < 0)
@@ -88,11 +93,14 @@ static int run(const char *path, int div, const char *kind, const char *hold, tr
     }
   }
   hx_plantsim_free(&p);
+  hx_ctl_close(&c);
   return 0;
 fail:
+  hx_plantsim_free(&p);
+  hx_ctl_close(&c);
+fail_open:
   fprintf(stderr, "%s\n", err);
   CHECK(0);
-  hx_plantsim_free(&p);
   return -1;
 }
 
