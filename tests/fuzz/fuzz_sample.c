@@ -7,8 +7,8 @@
  *     quaternion, symmetric inertia, the run id within its bytes);
  *   - an accepted command is safe to integrate: the plant takes it for one step from the hover
  *     trim and its state stays finite and passes hx_validate_vehicle;
- *   - accepted mass properties are safe to integrate too: one plant step with them under the
- *     hover command either fails with a message (a counted fault) or leaves a finite state;
+ *   - an accepted arm motion is safe to integrate too: one plant step with it under the hover
+ *     command either fails with a message (a counted fault) or leaves a finite state;
  *   - an accepted vehicle state gives a command that hx_validate_command accepts;
  *   - a step verdict is exactly the order the header defines.
  * The scenario is loaded once, at start-up (FZ_SCENARIO, relative to the working directory:
@@ -85,18 +85,19 @@ static void fz_check_verdict(hx_val_reason r)
   }
 }
 
-/* the plant from the hover start, one step with cmd and mp; rc of the step (state in p, out) */
-static int fz_plant_step(const fz_world *w, const hx_cmd_msg *cmd, const hx_massprops *mp,
+/* the plant from the hover start, one step with cmd and the arm's motion m; rc of the step
+ * (state in p, out) */
+static int fz_plant_step(const fz_world *w, const hx_cmd_msg *cmd, const hx_arm_motion *m,
                          hx_plantsim *p, hx_plantsim_out *out, char *err)
 {
   if (hx_plantsim_init(&w->sc, p, err, FZ_ERRLEN) < 0 ||
-      hx_plantsim_start(&w->sc, p, &w->mp0, out, err, FZ_ERRLEN) < 0) {
+      hx_plantsim_start(&w->sc, p, &w->m0, out, err, FZ_ERRLEN) < 0) {
     fz_fail("the plant does not start", err);
   }
   hx_cmd_msg c = *cmd;
   c.step = 0;   // the step is the step check's business (hx_validate_step), not the command's
   err[0] = '\0';
-  return hx_plantsim_step(&w->sc, p, &c, mp, out, err, FZ_ERRLEN);
+  return hx_plantsim_step(&w->sc, p, &c, m, out, err, FZ_ERRLEN);
 }
 
 /* the plant's state after a step: finite, and what the controller would accept */
@@ -132,30 +133,32 @@ static void fz_command(const fz_world *w, const hx_cmd_msg *cmd)
   hx_plantsim p;
   hx_plantsim_out out;
   char err[FZ_ERRLEN];
-  if (fz_plant_step(w, cmd, &w->mp0, &p, &out, err) != 0) {
+  if (fz_plant_step(w, cmd, &w->m0, &p, &out, err) != 0) {
     fz_fail("the plant refuses an accepted command", err);
   }
   fz_check_plant_state(w, &p, &out);
   hx_plantsim_free(&p);
 }
 
-/* accepted mass properties: finite, mass > 0, symmetric; a plant step with them fails cleanly
- * or stays finite */
-static void fz_massprops(const fz_world *w, const hx_massprops *mp)
+/* an accepted arm motion: finite, within the joint limits, its mass properties valid; a plant
+ * step with it fails cleanly or stays finite */
+static void fz_motion(const fz_world *w, const hx_arm_motion *m)
 {
-  hx_val_reason r = hx_validate_massprops(mp);
+  hx_val_reason r = hx_validate_motion(&w->sc, m);
   fz_check_verdict(r);
   if (r != HX_VAL_OK) {
     return;
   }
-  if (!(mp->mass > 0) || !isfinite(mp->mass) || !fz_finite(mp->J_o, 9) || !fz_finite(mp->J_c, 9) ||
-      !fz_finite(mp->c, 3) || !fz_finite(mp->h_rel_dot, 3)) {
-    fz_fail("accepted mass properties with a non-finite number or no mass", NULL);
+  hx_massprops mp;
+  hx_arm_massprops(&w->sc.arm, m->q0, m->qd0, m->qdd0, &mp);
+  if (!fz_finite(m->q0, HX_MAX_JOINTS) || !fz_finite(m->qdd1, HX_MAX_JOINTS) ||
+      hx_validate_massprops(&mp) != HX_VAL_OK) {
+    fz_fail("an accepted motion with a non-finite number or invalid mass properties", NULL);
   }
   hx_plantsim p;
   hx_plantsim_out out;
   char err[FZ_ERRLEN];
-  if (fz_plant_step(w, &w->trim, mp, &p, &out, err) == 0) {
+  if (fz_plant_step(w, &w->trim, m, &p, &out, err) == 0) {
     fz_check_plant_state(w, &p, &out);
   } else if (!err[0]) {
     fz_fail("a plant step failed without a message", NULL);
@@ -262,7 +265,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   union {
     hx_cmd_msg cmd;
     hx_vehicle_msg st;
-    hx_massprops mp;
+    hx_arm_motion motion;
     hx_arm_msg arm;
     fz_step_triple step;
   } u;
@@ -275,9 +278,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_fill(&u.st, sizeof(u.st), data, size);
     fz_vehicle(w, &u.st);
     break;
-  case FZ_MASSPROPS:
-    fz_fill(&u.mp, sizeof(u.mp), data, size);
-    fz_massprops(w, &u.mp);
+  case FZ_MOTION:
+    fz_fill(&u.motion, sizeof(u.motion), data, size);
+    fz_motion(w, &u.motion);
     break;
   case FZ_ARM:
     fz_fill(&u.arm, sizeof(u.arm), data, size);

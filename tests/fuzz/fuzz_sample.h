@@ -22,7 +22,7 @@
 typedef enum {
   FZ_COMMAND = 0,     /* hx_cmd_msg */
   FZ_VEHICLE,         /* hx_vehicle_msg */
-  FZ_MASSPROPS,       /* hx_massprops */
+  FZ_MOTION,          /* hx_arm_motion */
   FZ_ARM,             /* hx_arm_msg */
   FZ_STEP,            /* fz_step_triple */
   FZ_RUN_ID_BYTES,    /* a run id string of arbitrary bytes */
@@ -39,7 +39,7 @@ typedef struct {
 /* the run's fixed data: read-only once loaded */
 typedef struct {
   hx_scenario sc;       /* FZ_SCENARIO */
-  hx_massprops mp0;     /* the arm's mass properties at step 0, as the arm sends them */
+  hx_arm_motion m0;     /* the arm's motion over step 0, as the arm sends it */
   hx_cmd_msg trim;      /* the hover command of step 0 (what the controller sends at step 0) */
 } fz_world;
 

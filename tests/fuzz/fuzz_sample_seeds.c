@@ -37,7 +37,7 @@ int main(int argc, char **argv)
   hx_plantsim p;
   hx_plantsim_out out;
   if (fz_world_load(&w, err, sizeof(err)) != 0 || hx_plantsim_init(&w.sc, &p, err, sizeof(err)) < 0 ||
-      hx_plantsim_start(&w.sc, &p, &w.mp0, &out, err, sizeof(err)) < 0) {
+      hx_plantsim_start(&w.sc, &p, &w.m0, &out, err, sizeof(err)) < 0) {
     fprintf(stderr, "fuzz_sample_seeds: %s\n", err);
     return 1;
   }
@@ -46,7 +46,7 @@ int main(int argc, char **argv)
   const fz_step_triple step = {5, 5, 4};
   int rc = write_seed(argv[1], "command", FZ_COMMAND, &w.trim, sizeof(w.trim)) |
            write_seed(argv[1], "vehicle", FZ_VEHICLE, &out.state, sizeof(out.state)) |
-           write_seed(argv[1], "massprops", FZ_MASSPROPS, &w.mp0, sizeof(w.mp0)) |
+           write_seed(argv[1], "motion", FZ_MOTION, &w.m0, sizeof(w.m0)) |
            write_seed(argv[1], "arm", FZ_ARM, &arm, sizeof(arm)) |
            write_seed(argv[1], "step", FZ_STEP, &step, sizeof(step)) |
            write_seed(argv[1], "run-id", FZ_RUN_ID_BYTES, FZ_RUN_ID, sizeof(FZ_RUN_ID));

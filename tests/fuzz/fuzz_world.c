@@ -13,9 +13,10 @@ int fz_world_load(fz_world *w, char *err, size_t errlen)
   if (hx_scenario_load(FZ_SCENARIO, NULL, 0, &w->sc, err, errlen) != 0) {
     return -1;
   }
-  hx_massprops coupled;
-  hx_armsim_massprops(&w->sc, 0, &w->mp0);
-  hx_dyn_couple(&w->sc.plant, &w->mp0, &w->mp0, &coupled);
+  hx_massprops mp0, coupled;
+  hx_armsim_motion(&w->sc, 0, &w->m0);
+  hx_armsim_massprops(&w->sc, 0, &mp0);
+  hx_dyn_couple(&w->sc.plant, &mp0, &mp0, &coupled);
   if (hx_dyn_trim(&w->sc.plant, &coupled, w->trim.u, w->trim.omega) != 0) {
     snprintf(err, errlen, "%s: no hover trim", FZ_SCENARIO);
     return -1;

@@ -2,7 +2,7 @@
 # The cascade controller (services/controller_cascade.c) and the open loop
 # (services/controller_openloop.c) drop in with --controller NAME: short
 # hover-arm runs complete with each, and with the cascade's --massprops (which
-# also reads the arm's ArmMassProps) through --controller-cmd. The open loop's
+# also feeds the arm's mass properties forward) through --controller-cmd. The open loop's
 # three kinds of channel (rotor speeds, virtual inputs, wrench) all hold the
 # hover trim: the same altitude history to within 1e-6 m (rotor against
 # virtual) and 1 cm (wrench, whose allocation spreads the same wrench over the
