@@ -835,8 +835,34 @@ static void test_airframe_newton_euler(void)
   CHECK(worst_m < 1e-12);
 }
 
+/* the arm's impulse where its rates jump: the angular momentum about the composite CG,
+ * J_c w + h_rel, is the same after as before, and the rest of the state untouched */
+static void test_arm_jump(void)
+{
+  hx_arm_cfg a;
+  hx_massprops before, after;
+  double q[3], qd[3], qdd[3], x[HX_NX_MAX] = {0}, x0[HX_NX_MAX], H0[3], H1[3];
+  arm(&a);
+  joints(0.3, q, qd, qdd);
+  hx_arm_massprops(&a, q, NULL, NULL, &before);
+  hx_arm_massprops(&a, q, qd, qdd, &after);
+  x[6] = 1;
+  x[10] = 0.2, x[11] = -0.4, x[12] = 0.1;
+  memcpy(x0, x, sizeof(x));
+  CHECK(hx_dyn_arm_jump(&before, &after, x) == 0);
+  hx_m3_mulv(H0, before.J_c, x0 + 10);
+  hx_v3_add(H0, H0, before.h_rel);
+  hx_m3_mulv(H1, after.J_c, x + 10);
+  hx_v3_add(H1, H1, after.h_rel);
+  CHECK(dist(H0, H1) < 1e-12 * (1 + hx_v3_norm(H0)));
+  CHECK(hx_v3_norm(after.h_rel) > 0.1);
+  CHECK(dist(x0 + 10, x + 10) > 1e-3);
+  CHECK(memcmp(x0, x, 10 * sizeof(double)) == 0);
+}
+
 int main(void)
 {
+  test_arm_jump();
   test_signs();
   test_free_fall();
   test_trim();

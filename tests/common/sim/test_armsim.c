@@ -2,6 +2,8 @@
  *
  * - The mass properties of step k are those of the scenario's joint motion at
  *   t_k = k dt (hx_arm_massprops of the trajectories' values), bit for bit.
+ * - The motion over step k: its ends are the trajectories at t_k and t_k+1, each from inside
+ *   the step, so consecutive steps meet bit for bit except where a motion starts at speed.
  * - The arm's record carries the same mass properties, bit for bit, as the
  *   batch the plant gets: the log shows exactly what the plant integrated.
  * - With the arm held still (manipulator.yaml) and the airframe hovering
@@ -40,6 +42,32 @@ static void test_massprops(const hx_scenario *sc)
     hx_armsim_massprops(sc, k, &b);
     CHECK(memcmp(&a, &b, sizeof(a)) == 0);
   }
+}
+
+/* the motion of step k: its start is the trajectories at t_k (rates from after t_k), its end
+ * those at t_k+1 from before; so where nothing starts the end of one step is the start of the
+ * next, bit for bit, and where a motion starts at speed (arm-hard: theta1 and theta3 at 0.2 s)
+ * the step before ends at rest and the step from there starts moving */
+static void test_motion(const hx_scenario *sc, const hx_scenario *hard)
+{
+  for (int64_t k = 0; k < 2000; k += 173) {
+    hx_arm_motion a, b;
+    double q[HX_MAX_JOINTS] = {0}, qd[HX_MAX_JOINTS] = {0}, qdd[HX_MAX_JOINTS] = {0};
+    hx_armsim_motion(sc, k, &a);
+    hx_armsim_motion(sc, k + 1, &b);
+    hx_armsim_joints(sc, k, q, qd, qdd);
+    CHECK(memcmp(a.q0, q, sizeof(q)) == 0 && memcmp(a.qd0, qd, sizeof(qd)) == 0 &&
+          memcmp(a.qdd0, qdd, sizeof(qdd)) == 0);
+    CHECK(memcmp(a.q1, b.q0, sizeof(q)) == 0 && memcmp(a.qd1, b.qd0, sizeof(q)) == 0 &&
+          memcmp(a.qdd1, b.qdd0, sizeof(q)) == 0);
+  }
+  hx_arm_motion before, after;
+  int64_t k0 = (int64_t)(0.2 / hard->dt + 0.5);
+  hx_armsim_motion(hard, k0 - 1, &before);
+  hx_armsim_motion(hard, k0, &after);
+  CHECK(before.qd1[0] == 0 && before.qd1[2] == 0);
+  CHECK(fabs(after.qd0[0]) > 1 && fabs(after.qd0[2]) > 1);
+  CHECK(memcmp(before.q1, after.q0, sizeof(before.q1)) == 0);
 }
 
 /* the record's mass properties are the plant's, bit for bit; joints and time as at t_k */
@@ -86,9 +114,10 @@ static void test_static_wrench(const hx_scenario *sc)
 
 int main(void)
 {
-  static hx_scenario moving, held;
-  if (load("scenarios/hover-arm.yaml", &moving) == 0) {
+  static hx_scenario moving, held, hard;
+  if (load("scenarios/hover-arm.yaml", &moving) == 0 && load("scenarios/arm-hard.yaml", &hard) == 0) {
     test_massprops(&moving);
+    test_motion(&moving, &hard);
     test_record(&moving);
   }
   if (load("scenarios/manipulator.yaml", &held) == 0)

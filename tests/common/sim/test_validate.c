@@ -267,6 +267,42 @@ static void test_massprops(const hx_scenario *sc)
   CHECK(hx_validate_massprops(&m) == HX_VAL_OK);
 }
 
+/* the arm's own motion passes; NaN or infinity in each of its arrays; an angle past a joint
+ * limit at either end; rates so large that the mass properties overflow */
+static void test_motion(const hx_scenario *sc)
+{
+  hx_arm_motion good, m;
+  double *arrays[6];
+  hx_armsim_motion(sc, 1234, &good);
+  CHECK(hx_validate_motion(sc, &good) == HX_VAL_OK);
+  m = good;
+  arrays[0] = m.q0; arrays[1] = m.qd0; arrays[2] = m.qdd0;
+  arrays[3] = m.q1; arrays[4] = m.qd1; arrays[5] = m.qdd1;
+  for (int a = 0; a < 6; a++)
+    for (int j = 0; j < HX_MAX_JOINTS; j++) {
+      double keep = arrays[a][j];
+      arrays[a][j] = NAN;
+      CHECK(hx_validate_motion(sc, &m) == HX_VAL_NONFINITE);
+      arrays[a][j] = -INFINITY;
+      CHECK(hx_validate_motion(sc, &m) == HX_VAL_NONFINITE);
+      arrays[a][j] = keep;
+    }
+  for (int j = 0; j < sc->arm.n_joints; j++) {
+    m = good;
+    m.q0[j] = sc->arm.joint[j].q_max + 1e-6;
+    CHECK(hx_validate_motion(sc, &m) == HX_VAL_RANGE);
+    m = good;
+    m.q1[j] = sc->arm.joint[j].q_min - 1e-6;
+    CHECK(hx_validate_motion(sc, &m) == HX_VAL_RANGE);
+    m = good;
+    m.q1[j] = sc->arm.joint[j].q_min;
+    CHECK(hx_validate_motion(sc, &m) == HX_VAL_OK);
+  }
+  m = good;
+  m.qd1[1] = 1e160;
+  CHECK(hx_validate_motion(sc, &m) == HX_VAL_NONFINITE);
+}
+
 /* the arm's own record passes; NaN in each class; joint count; its mass properties */
 static void test_arm(const hx_scenario *sc)
 {
@@ -345,6 +381,7 @@ int main(void)
   test_vehicle_nonfinite(&sc);
   test_vehicle_range(&sc);
   test_massprops(&sc);
+  test_motion(&sc);
   test_arm(&sc);
   test_counts();
   return hx_check_done();
