@@ -414,6 +414,38 @@ void hx_q_deriv(double qdot[4], const double q[4], const double w[3])
   }
 }
 
+/* solve a x = b for symmetric positive definite a (n x n, overwritten) by Cholesky; 0 or -1 */
+int hx_mn_solve_spd(double *a, int n, const double *b, double *x)
+{
+  for (int j = 0; j < n; j++) {
+    double d = a[j * n + j];
+    for (int k = 0; k < j; k++)
+      d -= a[j * n + k] * a[j * n + k];
+    if (!(d > 0.0))
+      return -1;
+    a[j * n + j] = sqrt(d);
+    for (int i = j + 1; i < n; i++) {
+      double s = a[i * n + j];
+      for (int k = 0; k < j; k++)
+        s -= a[i * n + k] * a[j * n + k];
+      a[i * n + j] = s / a[j * n + j];
+    }
+  }
+  for (int i = 0; i < n; i++) {
+    double s = b[i];
+    for (int k = 0; k < i; k++)
+      s -= a[i * n + k] * x[k];
+    x[i] = s / a[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; i--) {
+    double s = x[i];
+    for (int k = i + 1; k < n; k++)
+      s -= a[k * n + i] * x[k];
+    x[i] = s / a[i * n + i];
+  }
+  return 0;
+}
+
 /* x = a^-1 b for a 4x4 system, Gaussian elimination with partial pivoting; -1 if singular */
 int hx_m4_solve(double x[4], const double a_in[16], const double b_in[4])
 {

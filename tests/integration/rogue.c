@@ -29,7 +29,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "svc.h"
+#include "hexsim.h"
+#include "svc_dds.h"
+#include "svc_peer.h"
 
 #define ROGUE_WAIT 30.0   /* s, bound of every wait */
 

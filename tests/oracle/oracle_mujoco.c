@@ -257,38 +257,6 @@ static void applied_forces(const mjModel *m, mjData *d, oracle *o)
   mj_applyFT(m, d, zero, mw, O, o->air, o->fext);
 }
 
-/* solve the symmetric positive definite n x n system a x = b (Cholesky, a overwritten) */
-static int spd_solve(double *a, double *x, const double *b, int n)
-{
-  for (int j = 0; j < n; j++) {
-    double s = a[j * n + j];
-    for (int k = 0; k < j; k++)
-      s -= a[j * n + k] * a[j * n + k];
-    if (!(s > 0))
-      return -1;
-    a[j * n + j] = sqrt(s);
-    for (int i = j + 1; i < n; i++) {
-      double t = a[i * n + j];
-      for (int k = 0; k < j; k++)
-        t -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = t / a[j * n + j];
-    }
-  }
-  for (int i = 0; i < n; i++) {
-    double t = b[i];
-    for (int k = 0; k < i; k++)
-      t -= a[i * n + k] * x[k];
-    x[i] = t / a[i * n + i];
-  }
-  for (int i = n - 1; i >= 0; i--) {
-    double t = x[i];
-    for (int k = i + 1; k < n; k++)
-      t -= a[k * n + i] * x[k];
-    x[i] = t / a[i * n + i];
-  }
-  return 0;
-}
-
 /* MuJoCo's control callback, at every stage of its RK4 (positions and velocities known):
  * computed torque. With a the accelerations, M a = f_ext - b + (0, tau): the hinges' part of a
  * is the trajectory's, the free body's follows from its six rows, and tau from the hinges' */
@@ -307,7 +275,7 @@ static void oracle_control(const mjModel *m, mjData *d)
     for (int j = 0; j < 6; j++)
       Mff[6 * i + j] = o->M[i * nv + j];
   }
-  if (spd_solve(Mff, a, rhs, 6) != 0) {
+  if (hx_mn_solve_spd(Mff, 6, rhs, a) != 0) {
     mju_zero(d->qfrc_applied, nv);
     return;
   }
@@ -346,7 +314,7 @@ static int hinge_jump(const mjModel *m, mjData *d, oracle *o)
     for (int j = 0; j < 6; j++)
       Mff[6 * i + j] = o->M[i * nv + j];
   }
-  if (spd_solve(Mff, dv, rhs, 6) != 0)
+  if (hx_mn_solve_spd(Mff, 6, rhs, dv) != 0)
     return -1;
   for (int i = 0; i < 6; i++)
     d->qvel[i] += dv[i];
