@@ -17,13 +17,17 @@
  * in 1 ms macro steps, BDF with dense Newton cost 2.4 to 3.2 times as much
  * per macro step (rtol 1e-6 to 1e-10) for no better accuracy.
  *
- * CVODE is re-initialised at every macro step, because the held input (rotor
- * commands, mass properties) changes there and a multistep method's history
+ * CVODE is re-initialised where the input jumps (a new rotor command; under
+ * the zoh and foh arm holds every step, since the held mass properties change
+ * there; a jump of the arm's rates), because a multistep method's history
  * would be wrong across the jump; a stop time makes it land on t0 + dt
- * exactly instead of stepping past and interpolating. The price: every macro
- * step restarts at order 1, so each one commits a local error of about the
- * tolerance, and over N steps these add up to about N times the tolerance.
- * Set rtol from the run's length (1e5 steps at 1e-13 keep 1e-8).
+ * exactly instead of stepping past and interpolating. A restart costs the
+ * order (it begins at 1) and a local error of about the tolerance. Where the
+ * input goes on smoothly (the same command; under the exact hold a motion
+ * whose start is the last step's end) it carries on with its history, which
+ * is what lets the tolerance mean something over a run: at rtol 1e-10 on
+ * hover-arm, restarting every 1 ms step ends 1.3e-7 m off a fine reference
+ * after 10 s, carrying on 4.8e-8 m (tests/common/sim/test_coupling.c).
  *
  * RK2 is Heun's method (the paper's "Runge-Kutta 2, fixed step"), RK4 the
  * classic one; both take `substeps` equal steps per macro step.

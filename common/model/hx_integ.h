@@ -1,9 +1,10 @@
 /* hx_integ: one interface over the plant's integrators.
  *
  * docs/model.md §5. Each call advances the state over one macro step
- * [t0, t0 + dt] with the inputs held: CVODE (Adams-Moulton with fixed-point
- * iteration, since the plant is not stiff; re-initialised at every input
- * change), or fixed-step Heun RK2 or classic RK4 with `substeps` sub-steps.
+ * [t0, t0 + dt] with the rotor commands held: CVODE (Adams-Moulton with
+ * fixed-point iteration, since the plant is not stiff; its history carried on
+ * across steps whose input goes on smoothly, re-initialised where it jumps),
+ * or fixed-step Heun RK2 or classic RK4 with `substeps` sub-steps.
  * The quaternion is renormalised at the end of each macro step; how far it
  * had drifted is kept in the stats.
  */

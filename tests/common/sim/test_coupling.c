@@ -11,8 +11,8 @@
  *   least 12x per halving of dt (a first-order coupling gives 2x, whatever the integrator);
  *   checked on arm-hard at dt/2 and dt/4, on hover-arm at dt/2 (by dt/4 it is at round-off).
  * - CVODE at rtol 1e-10 (atol 1e-12), exact hold, dt = 1 ms: within 1e-6 m of the reference
- *   on hover-arm (printed for arm-hard, whose tumbling makes the global error of that
- *   tolerance a few micrometres; it shrinks with the tolerance).
+ *   on hover-arm (printed for arm-hard, whose tumbling brings the global error of that
+ *   tolerance close to the limit: 8e-7 m; it shrinks with the tolerance).
  * The same runs under the lower-order holds (zoh, foh) are printed for comparison, not checked.
  * HX_COUPLING_HOLD=zoh (or foh) in the environment runs the checks on that hold instead, to
  * see them fail for a first-order coupling.
