@@ -117,24 +117,25 @@ static int cosim_deliver(const hx_scenario *sc, cosim *c, const hx_plantsim_out 
 }
 
 /* the arm's motion over step k, validated as the plant takes it (each step once: the start and
- * step 0 share theirs), and the mass properties at its start for the controller; 0 or -1 */
-static int cosim_motion(const hx_scenario *sc, cosim *c, int64_t k, hx_arm_motion *m,
-                        hx_massprops *mp, char *err, size_t errlen)
+ * step 0 share theirs); 0 or -1 */
+static int cosim_motion(const hx_scenario *sc, cosim *c, int64_t k, hx_arm_motion *m, char *err,
+                        size_t errlen)
 {
   hx_armsim_motion(sc, k, m);
-  hx_armsim_massprops(sc, k, mp);
   if (k <= c->mp_last)
     return 0;
   c->mp_last = k;
   return cosim_take(c, CS_PLANT, "ArmMotion", k, hx_validate_motion(sc, m), err, errlen);
 }
 
-/* the controller's command for step k, validated as the plant takes it; 0 or -1 */
-static int cosim_command(const hx_scenario *sc, cosim *c, int64_t k, const hx_massprops *mp,
-                         char *err, size_t errlen)
+/* the controller's command for step k (with the arm's mass properties at t_k, as the services'
+ * controller computes them), validated as the plant takes it; 0 or -1 */
+static int cosim_command(const hx_scenario *sc, cosim *c, int64_t k, char *err, size_t errlen)
 {
   hx_val_reason r;
-  if (hx_ctl_step(&c->ctl, sc, &c->to_ctl, mp, &c->cmd, err, errlen) < 0)
+  hx_massprops mp;
+  hx_armsim_massprops(sc, k, &mp);
+  if (hx_ctl_step(&c->ctl, sc, &c->to_ctl, &mp, &c->cmd, err, errlen) < 0)
     return -1;
   r = hx_validate_command(sc, &c->cmd);
   if (r == HX_VAL_OK)
@@ -149,11 +150,10 @@ static int cosim_command(const hx_scenario *sc, cosim *c, int64_t k, const hx_ma
 static int cosim_step(const hx_scenario *sc, cosim *c, int64_t k, char *err, size_t errlen)
 {
   hx_arm_motion m;
-  hx_massprops mp;
   hx_plantsim_out out;
-  if (cosim_motion(sc, c, k, &m, &mp, err, errlen) < 0)
+  if (cosim_motion(sc, c, k, &m, err, errlen) < 0)
     return -1;
-  if (hx_plantsim_needs_command(&c->plant) && cosim_command(sc, c, k, &mp, err, errlen) < 0)
+  if (hx_plantsim_needs_command(&c->plant) && cosim_command(sc, c, k, err, errlen) < 0)
     return -1;
   if (hx_plantsim_step(sc, &c->plant, &c->cmd, &m, &out, err, errlen) < 0)
     return -1;
@@ -164,11 +164,10 @@ static int cosim_step(const hx_scenario *sc, cosim *c, int64_t k, char *err, siz
 static int cosim_start(const hx_scenario *sc, cosim *c, char *err, size_t errlen)
 {
   hx_arm_motion m0;
-  hx_massprops mp0;
   hx_plantsim_out out;
   c->ctl_last = c->cmd_last = c->rec_last = c->arm_last = c->mp_last = -1;
   if (hx_plantsim_init(sc, &c->plant, err, errlen) < 0 ||
-      cosim_motion(sc, c, 0, &m0, &mp0, err, errlen) < 0)
+      cosim_motion(sc, c, 0, &m0, err, errlen) < 0)
     return -1;
   if (hx_plantsim_start(sc, &c->plant, &m0, &out, err, errlen) < 0)
     return -1;

@@ -121,10 +121,17 @@ static int hx_val_in_limits(const hx_joint_cfg *j, double q)
   return q >= j->q_min - tol && q <= j->q_max + tol;
 }
 
+/* 1 if every rate (rad/s) and acceleration (rad/s^2) of the n joints is within the bounds */
+static int hx_val_rates_bounded(const double *qd, const double *qdd, int n)
+{
+  for (int j = 0; j < n; j++)
+    if (!(fabs(qd[j]) <= HX_VAL_RATE_MAX) || !(fabs(qdd[j]) <= HX_VAL_ACCEL_MAX))
+      return 0;
+  return 1;
+}
+
 hx_val_reason hx_validate_motion(const hx_scenario *sc, const hx_arm_motion *m)
 {
-  hx_massprops mp0, mp1;
-  hx_val_reason r;
   if (!HX_VAL_FINITE(m->q0) || !HX_VAL_FINITE(m->qd0) || !HX_VAL_FINITE(m->qdd0) ||
       !HX_VAL_FINITE(m->q1) || !HX_VAL_FINITE(m->qd1) || !HX_VAL_FINITE(m->qdd1))
     return HX_VAL_NONFINITE;
@@ -132,12 +139,13 @@ hx_val_reason hx_validate_motion(const hx_scenario *sc, const hx_arm_motion *m)
     if (!hx_val_in_limits(&sc->arm.joint[j], m->q0[j]) ||
         !hx_val_in_limits(&sc->arm.joint[j], m->q1[j]))
       return HX_VAL_RANGE;
-  /* rates so large that the mass properties overflow would fail the plant's right-hand side */
-  hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, &mp0);
-  hx_arm_massprops(&sc->arm, m->q1, m->qd1, m->qdd1, &mp1);
-  if ((r = hx_validate_massprops(&mp0)) != HX_VAL_OK)
-    return r;
-  return hx_validate_massprops(&mp1);
+  /* bounded rates keep the mass properties (sums of products of them) far from overflowing,
+   * which would fail the plant's right-hand side instead of counting the sample; a bound costs
+   * nothing, where evaluating the mass properties of every sample would double the plant's */
+  if (!hx_val_rates_bounded(m->qd0, m->qdd0, sc->arm.n_joints) ||
+      !hx_val_rates_bounded(m->qd1, m->qdd1, sc->arm.n_joints))
+    return HX_VAL_RANGE;
+  return HX_VAL_OK;
 }
 
 hx_val_reason hx_validate_arm(const hx_scenario *sc, const hx_arm_msg *arm)

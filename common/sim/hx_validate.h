@@ -55,8 +55,12 @@ hx_val_reason hx_validate_vehicle(const hx_scenario *sc, const hx_vehicle_msg *s
  * positive definite */
 hx_val_reason hx_validate_massprops(const hx_massprops *mp);
 
+#define HX_VAL_RATE_MAX 1e4    /* rad/s, the largest joint rate a motion may carry */
+#define HX_VAL_ACCEL_MAX 1e8   /* rad/s^2, the largest joint acceleration */
+
 /* a step's joint motion against the scenario's arm: every number finite, the angles at both
- * ends within the joint limits, and the mass properties there valid (hx_validate_massprops) */
+ * ends within the joint limits, the rates and accelerations within HX_VAL_RATE_MAX and
+ * HX_VAL_ACCEL_MAX */
 hx_val_reason hx_validate_motion(const hx_scenario *sc, const hx_arm_motion *m);
 
 /* an arm state record (for the logger): finite, its mass properties as hx_validate_massprops,

@@ -305,8 +305,8 @@ static int tune_steps(const hx_tune_scenario *ts, const hx_scenario *sc, hx_plan
     return -1;
   to_ctl = out.state;
   for (int64_t k = 0; k < sc->steps && !tr->failed; k++) {
-    hx_armsim_massprops(sc, k, &mp);
     if (hx_plantsim_needs_command(p)) {
+      hx_armsim_massprops(sc, k, &mp);
       tune_sample(ts, sc, &to_ctl, tr);
       if (hx_ctl_step(&c, sc, &to_ctl, &mp, &cmd, msg, sizeof(msg)) < 0)
         tr->failed = 1;

@@ -268,7 +268,7 @@ static void test_massprops(const hx_scenario *sc)
 }
 
 /* the arm's own motion passes; NaN or infinity in each of its arrays; an angle past a joint
- * limit at either end; rates so large that the mass properties overflow */
+ * limit at either end; a rate or acceleration past its bound */
 static void test_motion(const hx_scenario *sc)
 {
   hx_arm_motion good, m;
@@ -299,8 +299,13 @@ static void test_motion(const hx_scenario *sc)
     CHECK(hx_validate_motion(sc, &m) == HX_VAL_OK);
   }
   m = good;
-  m.qd1[1] = 1e160;
-  CHECK(hx_validate_motion(sc, &m) == HX_VAL_NONFINITE);
+  m.qd1[1] = HX_VAL_RATE_MAX;
+  CHECK(hx_validate_motion(sc, &m) == HX_VAL_OK);
+  m.qd1[1] = 1.001 * HX_VAL_RATE_MAX;
+  CHECK(hx_validate_motion(sc, &m) == HX_VAL_RANGE);
+  m = good;
+  m.qdd0[2] = -1.001 * HX_VAL_ACCEL_MAX;
+  CHECK(hx_validate_motion(sc, &m) == HX_VAL_RANGE);
 }
 
 /* the arm's own record passes; NaN in each class; joint count; its mass properties */
