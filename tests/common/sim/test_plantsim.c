@@ -14,6 +14,7 @@
  * - Bad commands are refused with a message: none where one is due, one
  *   starting at another step, another number of rotors, no hold.
  * - Two plants fed the same inputs give the same bits.
+ * - The logged O is p_c - R c with the CG at the same instant, under every arm hold.
  */
 #include <math.h>
 #include <stdio.h>
@@ -22,6 +23,7 @@
 #include "hx_armsim.h"
 #include "hx_check.h"
 #include "hx_dyn.h"
+#include "hx_math.h"
 #include "hx_plantsim.h"
 
 #define ERRLEN 256
@@ -226,6 +228,48 @@ static void test_deterministic(const hx_scenario *sc)
   hx_plantsim_free(&b);
 }
 
+/* the logged O is consistent with the CG at the same instant: p_O = p_c - R c(t_k), with c the
+ * arm's at t_k itself, under every hold (zoh and foh used to place O from the held CG of the
+ * step before: 0.4 mm off on hover-arm under zoh) */
+static void test_o_at_cg(void)
+{
+  static const char *const holds[] = {"exact", "zoh", "foh"};
+  for (int h = 0; h < 3; h++) {
+    static hx_scenario sc;
+    char set[64];
+    const char *sets[2] = {"run.duration=2", set};
+    hx_plantsim p;
+    hx_plantsim_out out;
+    double worst = 0, moved = 0;
+    snprintf(set, sizeof(set), "plant.arm_hold=%s", holds[h]);
+    if (load("scenarios/hover-arm.yaml", sets, 2, &sc) < 0 || start(&sc, &p, &out) < 0)
+      return;
+    for (int64_t k = 0; k < sc.steps; k++) {
+      if (step(&sc, &p, 10000, &out) < 0) {
+        CHECK(0);
+        break;
+      }
+      for (int i = 0; i < out.n_records; i++) {
+        const hx_vehicle_msg *st = &out.record[i].state;
+        hx_massprops mp;
+        double R[9], rc[3], po[3], d[3];
+        hx_armsim_massprops(&sc, st->step, &mp);
+        hx_q_to_m3(R, st->quat);
+        hx_m3_mulv(rc, R, mp.c);
+        hx_v3_sub(po, st->pos_c, rc);
+        hx_v3_sub(d, po, st->pos_o);
+        worst = fmax(worst, hx_v3_norm(d));
+        hx_v3_sub(d, st->pos_c, po);
+        moved = fmax(moved, hx_v3_norm(d));
+      }
+    }
+    printf("arm_hold %s: logged O off p_c - R c(t_k) by at most %.2e m\n", holds[h], worst);
+    CHECK(worst < 1e-12);
+    CHECK(moved > 0.05);
+    hx_plantsim_free(&p);
+  }
+}
+
 int main(void)
 {
   static hx_scenario sc;
@@ -236,5 +280,6 @@ int main(void)
   test_hover();
   test_bad_commands(&sc);
   test_deterministic(&sc);
+  test_o_at_cg();
   return hx_check_done();
 }
