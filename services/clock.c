@@ -20,10 +20,11 @@
 typedef struct {
   const svc_args *args;         /* command line */
   dds_entity_t pp;              /* participant */
-  dds_entity_t wr_params;       /* RunParams writer */
+  dds_entity_t wr_params;       /* RunParams writer (partition hexsim.<run_id>) */
+  dds_entity_t rd_params;       /* RunParams reader there: another launch's clock */
   dds_entity_t wr_status;       /* RunStatus writer */
   dds_entity_t wr_grant;        /* StepGrant writer */
-  dds_entity_t rd_ack;          /* StepAck reader */
+  dds_entity_t rd_ack[SVC_MAX_PEERS]; /* StepAck reader of each participant (its own topic) */
   dds_entity_t ws;              /* main-loop waitset */
   dds_entity_t guard;           /* wakes the main loop */
   pthread_mutex_t lock;         /* guards everything below */
@@ -164,6 +165,12 @@ static int clk_take_ack(clk *c, int i, const hexsim_StepAck *a, const dds_sample
     r = HX_VAL_STALE;
   if (r == HX_VAL_OK)
     r = svc_pin_check(&c->pin[i], info);
+  if (r == HX_VAL_SOURCE && i >= 0 && c->state == hexsim_RUN_WAITING) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "two participants \"%s\" in run %s before it started (another "
+             "launch with the same run id?): refused", c->name[i], c->args->run_id);
+    clk_abort(c, "", msg);
+  }
   if (!svc_val_verdict(c->args->prog, &c->val, NULL, "StepAck", a->step, r))
     return 0;
   if (c->pin[i].writer == 0)
@@ -173,13 +180,20 @@ static int clk_take_ack(clk *c, int i, const hexsim_StepAck *a, const dds_sample
   return 1;
 }
 
-/* one acknowledgement sample (lock held) */
-static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_info_t *info)
+/* one acknowledgement sample, from the StepAck topic of participant `from` (lock held) */
+static void clk_on_one_ack(clk *c, int from, const hexsim_StepAck *a, const dds_sample_info_t *info)
 {
   char msg[256];
   hx_val_reason r = hx_validate_run_id(a->run_id, sizeof(a->run_id), c->args->run_id);
   int i = r == HX_VAL_OK && memchr(a->participant, 0, sizeof(a->participant)) ?
           clk_find(c, a->participant) : -1;
+  /* each participant speaks only on its own topic, which under DDS Security only its identity
+   * may write: an acknowledgement naming another participant is forged */
+  if (i >= 0 && i != from) {
+    if (info->valid_data)
+      clk_take_ack(c, -1, a, info, HX_VAL_SOURCE);
+    return;
+  }
   if (!info->valid_data) {
     /* gone: no writer left, or disposed by its own (a stranger's dispose is ignored) */
     if (i < 0 || info->instance_state == DDS_IST_ALIVE || c->gone[i] ||
@@ -211,17 +225,32 @@ static void clk_on_one_ack(clk *c, const hexsim_StepAck *a, const dds_sample_inf
     c->acked[i] = a->step;
 }
 
+/* the participant whose StepAck topic reader rd reads, -1 if none (by the topic's name: the
+ * listener may run before the reader's handle is stored) */
+static int clk_ack_source(const clk *c, dds_entity_t rd)
+{
+  char got[64], want[64];
+  if (dds_get_name(dds_get_topic(rd), got, sizeof(got)) < 0)
+    return -1;
+  for (int i = 0; i < c->n; i++) {
+    svc_ack_topic(c->name[i], want, sizeof(want));
+    if (strcmp(got, want) == 0)
+      return i;
+  }
+  return -1;
+}
+
 /* listener: acknowledgements */
 static void clk_on_ack(dds_entity_t rd, void *arg)
 {
   clk *c = arg;
   hexsim_StepAck buf[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
-  int n;
+  int n, from = clk_ack_source(c, rd);
   pthread_mutex_lock(&c->lock);
   while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++)
-      clk_on_one_ack(c, &buf[i], &info[i]);
+      clk_on_one_ack(c, from, &buf[i], &info[i]);
   clk_advance(c);
   pthread_mutex_unlock(&c->lock);
 }
@@ -263,6 +292,7 @@ static int clk_params(clk *c, hexsim_RunParams *rp)
   strcpy(rp->run_id, a->run_id);
   rp->step = -1;
   rp->protocol = hexsim_PROTOCOL_VERSION;
+  rp->instance = a->instance;
   rp->scenario = text;
   snprintf(rp->scenario_name, sizeof(rp->scenario_name), "%s", sc->name);
   rp->steps = sc->steps;
@@ -281,19 +311,58 @@ static int clk_params(clk *c, hexsim_RunParams *rp)
   return 0;
 }
 
+/* listener: RunParams of this run id, this clock's own and any other launch's: a second clock
+ * on the run id aborts the run, before it starts or while it runs, so that neither launch
+ * completes (lock held by nothing: takes it) */
+static void clk_on_params(dds_entity_t rd, void *arg)
+{
+  clk *c = arg;
+  void *ptr[1] = {NULL};
+  dds_sample_info_t info;
+  char msg[256];
+  pthread_mutex_lock(&c->lock);
+  while (dds_take(rd, ptr, &info, 1, 1) > 0) {
+    const hexsim_RunParams *rp = ptr[0];
+    if (info.valid_data && strcmp(rp->run_id, c->args->run_id) == 0 &&
+        rp->instance != c->args->instance) {
+      snprintf(msg, sizeof(msg), "run id %s is in use by another launch (a second clock, instance "
+               "%016llx): two runs with the same run id are refused", c->args->run_id,
+               (unsigned long long)rp->instance);
+      clk_abort(c, "", msg);
+    }
+    dds_return_loan(rd, ptr, 1);
+  }
+  pthread_mutex_unlock(&c->lock);
+}
+
+/* the RunParams reader that hears another launch's clock: made once this clock's own RunParams
+ * are out and the lock is free (its listener takes it, and a local write delivers at once) */
+static void clk_watch_params(clk *c)
+{
+  svc_args run = *c->args;
+  run.instance = 0;
+  c->rd_params = svc_reader_of(&run, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+                               SVC_QOS_STATE, clk_on_params, c);
+}
+
 /* participant, topics, endpoints */
 static void clk_endpoints(clk *c)
 {
   const svc_args *a = c->args;
+  svc_args run = *a;   /* RunParams alone in the run id's partition, hexsim.<run_id> */
+  run.instance = 0;
   c->pp = svc_participant(a, "clock");
-  c->wr_params = svc_writer_of(a, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
+  c->wr_params = svc_writer_of(&run, c->pp, &hexsim_RunParams_desc, "hexsim_RunParams",
                                SVC_QOS_STATE, 0);
   c->wr_status = svc_writer_of(a, c->pp, &hexsim_RunStatus_desc, "hexsim_RunStatus",
                                SVC_QOS_STATE, 0);
   c->wr_grant = svc_writer_of(a, c->pp, &hexsim_StepGrant_desc, "hexsim_StepGrant",
                               SVC_QOS_STATE, 0);
-  c->rd_ack = svc_reader_of(a, c->pp, &hexsim_StepAck_desc, "hexsim_StepAck",
-                            SVC_QOS_STATE, clk_on_ack, c);
+  for (int i = 0; i < c->n; i++) {
+    char topic[64];
+    svc_ack_topic(c->name[i], topic, sizeof(topic));
+    c->rd_ack[i] = svc_reader_of(a, c->pp, &hexsim_StepAck_desc, topic, SVC_QOS_STATE, clk_on_ack, c);
+  }
   c->ws = SVC_CHECK(a->prog, dds_create_waitset(c->pp), "dds_create_waitset");
   c->guard = SVC_CHECK(a->prog, dds_create_guardcondition(c->pp), "dds_create_guardcondition");
   SVC_CHECK(a->prog, dds_waitset_attach(c->ws, c->guard, 0), "dds_waitset_attach");
@@ -522,6 +591,8 @@ int main(int argc, char **argv)
                          "every participant, grants steps, acknowledges the end or aborts.");
   if (r)
     return r > 0 ? SVC_EXIT_OK : SVC_EXIT_SETUP;
+  if (a.instance == 0)
+    a.instance = svc_new_instance();
   memset(&c, 0, sizeof(c));
   c.args = &a;
   c.window = a.window;
@@ -542,6 +613,7 @@ int main(int argc, char **argv)
     svc_log(a.prog, "run %s: %s, %lld steps, window %d, waiting for %s", a.run_id, rp.scenario_name,
             (long long)c.steps, c.window, a.participants);
   pthread_mutex_unlock(&c.lock);
+  clk_watch_params(&c);
   r = clk_loop(&c);
   clk_finish(&c);
   svc_val_report(a.prog, &c.val);
