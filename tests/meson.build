@@ -11,6 +11,7 @@ subdir('crash')
 subdir('multihost')
 subdir('security')
 subdir('oracle')
+subdir('container')
 
 # Benchmarks that print figures (tests/bench/); built, never run as tests.
 executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_ctl_dep)
