@@ -48,9 +48,9 @@ int svc_take_vehicle(svc_peer *p, svc_pin *pin, const hexsim_VehicleState *s,
 /* an ActuatorCommand */
 int svc_take_cmd(svc_peer *p, svc_pin *pin, const hexsim_ActuatorCommand *s,
                  const dds_sample_info_t *info, int64_t expect, int64_t last, hx_cmd_msg *cmd);
-/* an ArmMassProps batch: steps expect.. in order; out holds MAX_BATCH */
-int svc_take_mp(svc_peer *p, svc_pin *pin, const hexsim_ArmMassProps *b,
-                const dds_sample_info_t *info, int64_t expect, hx_massprops *out, uint32_t *n);
+/* an ArmMotion batch: steps expect.. in order; out holds MAX_BATCH */
+int svc_take_motion(svc_peer *p, svc_pin *pin, const hexsim_ArmMotion *b,
+                    const dds_sample_info_t *info, int64_t expect, hx_arm_motion *out, uint32_t *n);
 /* a PlantRecords batch: the record steps from expect on (hx_msg_record_next); out holds MAX_BATCH */
 int svc_take_records(svc_peer *p, svc_pin *pin, const hexsim_PlantRecords *b,
                      const dds_sample_info_t *info, int64_t expect, int64_t last,

@@ -1,7 +1,10 @@
 /* hx_integ: one interface over the plant's integrators.
  *
- * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the input u held over each
- * macro step [t0, t0 + dt] (docs/model.md §5).
+ * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the rotor commands held over
+ * each macro step [t0, t0 + dt] (docs/model.md §5) and, under the exact arm
+ * hold, the arm's mass properties evaluated at each right-hand side's own time
+ * (through a cache: RK4's two mid-point stages share one evaluation, and a
+ * step's end is the next step's start).
  *
  * CVODE runs the variable-order Adams-Moulton method with fixed-point
  * (functional) iteration, not BDF with Newton, because the plant is not
@@ -14,13 +17,17 @@
  * in 1 ms macro steps, BDF with dense Newton cost 2.4 to 3.2 times as much
  * per macro step (rtol 1e-6 to 1e-10) for no better accuracy.
  *
- * CVODE is re-initialised at every macro step, because the held input (rotor
- * commands, mass properties) changes there and a multistep method's history
+ * CVODE is re-initialised where the input jumps (a new rotor command; under
+ * the zoh and foh arm holds every step, since the held mass properties change
+ * there; a jump of the arm's rates), because a multistep method's history
  * would be wrong across the jump; a stop time makes it land on t0 + dt
- * exactly instead of stepping past and interpolating. The price: every macro
- * step restarts at order 1, so each one commits a local error of about the
- * tolerance, and over N steps these add up to about N times the tolerance.
- * Set rtol from the run's length (1e5 steps at 1e-13 keep 1e-8).
+ * exactly instead of stepping past and interpolating. A restart costs the
+ * order (it begins at 1) and a local error of about the tolerance. Where the
+ * input goes on smoothly (the same command; under the exact hold a motion
+ * whose start is the last step's end) it carries on with its history, which
+ * is what lets the tolerance mean something over a run: at rtol 1e-10 on
+ * hover-arm, restarting every 1 ms step ends 1.3e-7 m off a fine reference
+ * after 10 s, carrying on 4.8e-8 m (tests/common/sim/test_coupling.c).
  *
  * RK2 is Heun's method (the paper's "Runge-Kutta 2, fixed step"), RK4 the
  * classic one; both take `substeps` equal steps per macro step.
@@ -52,12 +59,17 @@ struct hx_integ {
   char msg[HX_MSG_MAX];           /* last error, "" if none */
 
   const hx_plant_input *in;       /* input of the step in progress, read by the CVODE rhs */
+  hx_dyn_cache mp_cache;          /* the last mass properties evaluated from the arm's motion */
 
   SUNContext ctx;                 /* CVODE only: SUNDIALS context */
   N_Vector y;                     /* CVODE only: state vector (nx) */
   void *cvode_mem;                /* CVODE only: integrator memory */
   SUNNonlinearSolver nls;         /* CVODE only: fixed-point solver */
   double h_first;                 /* CVODE only: s, first step to try after a re-init; 0 = CVODE estimates */
+  int cv_live;                    /* CVODE only: 1 while its history may carry on into the next step */
+  double cv_t;                    /* CVODE only: s, where the last step ended */
+  double cv_x[HX_NX_MAX];         /* CVODE only: the state the last step returned */
+  hx_plant_input cv_in;           /* CVODE only: the last step's input */
 
   double xs[HX_NX_MAX];           /* the step's result (RK: the state being advanced) */
   double xt[HX_NX_MAX];           /* RK: stage state */
@@ -103,8 +115,9 @@ static void cvode_err_handler(int error_code, const char *module, const char *fu
 static int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data)
 {
   hx_integ *ig = user_data;
-  return hx_dyn_deriv(&ig->pcfg, ig->in, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) == 0
-             ? 0 : 1;
+  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, ig->in, t, &ig->mp_cache);
+  return hx_dyn_deriv_mp(&ig->pcfg, ig->in, mp, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot))
+             == 0 ? 0 : 1;
 }
 
 /* create the CVODE objects: context, vector, fixed-point solver, memory (options, solver attached) */
@@ -233,7 +246,7 @@ static int cvode_try(hx_integ *ig, double t0, double dt, const double *x, double
  * becomes the next macro step's first try: the state moves little in 1 ms, so
  * the guess carries over, and a wrong one costs an error-test retry. Should a
  * step still fail from that guess, it is retried once with CVODE's own. */
-static int cvode_step(hx_integ *ig, double t0, double dt, const double *x)
+static int cvode_restart(hx_integ *ig, double t0, double dt, const double *x)
 {
   double h0 = ig->h_first;
   if (cvode_try(ig, t0, dt, x, h0) == 0)
@@ -243,6 +256,70 @@ static int cvode_step(hx_integ *ig, double t0, double dt, const double *x)
     return cvode_try(ig, t0, dt, x, 0.0);
   }
   return -1;
+}
+
+/* 1 if the right-hand side of step `in` from t0 continues the last step's smoothly, so that
+ * CVODE's history stays valid: it starts where the last one ended, from the state it returned,
+ * with the same rotor commands and held mass properties and, under the exact hold, a motion
+ * whose start is the last one's end (angle, rate and acceleration) */
+static int cvode_continues(const hx_integ *ig, const hx_plant_input *in, double t0, const double *x)
+{
+  const hx_plant_input *p = &ig->cv_in;
+  const hx_arm_motion *a = &p->motion, *b = &in->motion;
+  size_t nj = sizeof(a->q0);
+  if (!ig->cv_live || t0 != ig->cv_t || memcmp(x, ig->cv_x, sizeof(double) * ig->nx) != 0 ||
+      memcmp(in->omega_cmd, p->omega_cmd, sizeof(in->omega_cmd)) != 0 ||
+      memcmp(in->f_ext, p->f_ext, sizeof(in->f_ext)) != 0 ||
+      memcmp(in->m_ext, p->m_ext, sizeof(in->m_ext)) != 0 || in->arm != p->arm)
+    return 0;
+  /* a first-order hold restarts its extrapolation at every step: a jump */
+  if (ig->pcfg.arm_hold == HX_HOLD_FOH)
+    return 0;
+  if (ig->pcfg.arm_hold != HX_HOLD_EXACT || !in->arm)
+    return memcmp(&in->mp, &p->mp, sizeof(in->mp)) == 0;
+  return memcmp(b->q0, a->q1, nj) == 0 && memcmp(b->qd0, a->qd1, nj) == 0 &&
+         memcmp(b->qdd0, a->qdd1, nj) == 0;
+}
+
+/* CVODE on from where the last step ended, its history kept, to t0 + dt exactly */
+static int cvode_carry_on(hx_integ *ig, double t0, double dt)
+{
+  double tout = t0 + dt;
+  sunrealtype tret = t0;
+  long nfe0 = 0, nfe = 0;
+  int retval = CVodeSetStopTime(ig->cvode_mem, tout);
+  if (check_retval(&retval, "CVodeSetStopTime", 1, ig->msg, sizeof(ig->msg)))
+    return -1;
+  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe0);
+  retval = CVode(ig->cvode_mem, tout, ig->y, &tret, CV_NORMAL);
+  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe);
+  ig->stats.rhs_evals += nfe - nfe0;
+  if (retval < 0)
+    return -1;
+  memcpy(ig->xs, N_VGetArrayPointer(ig->y), sizeof(double) * ig->nx);
+  return 0;
+}
+
+/* CVODE over one macro step: on from the last step where its right-hand side goes on smoothly
+ * (the same commands; under the exact hold the arm's motion is continuous across the step
+ * boundary), so that a multistep method keeps its order and step size instead of restarting at
+ * order 1 with a local error of about the tolerance at every step; re-initialised where the
+ * input jumps. A step carried on that fails is retried from a re-initialisation. */
+static int cvode_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt,
+                      const double *x)
+{
+  int rc = -1;
+  if (cvode_continues(ig, in, t0, x)) {
+    rc = cvode_carry_on(ig, t0, dt);
+    if (rc != 0)
+      ig->msg[0] = '\0';
+  }
+  if (rc != 0)
+    rc = cvode_restart(ig, t0, dt, x);
+  ig->cv_live = rc == 0;
+  ig->cv_in = *in;
+  ig->cv_t = t0 + dt;
+  return rc;
 }
 
 /* res = a + s * b over n entries */
@@ -256,7 +333,8 @@ static void axpy(double *res, const double *a, const double *b, double s, int n)
 static int rk_rhs(hx_integ *ig, const hx_plant_input *in, double t, const double *x, double *xdot)
 {
   ig->stats.rhs_evals++;
-  if (hx_dyn_deriv(&ig->pcfg, in, t, x, xdot) != 0) {
+  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, in, t, &ig->mp_cache);
+  if (hx_dyn_deriv_mp(&ig->pcfg, in, mp, t, x, xdot) != 0) {
     set_msg(ig->msg, sizeof(ig->msg), "non-finite derivative at t = %.9g s", t);
     return -1;
   }
@@ -313,7 +391,7 @@ int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, 
     set_msg(ig->msg, sizeof(ig->msg), "bad macro step t0 = %g s, dt = %g s", t0, dt);
     rc = -1;
   } else if (ig->cfg.kind == HX_INTEG_CVODE) {
-    rc = cvode_step(ig, t0, dt, x);
+    rc = cvode_step(ig, in, t0, dt, x);
   } else {
     rc = rk_step(ig, in, t0, dt, x);
   }
@@ -339,9 +417,11 @@ int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, 
   }
   if (rc != 0) {
     ig->stats.failures++;
+    ig->cv_live = 0;
     return rc;
   }
   memcpy(x, ig->xs, sizeof(double) * ig->nx);
+  memcpy(ig->cv_x, ig->xs, sizeof(double) * ig->nx);
   ig->msg[0] = '\0';
   return 0;
 }

@@ -306,7 +306,7 @@ static const hx_ytable arm_tab = HX_YTABLE(arm_f, NULL, check_arm);
 /* ------------------------------------------------------------------ plant */
 
 static const char *const coupling_names[] = {"full", "quasi-static", "none", NULL};
-static const char *const hold_names[] = {"zoh", "foh", NULL};
+static const char *const hold_names[] = {"exact", "zoh", "foh", NULL};
 
 /* one rotor of the geometry list, before it is stored in the parallel arrays */
 typedef struct {
@@ -445,7 +445,7 @@ static const hx_yfield plant_f[] = {
   HX_YREQ("k_r", HX_FT_NUM, hx_plant_cfg, k_r, HX_CK_NONNEG),
   HX_YREQ("wind", HX_FT_CUSTOM, hx_plant_cfg, wind, HX_CK_NONE, .custom = read_wind),
   HX_YOPT("coupling", HX_FT_ENUM, hx_plant_cfg, coupling, HX_CK_NONE, HX_COUPLING_FULL, .names = coupling_names),
-  HX_YOPT("arm_hold", HX_FT_ENUM, hx_plant_cfg, arm_hold, HX_CK_NONE, HX_HOLD_ZOH, .names = hold_names),
+  HX_YOPT("arm_hold", HX_FT_ENUM, hx_plant_cfg, arm_hold, HX_CK_NONE, HX_HOLD_EXACT, .names = hold_names),
 };
 static const hx_ytable plant_tab = HX_YTABLE(plant_f, NULL, NULL);
 

@@ -53,23 +53,45 @@ int hx_plantsim_init(const hx_scenario *sc, hx_plantsim *p, char *err, size_t er
   return 0;
 }
 
-int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_massprops *mp0,
+void hx_plantsim_massprops0(const hx_scenario *sc, const hx_arm_motion *m, hx_massprops *mp)
+{
+  hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, mp);
+}
+
+void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double t0,
+                       const hx_arm_motion *m, hx_plant_input *in)
+{
+  hx_massprops sample;
+  memset(in, 0, sizeof(*in));
+  in->t0 = t0;
+  in->dt = sc->dt;
+  in->arm = &sc->arm;
+  in->motion = *m;
+  /* an exact hold of a moving arm never reads the sample: the integrator evaluates the motion */
+  if (sc->plant.arm_hold == HX_HOLD_EXACT && sc->plant.coupling != HX_COUPLING_NONE)
+    return;
+  hx_plantsim_massprops0(sc, m, &sample);
+  hx_dyn_couple(&sc->plant, &sample, frozen, &in->mp);
+}
+
+int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m0,
                       hx_plantsim_out *out, char *err, size_t errlen)
 {
   double u[4], omega0[HX_MAX_ROTORS] = {0};
+  hx_massprops mp0;
   memset(out, 0, sizeof(*out));
-  memset(&p->in, 0, sizeof(p->in));
-  p->frozen = *mp0;
-  hx_dyn_couple(&sc->plant, mp0, &p->frozen, &p->in.mp);
+  hx_plantsim_massprops0(sc, m0, &p->frozen);
+  hx_plantsim_input(sc, &p->frozen, 0.0, m0, &p->in);
+  hx_dyn_massprops_at(&sc->plant, &p->in, 0.0, &mp0);
   if (sc->init_trim) {
-    if (hx_dyn_trim(&sc->plant, &p->in.mp, u, omega0) < 0) {
+    if (hx_dyn_trim(&sc->plant, &mp0, u, omega0) < 0) {
       snprintf(err, errlen, "no hover trim within the rotor limits (init.trim)");
       return -1;
     }
   } else {
     hx_rotor_clamp(&sc->plant.rotor, omega0);
   }
-  hx_dyn_init_state(&sc->plant, &p->in.mp, sc->init_pos, sc->init_euler, omega0, p->x);
+  hx_dyn_init_state(&sc->plant, &mp0, sc->init_pos, sc->init_euler, omega0, p->x);
   memcpy(p->in.omega_cmd, omega0, sizeof(p->in.omega_cmd));
   p->next = 0;
   p->cmd_next = 0;
@@ -113,8 +135,26 @@ static void plant_record(const hx_plantsim *p, int with_command, hx_plant_record
     r->command = p->cmd;
 }
 
+/* where the motion of the step starting now does not begin as the last one ended (a motion
+ * that starts at speed: its rates jump), the arm's impulse on the airframe: the body rates
+ * change so that the angular momentum about the composite CG is kept (hx_dyn_arm_jump). Only
+ * full coupling under the exact hold models it; the other modes are the approximations they
+ * are. 0, or -1 on a singular inertia */
+static int plant_arm_jump(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m)
+{
+  const hx_arm_motion *last = &p->in.motion;
+  size_t nj = sizeof(m->q0);
+  hx_massprops before, after;
+  if (sc->plant.arm_hold != HX_HOLD_EXACT || sc->plant.coupling != HX_COUPLING_FULL ||
+      (memcmp(m->q0, last->q1, nj) == 0 && memcmp(m->qd0, last->qd1, nj) == 0))
+    return 0;
+  hx_arm_massprops(&sc->arm, last->q1, last->qd1, last->qdd1, &before);
+  hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, &after);
+  return hx_dyn_arm_jump(&before, &after, p->x);
+}
+
 int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cmd,
-                     const hx_massprops *mp, hx_plantsim_out *out, char *err, size_t errlen)
+                     const hx_arm_motion *m, hx_plantsim_out *out, char *err, size_t errlen)
 {
   int64_t k = p->next;
   double t0 = (double)k * sc->dt;
@@ -125,10 +165,12 @@ int hx_plantsim_step(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cm
   }
   if (hx_plantsim_needs_command(p) && plant_take_command(sc, p, cmd, err, errlen) < 0)
     return -1;
-  memset(&p->in, 0, sizeof(p->in));
-  p->in.t0 = t0;
+  if (k > 0 && plant_arm_jump(sc, p, m) < 0) {
+    snprintf(err, errlen, "step %lld: the arm's motion jumps to a singular inertia", (long long)k);
+    return -1;
+  }
+  hx_plantsim_input(sc, &p->frozen, t0, m, &p->in);
   memcpy(p->in.omega_cmd, p->cmd.omega, sizeof(double) * (size_t)sc->plant.rotor.n);
-  hx_dyn_couple(&sc->plant, mp, &p->frozen, &p->in.mp);
   /* the record of a logged step holds the state at t_k: it must be taken before x moves on */
   if (hx_msg_record_next(sc, k) == k)
     plant_record(p, 1, &out->record[out->n_records++]);

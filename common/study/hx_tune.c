@@ -293,24 +293,26 @@ static int tune_steps(const hx_tune_scenario *ts, const hx_scenario *sc, hx_plan
                       hx_tune_trace *tr, char *err, size_t errlen)
 {
   hx_ctl c;
+  hx_arm_motion m;
   hx_massprops mp;
   hx_plantsim_out out;
   hx_vehicle_msg to_ctl;
   hx_cmd_msg cmd;
   char msg[256];
-  hx_armsim_massprops(sc, 0, &mp);
-  if (hx_plantsim_start(sc, p, &mp, &out, err, errlen) < 0 ||
+  hx_armsim_motion(sc, 0, &m);
+  if (hx_plantsim_start(sc, p, &m, &out, err, errlen) < 0 ||
       hx_ctl_open(&c, "pid", sc, err, errlen) < 0)
     return -1;
   to_ctl = out.state;
   for (int64_t k = 0; k < sc->steps && !tr->failed; k++) {
-    hx_armsim_massprops(sc, k, &mp);
     if (hx_plantsim_needs_command(p)) {
+      hx_armsim_massprops(sc, k, &mp);
       tune_sample(ts, sc, &to_ctl, tr);
       if (hx_ctl_step(&c, sc, &to_ctl, &mp, &cmd, msg, sizeof(msg)) < 0)
         tr->failed = 1;
     }
-    if (!tr->failed && hx_plantsim_step(sc, p, &cmd, &mp, &out, msg, sizeof(msg)) < 0)
+    hx_armsim_motion(sc, k, &m);
+    if (!tr->failed && hx_plantsim_step(sc, p, &cmd, &m, &out, msg, sizeof(msg)) < 0)
       tr->failed = 1;
     if (out.send_state)
       to_ctl = out.state;

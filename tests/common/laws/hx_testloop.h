@@ -64,6 +64,7 @@ static inline tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, con
   hx_compare_acc acc;
   hx_plantsim_out out;
   hx_massprops mp;
+  hx_arm_motion motion;
   hx_vehicle_msg to_ctl;
   hx_cmd_msg cmd;
   char err[512];
@@ -78,11 +79,12 @@ static inline tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, con
   }
   hx_compare_begin(&cc, &acc);
   r.ok = r.ok && hx_plantsim_init(sc, &p, err, sizeof(err)) == 0;
-  hx_armsim_massprops(sc, 0, &mp);
-  r.ok = r.ok && hx_plantsim_start(sc, &p, &mp, &out, err, sizeof(err)) == 0;
+  hx_armsim_motion(sc, 0, &motion);
+  r.ok = r.ok && hx_plantsim_start(sc, &p, &motion, &out, err, sizeof(err)) == 0;
   to_ctl = out.state;
   for (int64_t k = 0; r.ok && k < sc->steps; k++) {
     hx_armsim_massprops(sc, k, &mp);
+    hx_armsim_motion(sc, k, &motion);
     if (hx_plantsim_needs_command(&p)) {
       memset(&cmd, 0, sizeof(cmd));
       cmd.step = k;
@@ -92,7 +94,7 @@ static inline tl_result tl_run(const hx_scenario *sc, tl_law law, void *ctx, con
       r.ok = law(ctx, sc, &to_ctl, &mp, &cmd) == 0;
       hx_compare_cmd(&cc, &acc, cmd.t, cmd.omega);
     }
-    if (r.ok && hx_plantsim_step(sc, &p, &cmd, &mp, &out, err, sizeof(err)) < 0) {
+    if (r.ok && hx_plantsim_step(sc, &p, &cmd, &motion, &out, err, sizeof(err)) < 0) {
       fprintf(stderr, "%s\n", err);
       r.ok = 0;
     }
