@@ -52,6 +52,15 @@ void cli_last_line(const char *path, char *line, size_t len);
 /* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
 int cli_gnuplot(const char *cmd, const char *dir, const char *script);
 
+/* write OUT/scenario.yaml (OUT created): the scenario with its settings, flattened as run;
+ * 0, or -1 with a message */
+int cli_prov_scenario(const char *cmd, const char *out, const char *scenario, const cli_sets *sets);
+
+/* add to OUT/summary.json the controller that ran, the settings, and which services this host ran
+ * (only: the --only list, or NULL for every one); 0, or -1 with a message */
+int cli_prov_summary(const char *cmd, const char *out, const char *controller, const cli_sets *sets,
+                     int inprocess, const char *only);
+
 /* the run subcommand */
 int cli_run_main(int argc, char **argv);
 

@@ -632,6 +632,14 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
   return setup_failed ? 1 : 2;
 }
 
+/* summary.json's provenance: the controller that ran, the settings, the hosts */
+static void run_provenance(const run_opts *o, const hx_scenario *sc)
+{
+  const char *controller = o->controller_cmd ? o->controller_cmd
+                                             : (o->controller ? o->controller : sc->controller);
+  cli_prov_summary(CMD, o->out, controller, &o->sets, o->inprocess, o->only);
+}
+
 /* launch, watch until every local service has ended, conclude */
 static int launch(run_opts *o, const hx_scenario *sc)
 {
@@ -677,6 +685,8 @@ static int launch(run_opts *o, const hx_scenario *sc)
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
   svc_participant_delete(pp);
+  if (runs_here(o, "logger"))
+    run_provenance(o, sc);
   return conclude(o, procs, n, &w);
 }
 
@@ -692,7 +702,10 @@ static int run_inprocess(const run_opts *o, const hx_scenario *sc)
     fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s, in process\n", sc->name, o->run_id,
             sc->steps, sc->dt);
   hx_cosim_result res;
-  if (hx_cosim_run(sc, o->run_id, o->out, &res) < 0) {
+  int rc = hx_cosim_run(sc, o->run_id, o->out, &res);
+  if (res.started)
+    run_provenance(o, sc);
+  if (rc < 0) {
     if (!res.started) {
       cli_error(CMD, "%s", res.reason);
       return 1;
@@ -727,6 +740,8 @@ int cli_run_main(int argc, char **argv)
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/%s", o.run_id);
+  if (cli_prov_scenario(CMD, o.out, o.scenario, &o.sets) != 0)
+    return 1;
   rc = o.inprocess ? run_inprocess(&o, &sc) : launch(&o, &sc);
   if (o.cmd_words.we_wordv)
     wordfree(&o.cmd_words);

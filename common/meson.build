@@ -1,8 +1,8 @@
 # The model and controller libraries: pure C, no DDS. One folder and one static library per
 # layer, each exporting a dependency that carries the layers below it, so a test links only
 # what it exercises; hxcommon_dep carries them all. Layers, bottom up:
-#   kin -> model -> signal -> laws -> scenario -> sim -> ctl -> cosim -> study; ident on kin.
-foreach layer : ['kin', 'model', 'signal', 'laws', 'scenario', 'sim', 'ctl', 'cosim', 'ident',
+#   install (version, files) beside them all; kin -> model -> signal -> laws -> scenario -> sim -> ctl -> cosim -> study; ident on kin.
+foreach layer : ['install', 'kin', 'model', 'signal', 'laws', 'scenario', 'sim', 'ctl', 'cosim', 'ident',
                  'study']
   subdir(layer)
 endforeach

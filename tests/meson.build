@@ -10,6 +10,7 @@ subdir('integration')
 subdir('crash')
 subdir('multihost')
 subdir('security')
+subdir('results')
 
 # Benchmarks that print figures (tests/bench/); built, never run as tests.
 executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_ctl_dep)

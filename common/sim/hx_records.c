@@ -1,10 +1,12 @@
 /* hx_records: the files of a run (see the header). */
 #include "hx_records.h"
+#include "hx_install.h"
 
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -414,6 +416,18 @@ static void json_metrics(FILE *f, const hx_records *rec)
   fputs("  }\n", f);
 }
 
+/* "integrator": the plant's integrator and its settings */
+static void json_integrator(FILE *f, const hx_integ_cfg *ic)
+{
+  fputs("  \"integrator\": {\"kind\": ", f);
+  json_str(f, hx_integ_name(ic->kind));
+  fputs(", \"rtol\": ", f);
+  json_num(f, ic->rtol);
+  fputs(", \"atol\": ", f);
+  json_num(f, ic->atol);
+  fprintf(f, ", \"max_steps\": %d, \"substeps\": %d},\n", ic->max_steps, ic->substeps);
+}
+
 void hx_records_services(hx_run_summary *sum)
 {
   static const char *const names[] = {"plant", "arm", "controller", "logger", "clock"};
@@ -449,7 +463,11 @@ int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_ru
   snprintf(tmp, sizeof(tmp), "%s.tmp", path);
   if (!(f = fopen(tmp, "w")))
     return -1;
-  fputs("{\n  \"run_id\": ", f);
+  fprintf(f, "{\n  \"schema_version\": %d,\n  \"hexsim\": {\"version\": ", HX_SUMMARY_SCHEMA);
+  json_str(f, hx_version());
+  fputs(", \"commit\": ", f);
+  json_str(f, hx_commit());
+  fputs("},\n  \"run_id\": ", f);
   json_str(f, sum->run_id ? sum->run_id : "");
   fputs(",\n  \"scenario\": ", f);
   json_str(f, sc->name);
@@ -468,10 +486,110 @@ int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_ru
   fputs(",\n  \"steps_per_s\": ", f);
   json_num(f, wall > 0 ? (double)sum->steps / wall : NAN);
   fprintf(f, ",\n  \"log_every\": %d,\n  \"window\": %d,\n", sc->log_every, sum->window);
+  json_integrator(f, &sc->integ);
   json_rejected(f, sum);
   json_metrics(f, rec);
   fputs("}\n", f);
   if (fclose(f) != 0)
+    return -1;
+  return rename(tmp, path);
+}
+
+/* ---- provenance ---- */
+
+/* write a JSON array of strings */
+static void json_strs(FILE *f, const char *const *v, int n)
+{
+  fputc('[', f);
+  for (int i = 0; i < n; i++) {
+    if (i)
+      fputs(", ", f);
+    json_str(f, v[i]);
+  }
+  fputc(']', f);
+}
+
+/* a whole file into a malloc'd NUL-terminated buffer, or NULL */
+static char *read_all(const char *path, size_t *len)
+{
+  FILE *f = fopen(path, "rb");
+  char *buf = NULL;
+  long n;
+  if (!f)
+    return NULL;
+  if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
+      (buf = malloc((size_t)n + 1)) && fread(buf, 1, (size_t)n, f) == (size_t)n) {
+    buf[n] = '\0';
+    *len = (size_t)n;
+  } else {
+    free(buf);
+    buf = NULL;
+  }
+  fclose(f);
+  return buf;
+}
+
+int hx_records_scenario(const char *dir, const char *text)
+{
+  char path[HX_PATH_MAX + 32];
+  snprintf(path, sizeof(path), "%s/scenario.yaml", dir);
+  FILE *f = fopen(path, "w");
+  if (!f)
+    return -1;
+  size_t n = strlen(text);
+  int bad = fwrite(text, 1, n, f) != n;
+  return fclose(f) != 0 || bad ? -1 : 0;
+}
+
+/* the provenance members, each line starting ",\n  " so they follow the summary's last member */
+static void json_provenance(FILE *f, const hx_provenance *pv)
+{
+  fputs(",\n  \"controller\": ", f);
+  json_str(f, pv->controller ? pv->controller : "");
+  fputs(",\n  \"settings\": ", f);
+  json_strs(f, pv->sets, pv->nsets);
+  fprintf(f, ",\n  \"launch\": {\"mode\": \"%s\", \"only\": ", pv->inprocess ? "inprocess" : "processes");
+  if (pv->only)
+    json_str(f, pv->only);
+  else
+    fputs("null", f);
+  fputs(", \"hosts\": [{\"host\": ", f);
+  json_str(f, pv->host ? pv->host : "");
+  fputs(", \"services\": ", f);
+  json_strs(f, pv->here, pv->nhere);
+  fputs("}], \"elsewhere\": ", f);
+  json_strs(f, pv->elsewhere, pv->nelsewhere);
+  fputs("}\n}\n", f);
+}
+
+int hx_records_provenance(const char *dir, const hx_provenance *pv)
+{
+  char path[HX_PATH_MAX + 32], tmp[HX_PATH_MAX + 40];
+  size_t len = 0;
+  snprintf(path, sizeof(path), "%s/summary.json", dir);
+  snprintf(tmp, sizeof(tmp), "%s.tmp", path);
+  char *text = read_all(path, &len);
+  if (!text)
+    return -1;
+  /* the summary ends "}\n" after its last member: the provenance goes in before that brace */
+  while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == ' '))
+    len--;
+  if (len == 0 || text[len - 1] != '}' || strstr(text, "\n  \"settings\": ")) {
+    free(text);
+    return -1;
+  }
+  len--;
+  while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == ' '))
+    len--;
+  FILE *f = fopen(tmp, "w");
+  if (!f) {
+    free(text);
+    return -1;
+  }
+  int bad = fwrite(text, 1, len, f) != len;
+  free(text);
+  json_provenance(f, pv);
+  if (fclose(f) != 0 || bad)
     return -1;
   return rename(tmp, path);
 }

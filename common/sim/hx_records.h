@@ -11,10 +11,14 @@
  * byte-identical CSVs. Rows are built whole and written in blocks of whole
  * rows, so a file never holds a partial line.
  *
- * summary.json: status, abort reason, steps and times, and the step-response
- * figures (hx_metrics) of the four loops against the scenario's references,
- * computed from the states the log holds (every logged step and the final
- * state), so they can be recomputed from state.csv.
+ * summary.json: its schema version (docs/summary.schema.json), the hexsim
+ * version and commit, status, abort reason, steps and times, the integrator,
+ * and the step-response figures (hx_metrics) of the four loops against the
+ * scenario's references, computed from the states the log holds (every logged
+ * step and the final state), so they can be recomputed from state.csv. The
+ * launcher then adds what only it knows (hx_records_provenance): the
+ * controller that ran, the --set list, and which host ran which service; and
+ * it writes scenario.yaml, the flattened scenario as run.
  */
 #ifndef HX_RECORDS_H
 #define HX_RECORDS_H
@@ -55,6 +59,7 @@ typedef struct {
   int64_t n_states;                /* state samples the trackers have seen */
 } hx_records;
 
+#define HX_SUMMARY_SCHEMA 1        /* summary.json's schema_version (docs/summary.schema.json) */
 #define HX_SUM_SERVICES 9          /* services summary.json counts rejections of: participants + the clock */
 
 /* what one service rejected, for summary.json's "rejected" */
@@ -74,6 +79,20 @@ typedef struct {
   int n_services;                  /* entries of rejected[], <= HX_SUM_SERVICES */
   hx_sum_service rejected[HX_SUM_SERVICES]; /* each service's rejected samples */
 } hx_run_summary;
+
+/* what the launcher of a run knows beyond its scenario, for summary.json */
+typedef struct {
+  const char *controller;          /* the controller that ran (its name, or the command run) */
+  const char *const *sets;         /* the KEY=VALUE settings laid over the scenario, in order */
+  int nsets;                       /* entries of sets */
+  int inprocess;                   /* 1: one process (hx_cosim); 0: one process per service */
+  const char *only;                /* the --only list as given ("a,b"), or NULL: every service here */
+  const char *host;                /* this host's name */
+  const char *const *here;         /* the services this host ran */
+  int nhere;                       /* entries of here */
+  const char *const *elsewhere;    /* the services run on other hosts (--only) */
+  int nelsewhere;                  /* entries of elsewhere */
+} hx_provenance;
 
 /* header of state.csv */
 void hx_records_head_state(const hx_scenario *sc, hx_row *r);
@@ -118,6 +137,10 @@ void hx_records_services(hx_run_summary *sum);
 
 /* write summary.json (to a temporary name, renamed into place); 0 or -1 */
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
+/* write dir/scenario.yaml, the flattened scenario text as run; 0, or -1 */
+int hx_records_scenario(const char *dir, const char *text);
+/* add the launcher's provenance to dir/summary.json as hx_records_summary wrote it; 0, or -1 */
+int hx_records_provenance(const char *dir, const hx_provenance *pv);
 /* flush and close the files; 0, or -1 if any write failed */
 int hx_records_close(hx_records *rec);
 
