@@ -529,16 +529,67 @@ static char *read_all(const char *path, size_t *len)
   return buf;
 }
 
-int hx_records_scenario(const char *dir, const char *text)
+int hx_records_scenario(const char *dir, const char *path, const char *const *sets, int nsets,
+                        char *err, size_t errlen)
 {
-  char path[HX_PATH_MAX + 32];
-  snprintf(path, sizeof(path), "%s/scenario.yaml", dir);
-  FILE *f = fopen(path, "w");
-  if (!f)
+  char out[HX_PATH_MAX + 32];
+  char *text = hx_scenario_flatten(path, sets, nsets, err, errlen);
+  if (!text)
     return -1;
+  snprintf(out, sizeof(out), "%s/scenario.yaml", dir);
+  FILE *f = fopen(out, "w");
   size_t n = strlen(text);
-  int bad = fwrite(text, 1, n, f) != n;
-  return fclose(f) != 0 || bad ? -1 : 0;
+  int bad = !f || fwrite(text, 1, n, f) != n;
+  if (f && fclose(f) != 0)
+    bad = 1;
+  if (bad)
+    snprintf(err, errlen, "%s: %s", out, strerror(errno));
+  free(text);
+  return bad ? -1 : 0;
+}
+
+/* 1 if name is in the comma-separated list */
+static int in_list(const char *list, const char *name)
+{
+  size_t len = strlen(name);
+  for (const char *p = list; *p;) {
+    size_t n = strcspn(p, ",");
+    if (n == len && strncmp(p, name, n) == 0)
+      return 1;
+    p += n;
+    if (*p == ',')
+      p++;
+  }
+  return 0;
+}
+
+/* "launch": the mode, the --only list, this host with the services it ran, the others' */
+static void json_launch(FILE *f, const hx_provenance *pv)
+{
+  static const char *const all[] = {"logger", "plant", "arm", "controller", "clock"};
+  const char *here[5], *elsewhere[5];
+  int nh = 0, ne = 0;
+  char host[256] = "";
+  if (gethostname(host, sizeof(host) - 1) != 0)
+    snprintf(host, sizeof(host), "unknown");
+  for (int i = 0; i < 5; i++) {
+    if (!pv->only || in_list(pv->only, all[i]))
+      here[nh++] = all[i];
+    else
+      elsewhere[ne++] = all[i];
+  }
+  fprintf(f, ",\n  \"launch\": {\"mode\": \"%s\", \"only\": ", pv->inprocess ? "inprocess" : "processes");
+  if (pv->only)
+    json_str(f, pv->only);
+  else
+    fputs("null", f);
+  fputs(", \"hosts\": [{\"host\": ", f);
+  json_str(f, host);
+  fputs(", \"services\": ", f);
+  json_strs(f, here, nh);
+  fputs("}], \"elsewhere\": ", f);
+  json_strs(f, elsewhere, ne);
+  fputs("}", f);
 }
 
 /* the provenance members, each line starting ",\n  " so they follow the summary's last member */
@@ -548,18 +599,8 @@ static void json_provenance(FILE *f, const hx_provenance *pv)
   json_str(f, pv->controller ? pv->controller : "");
   fputs(",\n  \"settings\": ", f);
   json_strs(f, pv->sets, pv->nsets);
-  fprintf(f, ",\n  \"launch\": {\"mode\": \"%s\", \"only\": ", pv->inprocess ? "inprocess" : "processes");
-  if (pv->only)
-    json_str(f, pv->only);
-  else
-    fputs("null", f);
-  fputs(", \"hosts\": [{\"host\": ", f);
-  json_str(f, pv->host ? pv->host : "");
-  fputs(", \"services\": ", f);
-  json_strs(f, pv->here, pv->nhere);
-  fputs("}], \"elsewhere\": ", f);
-  json_strs(f, pv->elsewhere, pv->nelsewhere);
-  fputs("}\n}\n", f);
+  json_launch(f, pv);
+  fputs("\n}\n", f);
 }
 
 int hx_records_provenance(const char *dir, const hx_provenance *pv)

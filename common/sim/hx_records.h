@@ -86,12 +86,7 @@ typedef struct {
   const char *const *sets;         /* the KEY=VALUE settings laid over the scenario, in order */
   int nsets;                       /* entries of sets */
   int inprocess;                   /* 1: one process (hx_cosim); 0: one process per service */
-  const char *only;                /* the --only list as given ("a,b"), or NULL: every service here */
-  const char *host;                /* this host's name */
-  const char *const *here;         /* the services this host ran */
-  int nhere;                       /* entries of here */
-  const char *const *elsewhere;    /* the services run on other hosts (--only) */
-  int nelsewhere;                  /* entries of elsewhere */
+  const char *only;                /* the services this host ran ("logger,plant"), NULL: all */
 } hx_provenance;
 
 /* header of state.csv */
@@ -137,9 +132,12 @@ void hx_records_services(hx_run_summary *sum);
 
 /* write summary.json (to a temporary name, renamed into place); 0 or -1 */
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
-/* write dir/scenario.yaml, the flattened scenario text as run; 0, or -1 */
-int hx_records_scenario(const char *dir, const char *text);
-/* add the launcher's provenance to dir/summary.json as hx_records_summary wrote it; 0, or -1 */
+/* write dir/scenario.yaml (dir exists): the scenario file with its settings, flattened as run;
+ * 0, or -1 with a message in err */
+int hx_records_scenario(const char *dir, const char *path, const char *const *sets, int nsets,
+                        char *err, size_t errlen);
+/* add the launcher's provenance to dir/summary.json as hx_records_summary wrote it, with this
+ * host's name and the services it ran; 0, or -1 */
 int hx_records_provenance(const char *dir, const hx_provenance *pv);
 /* flush and close the files; 0, or -1 if any write failed */
 int hx_records_close(hx_records *rec);
