@@ -26,9 +26,8 @@ fyaml_dep = dependency('libfyaml', method : 'pkg-config')
 dds_dep = dependency('CycloneDDS', method : 'pkg-config')
 idlc = find_program('idlc')
 
-# The shipped Cyclone DDS configuration: loopback only, unicast discovery.
-dds_config = meson.project_source_root() / 'config' / 'cyclonedds-loopback.xml'
-
+# The shipped DDS configurations (loopback only, unicast discovery), found from the executables.
+subdir('config')
 subdir('common')
 subdir('idl')
 subdir('services')
@@ -37,6 +36,32 @@ subdir('cli')
 # build/hexsim: the command users type.
 hexsim = executable('hexsim', hexsim_sources, c_args : hexsim_c_args,
   dependencies : [hxcommon_dep, svc_dep], install : true)
+subdir('lib')
+
+# Installed: hexsim in bindir, the services in libexecdir/hexsim, and in datadir/hexsim the DDS
+# configurations, the scenarios, the IDL and the summary's schema; man pages made from --help,
+# bash completion, and the library's examples.
+hexsim_data = get_option('datadir') / 'hexsim'
+install_subdir('scenarios', install_dir : hexsim_data)
+install_data('idl' / 'hexsim.idl', install_dir : hexsim_data / 'idl')
+install_data('docs' / 'summary.schema.json', install_dir : hexsim_data)
+install_data('scripts' / 'hexsim-completion.bash', rename : 'hexsim',
+  install_dir : get_option('datadir') / 'bash-completion' / 'completions')
+install_data('examples' / 'run_scenario.c', 'examples' / 'run_scenario.py',
+  install_dir : get_option('datadir') / 'doc' / 'hexsim' / 'examples')
+help2man = find_program('help2man', required : false)
+if help2man.found()
+  man_page = find_program('scripts' / 'man-page')
+  foreach sub : ['-', 'run', 'massprops', 'report', 'pendulum', 'fit-geometry', 'tune', 'compare',
+                 'security']
+    page = sub == '-' ? 'hexsim.1' : 'hexsim-' + sub + '.1'
+    custom_target(page, output : page, command : [man_page, hexsim, sub, '@OUTPUT@'],
+      depends : hexsim, build_by_default : true, install : true,
+      install_dir : get_option('mandir') / 'man1')
+  endforeach
+else
+  message('no man pages: help2man not found (scripts/install-deps installs it)')
+endif
 
 subdir('tests')
 if fuzz

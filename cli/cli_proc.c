@@ -8,6 +8,7 @@
  * service outlives it.
  */
 #include "cli_proc.h"
+#include "hx_install.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -29,32 +30,9 @@ double cli_now(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* 1 if path names an executable file */
-static int is_executable(const char *path)
-{
-  struct stat st;
-  return stat(path, &st) == 0 && S_ISREG(st.st_mode) && access(path, X_OK) == 0;
-}
-
 int cli_proc_find(const char *service_exe, char *path, size_t len)
 {
-  char self[PATH_MAX];
-  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0)
-    return -1;
-  self[n] = '\0';
-  char *slash = strrchr(self, '/');
-  if (!slash)
-    return -1;
-  *slash = '\0';
-  /* build tree: build/hexsim beside build/services/; installed: the same bin directory */
-  static const char *const places[] = {"%s/services/%s", "%s/%s"};
-  for (size_t i = 0; i < sizeof places / sizeof places[0]; i++) {
-    snprintf(path, len, places[i], self, service_exe);
-    if (is_executable(path))
-      return 0;
-  }
-  return -1;
+  return hx_install_find_exe(service_exe, path, len);
 }
 
 void cli_proc_arg(cli_proc *p, char *arg)

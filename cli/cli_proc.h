@@ -22,7 +22,8 @@ typedef struct {
 /* monotonic time, s */
 double cli_now(void);
 
-/* find the executable of a service next to hexsim (build tree or install); 0, or -1 */
+/* find the executable of a service: in the install's libexec folder, or beside hexsim in the
+ * build tree (hx_install_find_exe); 0, or -1 */
 int cli_proc_find(const char *service_exe, char *path, size_t len);
 
 /* append one argument */

@@ -1,8 +1,7 @@
 # One executable per co-simulation service, over the shared svc_ layer.
 svc_lib = static_library('svc', 'svc.c', 'svc_peer.c', 'svc_msg.c', 'svc_ctl.c', 'svc_mem.c',
   'svc_val.c',
-  dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')],
-  c_args : ['-DSVC_DEFAULT_DDS_CONFIG="' + dds_config + '"'])
+  dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')])
 svc_dep = declare_dependency(link_with : svc_lib, include_directories : include_directories('.'),
   dependencies : [hexsim_idl_dep, hxcommon_dep, dependency('threads')])
 
@@ -19,6 +18,6 @@ services = {
 service_exes = {}
 foreach name, src : services
   service_exes += {name : executable('hexsim-' + name, src, dependencies : svc_dep,
-    install : true)}
+    install : true, install_dir : get_option('libexecdir') / 'hexsim')}
 endforeach
 subdir('fastdds')

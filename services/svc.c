@@ -1,8 +1,10 @@
 /* svc: command line, signals, time, and the DDS helpers every service shares. */
 #include "svc.h"
+#include "hx_install.h"
 
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -11,9 +13,9 @@
 #include <time.h>
 #include <unistd.h>
 
-#ifndef SVC_DEFAULT_DDS_CONFIG
-#error "SVC_DEFAULT_DDS_CONFIG must name the shipped Cyclone configuration"
-#endif
+/* the shipped Cyclone configuration, found from the executable (hx_install: the data directory
+ * of the prefix it is installed in, or the copy in the build tree) */
+#define SVC_DEFAULT_DDS_CONFIG "config/cyclonedds-loopback.xml"
 
 /* the one mutable global: set by SIGINT / SIGTERM */
 static volatile sig_atomic_t svc_stop_flag;
@@ -302,13 +304,18 @@ static char *svc_dds_config(const svc_args *a, const char *role)
 {
   const char *file = a->dds_config;
   const char *env = getenv("CYCLONEDDS_URI");
-  char *res, *abs;
+  char *res, *abs, shipped[PATH_MAX];
   if (a->secure)
     return svc_secure_config(a, role);
   if (!file && env && *env)
     return strdup(env);
+  if (!file && hx_install_find_data(SVC_DEFAULT_DDS_CONFIG, shipped, sizeof(shipped)) != 0) {
+    svc_log(a->prog, "fatal: no shipped DDS configuration %s beside this executable's prefix "
+            "(pass --dds-config FILE or set CYCLONEDDS_URI)", SVC_DEFAULT_DDS_CONFIG);
+    svc_exit_setup();
+  }
   if (!file)
-    file = SVC_DEFAULT_DDS_CONFIG;
+    file = shipped;
   if (!(abs = realpath(file, NULL))) {
     svc_log(a->prog, "fatal: DDS configuration %s: %s%s", file, strerror(errno),
             a->dds_config ? "" : " (the shipped default; pass --dds-config FILE or set CYCLONEDDS_URI)");

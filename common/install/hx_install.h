@@ -12,6 +12,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* the project version ("0.1.0") */
 const char *hx_version(void);
 /* the git commit the build was made from (40 hex digits, "-dirty" appended for local
@@ -26,5 +30,9 @@ int hx_install_find_exe(const char *name, char *path, size_t len);
 /* a data file by relative name ("config/cyclonedds-loopback.xml"): PREFIX/DATADIR/hexsim/NAME
  * from an installed executable, else in the build tree; 0 with its path, or -1 */
 int hx_install_find_data(const char *name, char *path, size_t len);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -40,6 +40,7 @@
 
 #include "hexsimPubSubTypes.h"
 #include "law.hpp"
+#include "hx_install.h"
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
@@ -73,10 +74,19 @@ void log(const std::string &msg) { std::fprintf(stderr, "%s: %s\n", kProg, msg.c
 }
 
 // the command line: the options every service takes (docs/protocol.md), plus the profile
+// the shipped profile, found from this executable (installed prefix or build tree), or its name
+std::string shipped_profile()
+{
+  char path[4096];
+  return hx_install_find_data("config/fastdds-loopback.xml", path, sizeof path) == 0
+             ? std::string(path)
+             : std::string("config/fastdds-loopback.xml");
+}
+
 struct Options {
   std::string run_id = "default";  // run id, [A-Za-z0-9_.-]{1,63}
   int domain = 0;                  // DDS domain id
-  std::string profile = HEXSIM_FASTDDS_PROFILE;  // Fast DDS XML profile file
+  std::string profile = shipped_profile();  // Fast DDS XML profile file
   double startup_timeout = 30;     // s, bound of every start-up wait
   bool quiet = false;              // no progress lines
 };

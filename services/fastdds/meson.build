@@ -20,13 +20,11 @@ if fastdds_found
     input : meson.project_source_root() / 'idl' / 'hexsim.idl',
     output : ['hexsim.cxx', 'hexsim.h', 'hexsimPubSubTypes.cxx', 'hexsimPubSubTypes.h'],
     command : [fastddsgen, '-replace', '-t', '@OUTDIR@', '-d', '@OUTDIR@', '@INPUT@'])
-  fastdds_profile = meson.project_source_root() / 'config' / 'fastdds-loopback.xml'
   fastdds_controller = executable('hexsim-controller-fastdds',
     'controller_fastdds.cpp', 'law.cpp', 'types.cpp', fastdds_types[1], fastdds_types[3],
-    dependencies : [fastdds_dep, fastcdr_dep, fyaml_dep, dependency('threads')],
-    cpp_args : ['-DHEXSIM_FASTDDS_PROFILE="' + fastdds_profile + '"'],
+    dependencies : [fastdds_dep, fastcdr_dep, fyaml_dep, dependency('threads'), hx_install_dep],
     override_options : ['cpp_std=c++14'],
-    install : true)
+    install : true, install_dir : get_option('libexecdir') / 'hexsim')
   fastdds_targets = [fastdds_controller]
   fastdds_controller_path = fastdds_controller.full_path()
 else

@@ -2,3 +2,9 @@
 # against docs/summary.schema.json, scenario.yaml).
 test('provenance', find_program('provenance.sh'), suite : 'results', is_parallel : false,
   timeout : 300, env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
+# meson install into a DESTDIR, the trees hidden in a mount namespace, traced with strace.
+test('install', find_program('install.sh'), suite : 'results', is_parallel : false,
+  timeout : 300, depends : [hexsim, libhexsim] + service_targets,
+  env : ['HEXSIM=' + hexsim.full_path(), 'MESON=' + find_program('meson').full_path(),
+         'BUILD=' + meson.project_build_root(), 'SRC=' + meson.project_source_root(),
+         'PREFIX=' + get_option('prefix'), 'LIBDIR=' + get_option('libdir')])
