@@ -87,6 +87,13 @@ int cli_tune_main(int argc, char **argv);
 /* the compare subcommand */
 int cli_compare_main(int argc, char **argv);
 
+/* the export subcommand */
+int cli_export_main(int argc, char **argv);
+
+/* write a run folder's files as an MCAP file (out NULL: DIR/run.mcap); quiet: no closing line.
+ * 0, or -1 with a message */
+int cli_export_mcap(const char *dir, const char *out, int quiet);
+
 /* the security subcommand */
 int cli_security_main(int argc, char **argv);
 

@@ -52,6 +52,7 @@ typedef struct {
   int quiet;                    /* --quiet: no progress */
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
+  int mcap;                     /* --mcap: also OUT/run.mcap (hexsim export) */
 } run_opts;
 
 /* what the launcher knows of the run */
@@ -80,7 +81,7 @@ static void usage(FILE *out)
           "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
           "                  [--window W] [--startup-timeout S] [--deadline S] [--controller NAME]\n"
           "                  [--controller-cmd COMMAND] [--quiet]\n"
-          "                  [--no-report] [--inprocess]\n"
+          "                  [--no-report] [--inprocess] [--mcap]\n"
           "\n"
           "Run a scenario as a co-simulation: clock, plant, arm, controller and logger as separate\n"
           "processes exchanging samples over Cyclone DDS.\n"
@@ -111,6 +112,7 @@ static void usage(FILE *out)
           "  --inprocess          run every participant in this one process, without DDS: the same\n"
           "                       step functions in the protocol's order, byte-identical CSVs; for\n"
           "                       tuning, sweeps and batches\n"
+          "  --mcap               also write OUT/run.mcap, as `hexsim export OUT --mcap` does\n"
           "\n"
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
@@ -204,7 +206,7 @@ static int check_secure(const run_opts *o)
 static int parse_args(int argc, char **argv, run_opts *o)
 {
   enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_SECURE, O_WINDOW, O_STARTUP, O_DEADLINE,
-         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS };
+         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS, O_MCAP };
   static const struct option longopts[] = {
     {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
     {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
@@ -215,6 +217,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     {"controller-cmd", required_argument, NULL, O_CONTROLLER_CMD},
     {"quiet", no_argument, NULL, O_QUIET},           {"no-report", no_argument, NULL, O_NO_REPORT},
     {"inprocess", no_argument, NULL, O_INPROCESS},   {"help", no_argument, NULL, 'h'},
+    {"mcap", no_argument, NULL, O_MCAP},
     {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   optind = 1;
@@ -243,6 +246,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     case O_QUIET: o->quiet = 1; break;
     case O_NO_REPORT: o->no_report = 1; break;
     case O_INPROCESS: o->inprocess = 1; break;
+    case O_MCAP: o->mcap = 1; break;
     case 'h': return 1;
     default: return -1;
     }
@@ -632,12 +636,15 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
   return setup_failed ? 1 : 2;
 }
 
-/* summary.json's provenance: the controller that ran, the settings, the hosts */
+/* summary.json's provenance (the controller that ran, the settings, the hosts), and run.mcap */
 static void run_provenance(const run_opts *o, const hx_scenario *sc)
 {
   const char *controller = o->controller_cmd ? o->controller_cmd
                                              : (o->controller ? o->controller : sc->controller);
   cli_prov_summary(CMD, o->out, controller, &o->sets, o->inprocess, o->only);
+  /* like the report, a view of the files: a failure is said but does not fail the run */
+  if (o->mcap)
+    cli_export_mcap(o->out, NULL, 1);
 }
 
 /* launch, watch until every local service has ended, conclude */

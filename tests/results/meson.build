@@ -8,3 +8,7 @@ test('install', find_program('install.sh'), suite : 'results', is_parallel : fal
   env : ['HEXSIM=' + hexsim.full_path(), 'MESON=' + find_program('meson').full_path(),
          'BUILD=' + meson.project_build_root(), 'SRC=' + meson.project_source_root(),
          'PREFIX=' + get_option('prefix'), 'LIBDIR=' + get_option('libdir')])
+# MCAP export read back by independent readers (npm packages installed into the build directory).
+test('mcap', find_program('mcap.sh'), suite : 'results', is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path(), 'NPM_DIR=' + meson.project_build_root() / 'npm'],
+  depends : [hexsim] + service_targets)
