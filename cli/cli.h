@@ -70,10 +70,14 @@ int cli_massprops_main(int argc, char **argv);
 /* the report subcommand */
 int cli_report_main(int argc, char **argv);
 
-/* write DIR/report.html and its plots (DIR/plots/, PNG and SVG, drawn by gnuplot) from the
- * output folder of a run; quiet: no progress and no closing line. Returns 0, or -1 with a
- * message on stderr naming the file and what is missing */
+/* write DIR/report.html (interactive plots, dygraphs copied into DIR/dygraphs/) from the output
+ * folder of a run; quiet: no closing line. Returns 0, or -1 with a message on stderr naming the
+ * file and what is missing */
 int cli_report_write(const char *dir, int quiet);
+
+/* print the loops' figures of a run folder as report.html shows them (step responses of the
+ * loops that step, holds of the others, the same columns and rounding); 0, or -1 with a message */
+int cli_report_table(const char *dir, FILE *out);
 
 /* the pendulum subcommand */
 int cli_pendulum_main(int argc, char **argv);

@@ -1,14 +1,20 @@
-/* cli_report: `hexsim report DIR`, the plots and an HTML page of a run's output folder.
+/* cli_report: `hexsim report DIR`, an HTML page of a run's output folder with interactive plots.
  *
- * It reads summary.json (libfyaml) and the CSV files' headers, finds every plotted column by
- * its header cell "name[unit]" (so a column's position does not matter, and its unit is
- * checked before it is scaled), scans the rows for each quantity's range, writes one gnuplot
- * script DIR/plots/plots.gp (re-runnable by hand: cd DIR/plots && gnuplot plots.gp), runs
- * gnuplot on it for PNG (pngcairo) and SVG, and writes DIR/report.html: the run, the
- * step-response figures, every plot, and the ranges, with relative links only.
+ * It reads summary.json (libfyaml), scenario.yaml (the scenario as run: the references, the
+ * controller's gains) and the CSV files, finds every plotted column by its header cell
+ * "name[unit]" (so a column's position does not matter, and its unit is checked before it is
+ * scaled), and writes DIR/report.html: a header saying what ran (scenario, controller and gains,
+ * integrator, settings, hexsim version and commit, dates), the step-response figures of the
+ * loops whose reference steps and the hold figures (largest and RMS error) of the others, every
+ * plot as a dygraphs chart (zoom by dragging, double-click to reset, the values under the
+ * cursor in its legend) with the references as dashed lines, and each quantity's range. The
+ * data is inlined and dygraphs (Debian's libjs-dygraphs) is copied into DIR/dygraphs/, so the
+ * page works offline from file://. Numbers are rounded to the digits that mean something.
  */
 #include "cli.h"
+#include "cli_table.h"
 #include "cli_yaml.h"
+#include "hx_scenario.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -17,7 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #define CMD "report"
@@ -27,16 +33,19 @@
 #define RP_MAX_POINTS 4000  /* points drawn per line, at most (rows are decimated beyond) */
 #define RP_DEG 57.295779513082323
 #define RP_N_FILES 3
+#define RP_DYGRAPHS "/usr/share/javascript/dygraphs"   /* Debian's libjs-dygraphs */
 
 /* the CSV files of a run */
 enum { F_STATE, F_ARM, F_COMMAND };
 static const char *const file_names[RP_N_FILES] = {"state.csv", "arm.csv", "command.csv"};
+static const char *const loop_names[4] = {"altitude", "roll", "pitch", "yaw"};
+static const char *const loop_columns[4] = {"altitude[m]", "roll[rad]", "pitch[rad]", "yaw[rad]"};
 
 /* one line of a panel: a CSV column, scaled to the plotted unit */
 typedef struct {
   int file;              /* F_STATE, F_ARM or F_COMMAND */
   const char *column;    /* header cell, "roll[rad]" */
-  const char *label;     /* legend, gnuplot enhanced text ("u_T", "J_{xx}") */
+  const char *label;     /* legend ("u_T", "J_{xx}": _ and ^ mark sub- and superscripts) */
   double scale;          /* plotted value = scale * column */
   int optional;          /* 1: left out when the column is absent (rotors 4-8, joints) */
 } rp_series;
@@ -48,11 +57,11 @@ typedef struct {
   rp_series s[RP_MAX_SERIES];
 } rp_panel;
 
-/* one plot: a PNG and an SVG named after it */
+/* one plot */
 typedef struct {
-  const char *name;      /* file stem */
-  const char *title;     /* title, gnuplot enhanced text */
-  const char *caption;   /* one sentence for report.html */
+  const char *name;      /* anchor and chart id */
+  const char *title;     /* title */
+  const char *caption;   /* one sentence under it */
   rp_panel panel[RP_MAX_PANELS];
 } rp_plot;
 
@@ -106,16 +115,33 @@ static const rp_plot plots[] = {
     {"moment about O (N m)", 0, {S(F_ARM, "M_dist_x[N m]", "M_x", 1), S(F_ARM, "M_dist_y[N m]", "M_y", 1),
                          S(F_ARM, "M_dist_z[N m]", "M_z", 1)}}}},
 };
+
 #define RP_N_PLOTS ((int)(sizeof plots / sizeof plots[0]))
 
-/* a CSV file's header and what the scan found */
+/* the references drawn dashed in a plot's first panel: loops 1 altitude .. 4 yaw, 0 ends */
+static const struct {
+  const char *plot;
+  int loops[4];
+} plot_refs[] = {{"altitude", {1}}, {"attitude", {2, 3, 4}}};
+
+/* the reference loops of panel k of plot p (a list ending in 0) */
+static const int *panel_refs(int p, int k)
+{
+  static const int none[4] = {0};
+  for (size_t i = 0; k == 0 && i < sizeof plot_refs / sizeof plot_refs[0]; i++)
+    if (strcmp(plot_refs[i].plot, plots[p].name) == 0)
+      return plot_refs[i].loops;
+  return none;
+}
+
+/* a CSV file's header and its rows */
 typedef struct {
   char path[PATH_MAX];       /* DIR/NAME.csv */
   char header[16384];        /* the header line, cut into cells */
   char *cell[RP_MAX_COLS];   /* header cells */
   int n_cols;
   int t_col;                 /* index of t[s] */
-  long rows;                 /* data rows */
+  cli_table tab;             /* the rows */
 } rp_file;
 
 /* a plotted line and its range over the run */
@@ -125,12 +151,16 @@ typedef struct {
   long n;                    /* finite values seen */
 } rp_line;
 
-/* summary.json's figures */
+/* what the figures of one loop say */
 typedef struct {
-  char run_id[128], scenario[128], status[32], reason[512];
-  char steps[32], steps_planned[32], dt[32], sim_time[32], wall_time[32], rate[32], log_every[32];
-  struct fy_document *doc;   /* kept for the metrics */
-} rp_summary;
+  int has_step;              /* 1: its reference changes during the run */
+  int rad;                   /* 1: an angle (shown in degrees) */
+  double scale;              /* summary unit -> shown unit */
+  double step;               /* shown unit, size of the step (0 without a scenario) */
+  double t_step, response, rise, overshoot, sse, max_err; /* from summary.json, NAN if null */
+  double rms;                /* shown unit, RMS error over the logged states from t_step, NAN if unknown */
+  double ref_final;          /* shown unit, the reference at the end, NAN if unknown */
+} rp_loop;
 
 /* everything one report needs */
 typedef struct {
@@ -138,7 +168,10 @@ typedef struct {
   rp_file file[RP_N_FILES];
   rp_line line[RP_N_PLOTS][RP_MAX_PANELS][RP_MAX_SERIES];
   int drawn[RP_N_PLOTS];     /* 1 if the plot has at least one line */
-  rp_summary sum;
+  struct fy_document *sum;   /* summary.json */
+  struct fy_document *scen_doc; /* scenario.yaml as a document (the gains), or NULL */
+  hx_scenario *sc;           /* scenario.yaml loaded (the references), or NULL without it */
+  rp_loop loop[4];           /* the loops' figures */
 } rp_report;
 
 /* print the usage of the subcommand */
@@ -147,19 +180,54 @@ static void usage(FILE *out)
   fprintf(out,
           "usage: hexsim report DIR [--quiet]\n"
           "\n"
-          "Plots and an HTML page of a run's output folder (the --out DIR of hexsim run):\n"
-          "altitude, attitude, horizontal drift, control signals, rotor speeds, joint angles,\n"
-          "composite CG, inertia, and the arm's disturbance wrench, each as DIR/plots/NAME.png\n"
-          "(pngcairo) and DIR/plots/NAME.svg, drawn by gnuplot; and DIR/report.html with the\n"
-          "run, the step-response figures of summary.json (angles in degrees) and every\n"
-          "quantity's range. The page has relative links only, so the folder can be moved.\n"
-          "DIR/plots/plots.gp is the gnuplot script (cd DIR/plots && gnuplot plots.gp redraws).\n"
+          "An HTML page of a run's output folder (the --out DIR of hexsim run), DIR/report.html:\n"
+          "what ran (scenario, controller and gains, integrator, settings, hexsim version and\n"
+          "commit, dates), the step-response figures of the loops whose reference steps and the\n"
+          "hold figures (largest and RMS error) of the others, interactive plots (dygraphs: drag\n"
+          "to zoom, double-click to reset, values under the cursor) of altitude and attitude with\n"
+          "their references, horizontal drift, control signals, rotor speeds, joint angles,\n"
+          "composite CG, inertia and the arm's disturbance wrench, and every quantity's range.\n"
+          "The data is inlined and dygraphs copied into DIR/dygraphs/: the page works offline.\n"
           "\n"
-          "  --quiet   no progress and no closing line (errors are still printed)\n"
+          "  --quiet   no closing line (errors are still printed)\n"
           "\n"
-          "Needs gnuplot with the pngcairo and svg terminals (Debian: gnuplot-nox). Columns are\n"
-          "found by their header cells (\"roll[rad]\"); an error names the file and what is missing.\n");
+          "Needs Debian's libjs-dygraphs. Columns are found by their header cells (\"roll[rad]\");\n"
+          "an error names the file and what is missing.\n");
 }
+
+/* ---- numbers ---- */
+
+/* v with `decimals` decimals; values that round to zero are "0", never "-0" */
+static void fmt_fixed(char *buf, size_t len, double v, int decimals)
+{
+  if (!isfinite(v)) {
+    snprintf(buf, len, "-");
+    return;
+  }
+  if (fabs(v) < 0.5 * pow(10, -decimals))
+    v = 0;
+  snprintf(buf, len, "%.*f", decimals, v);
+  if (strspn(buf, "-0.") == strlen(buf) && buf[0] == '-')
+    memmove(buf, buf + 1, strlen(buf));
+}
+
+/* decimals giving 4 significant digits of the larger of |a| and |b| (0..6) */
+static int decimals_for(double a, double b)
+{
+  double m = fmax(fabs(a), fabs(b));
+  if (!(m > 0) || !isfinite(m))
+    return 0;
+  int d = 3 - (int)floor(log10(m));
+  return d < 0 ? 0 : (d > 6 ? 6 : d);
+}
+
+/* the resolution a loop's figures are shown at: 0.1 mm, 0.001 deg */
+static int loop_decimals(int rad)
+{
+  return rad ? 3 : 4;
+}
+
+/* ---- input ---- */
 
 /* split a header line in place into cells; returns the count, or -1 if there are too many */
 static int split_header(char *line, char **cell)
@@ -253,76 +321,34 @@ static int resolve_all(rp_report *r)
   return 0;
 }
 
-/* the value of column col of a data row (strtod of that field; NAN if empty or absent) */
-static double field(const char *row, int col)
+/* the rows of every file and the range of every line; 0, or -1 with a message */
+static int read_rows(rp_report *r)
 {
-  const char *p = row;
-  for (int i = 0; i < col && p; i++) {
-    p = strchr(p, ',');
-    p = p ? p + 1 : NULL;
+  for (int i = 0; i < RP_N_FILES; i++) {
+    if (cli_table_load(CMD, r->dir, file_names[i], &r->file[i].tab) != 0)
+      return -1;
+    if (r->file[i].tab.n_rows == 0 || r->file[i].tab.n_cols != r->file[i].n_cols) {
+      cli_error(CMD, "%s: no data rows below the header (did the run log anything?)", r->file[i].path);
+      return -1;
+    }
   }
-  if (!p || *p == ',' || *p == '\n' || *p == '\0')
-    return NAN;
-  char *end;
-  double v = strtod(p, &end);
-  return end == p ? NAN : v;
-}
-
-/* fold one row of a file into the ranges of every line drawn from it */
-static void fold_row(rp_report *r, int which, const char *row)
-{
   for (int p = 0; p < RP_N_PLOTS; p++)
     for (int k = 0; k < RP_MAX_PANELS; k++)
       for (int i = 0; i < RP_MAX_SERIES && plots[p].panel[k].s[i].column; i++) {
         const rp_series *s = &plots[p].panel[k].s[i];
         rp_line *l = &r->line[p][k][i];
-        if (s->file != which || l->col < 0)
-          continue;
-        double v = s->scale * field(row, l->col);
-        if (!isfinite(v))
-          continue;
-        l->min = l->n ? fmin(l->min, v) : v;
-        l->max = l->n ? fmax(l->max, v) : v;
-        l->last = v;
-        l->n++;
+        const cli_table *t = &r->file[s->file].tab;
+        for (long row = 0; l->col >= 0 && row < t->n_rows; row++) {
+          double v = s->scale * cli_table_at(t, row, l->col);
+          if (!isfinite(v))
+            continue;
+          l->min = l->n ? fmin(l->min, v) : v;
+          l->max = l->n ? fmax(l->max, v) : v;
+          l->last = v;
+          l->n++;
+        }
       }
-}
-
-/* scan a file's data rows; 0, or -1 with a message when it has none */
-static int scan_file(rp_report *r, int which)
-{
-  rp_file *f = &r->file[which];
-  FILE *in = fopen(f->path, "r");
-  if (!in) {
-    cli_error(CMD, "%s: cannot read: %s", f->path, strerror(errno));
-    return -1;
-  }
-  char *row = NULL;
-  size_t cap = 0;
-  f->rows = 0;
-  for (long n = 0; getline(&row, &cap, in) > 0; n++)
-    if (n > 0) {
-      fold_row(r, which, row);
-      f->rows++;
-    }
-  free(row);
-  fclose(in);
-  if (f->rows == 0) {
-    cli_error(CMD, "%s: no data rows below the header (did the run log anything?)", f->path);
-    return -1;
-  }
   return 0;
-}
-
-/* a scalar of summary.json at a path into buf ("-" when absent or null; numbers to 6 digits) */
-static void summary_text(struct fy_node *root, const char *path, char *buf, size_t len)
-{
-  struct fy_node *n = fy_node_by_path(root, path, (size_t)-1, FYNWF_DONT_FOLLOW);
-  double v;
-  if (!cli_yaml_text(n, buf, len) || strcmp(buf, "null") == 0 || buf[0] == '\0')
-    snprintf(buf, len, "-");
-  else if (fy_node_get_style(n) == FYNS_PLAIN && cli_yaml_number(n, &v) == 0)
-    snprintf(buf, len, "%.6g", v);
 }
 
 /* 0 if the dotted key is in the document, else -1 with "FILE:LINE: KEY: missing key", LINE that
@@ -347,16 +373,16 @@ static int require_key(const char *path, struct fy_node *root, const char *key)
 }
 
 /* read summary.json; 0, or -1 with a message naming the file and the missing key */
-static int read_summary(const char *dir, rp_summary *s)
+static int read_summary(rp_report *r)
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/summary.json", dir);
+  snprintf(path, sizeof path, "%s/summary.json", r->dir);
   if (access(path, R_OK) != 0) {
     cli_error(CMD, "%s: cannot read: %s", path, strerror(errno));
     return -1;
   }
-  s->doc = fy_document_build_from_file(NULL, path);
-  struct fy_node *root = s->doc ? fy_document_root(s->doc) : NULL;
+  r->sum = fy_document_build_from_file(NULL, path);
+  struct fy_node *root = r->sum ? fy_document_root(r->sum) : NULL;
   if (!root || !fy_node_is_mapping(root)) {
     cli_error(CMD, "%s: not a JSON object", path);
     return -1;
@@ -366,175 +392,112 @@ static int read_summary(const char *dir, rp_summary *s)
   for (size_t i = 0; i < sizeof required / sizeof required[0]; i++)
     if (require_key(path, root, required[i]) != 0)
       return -1;
-  summary_text(root, "/run_id", s->run_id, sizeof s->run_id);
-  summary_text(root, "/scenario", s->scenario, sizeof s->scenario);
-  summary_text(root, "/status", s->status, sizeof s->status);
-  summary_text(root, "/abort_reason", s->reason, sizeof s->reason);
-  summary_text(root, "/steps", s->steps, sizeof s->steps);
-  summary_text(root, "/steps_planned", s->steps_planned, sizeof s->steps_planned);
-  summary_text(root, "/dt_s", s->dt, sizeof s->dt);
-  summary_text(root, "/sim_time_s", s->sim_time, sizeof s->sim_time);
-  summary_text(root, "/wall_time_s", s->wall_time, sizeof s->wall_time);
-  summary_text(root, "/steps_per_s", s->rate, sizeof s->rate);
-  summary_text(root, "/log_every", s->log_every, sizeof s->log_every);
   return 0;
 }
 
-/* mkdir, accepting an existing directory; 0 or -1 with a message */
-static int make_dir(const char *path)
+/* scenario.yaml, if the folder has one (older runs do not): the references and the gains */
+static int read_scenario(rp_report *r)
 {
-  if (mkdir(path, 0755) != 0 && errno != EEXIST) {
-    cli_error(CMD, "cannot create %s: %s", path, strerror(errno));
+  char path[PATH_MAX], err[1024];
+  snprintf(path, sizeof path, "%s/scenario.yaml", r->dir);
+  if (access(path, R_OK) != 0)
+    return 0;
+  r->sc = calloc(1, sizeof *r->sc);
+  if (!r->sc || hx_scenario_load(path, NULL, 0, r->sc, err, sizeof err) != 0) {
+    cli_error(CMD, "%s", r->sc ? err : "out of memory");
     return -1;
   }
+  r->scen_doc = fy_document_build_from_file(NULL, path);
   return 0;
 }
 
-/* quote text for a gnuplot single-quoted string */
-static void gp_string(FILE *gp, const char *text)
+/* a scalar of summary.json by path, or NULL */
+static const char *sum_text(const rp_report *r, const char *path, char *buf, size_t len)
 {
-  fputc('\'', gp);
-  for (const char *c = text; *c; c++) {
-    if (*c == '\'')
-      fputc('\'', gp);
-    fputc(*c, gp);
-  }
-  fputc('\'', gp);
+  struct fy_node *n = fy_node_by_path(fy_document_root(r->sum), path, (size_t)-1, FYNWF_DONT_FOLLOW);
+  if (!cli_yaml_text(n, buf, len) || strcmp(buf, "null") == 0)
+    return NULL;
+  return buf;
 }
 
-/* the settings every plot shares */
-static void gp_preamble(FILE *gp, const rp_report *r)
+/* a number of summary.json by path, NAN when absent or null */
+static double sum_num(const rp_report *r, const char *path)
 {
-  fprintf(gp, "# Written by hexsim report from the run in the folder above this one.\n"
-              "# Redraw with: cd plots && gnuplot plots.gp\n"
-              "set datafile separator comma\n"
-              "set encoding utf8\n"
-              "set grid xtics ytics lw 1 lc rgb '#d8d8d8'\n"
-              "set border lw 1 lc rgb '#404040'\n"
-              "set key outside right top vertical Left reverse noautotitle spacing 1.2\n"
-              "set autoscale xfix\n"
-              "set offsets 0, 0, graph 0.05, graph 0.05\n"
-              "set lmargin at screen 0.10\n"
-              "set rmargin at screen 0.85\n"
-              "set title font ',12'\n"
-              "set xlabel 't (s)'\n");
-  static const char *const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                        "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
-  for (int i = 0; i < 8; i++)
-    fprintf(gp, "set linetype %d lc rgb '%s' lw 1.5 dt solid\n", i + 1, colours[i]);
-  fprintf(gp, "# scenario %s, run %s\n", r->sum.scenario, r->sum.run_id);
+  double v;
+  struct fy_node *n = fy_node_by_path(fy_document_root(r->sum), path, (size_t)-1, FYNWF_DONT_FOLLOW);
+  return cli_yaml_number(n, &v) == 0 ? v : NAN;
 }
 
-/* rows to skip between drawn points of a file, so that no line has more than RP_MAX_POINTS */
-static long every(const rp_file *f)
+/* the reference of loop i at t (shown unit) */
+static double ref_at(const rp_report *r, int i, double t)
 {
-  return f->rows > RP_MAX_POINTS ? (f->rows + RP_MAX_POINTS - 1) / RP_MAX_POINTS : 1;
+  double v;
+  hx_traj_eval(&r->sc->ref[i], t, &v, NULL, NULL);
+  return v * (i ? RP_DEG : 1.0);
 }
 
-/* the plot command of one panel */
-static void gp_panel(FILE *gp, const rp_report *r, int p, int k)
+/* the figures of every loop: summary.json's, the step's size and the RMS error from state.csv */
+static void loop_figures(rp_report *r)
 {
-  const rp_panel *pn = &plots[p].panel[k];
-  int first = 1;
-  fprintf(gp, "set ylabel ");
-  gp_string(gp, pn->ylabel);
-  fprintf(gp, "\nplot ");
-  for (int i = 0; i < RP_MAX_SERIES && pn->s[i].column; i++) {
-    const rp_series *s = &pn->s[i];
-    const rp_line *l = &r->line[p][k][i];
-    if (l->col < 0)
+  const rp_file *st = &r->file[F_STATE];
+  for (int i = 0; i < 4; i++) {
+    rp_loop *f = &r->loop[i];
+    char path[96], unit[16];
+    snprintf(path, sizeof path, "/metrics/%s/unit", loop_names[i]);
+    f->rad = sum_text(r, path, unit, sizeof unit) && strcmp(unit, "rad") == 0;
+    f->scale = f->rad ? RP_DEG : 1.0;
+#define LOOP_NUM(field, key) \
+    snprintf(path, sizeof path, "/metrics/%s/%s", loop_names[i], key); \
+    f->field = sum_num(r, path)
+    LOOP_NUM(t_step, "t_step_s");
+    LOOP_NUM(response, "response_time_s");
+    LOOP_NUM(rise, "rise_time_s");
+    LOOP_NUM(overshoot, "overshoot");
+    LOOP_NUM(sse, "steady_state_error");
+    LOOP_NUM(max_err, "max_abs_error");
+#undef LOOP_NUM
+    f->sse *= f->scale;
+    f->max_err *= f->scale;
+    f->rms = f->ref_final = NAN;
+    f->step = 0;
+    if (!r->sc) {
+      f->has_step = isfinite(f->rise) || isfinite(f->overshoot);
       continue;
-    const rp_file *f = &r->file[s->file];
-    fprintf(gp, "%s'../%s' skip 1 every %ld using %d:", first ? "" : ", \\\n     ", file_names[s->file],
-            every(f), f->t_col + 1);
-    if (s->scale == 1.0)
-      fprintf(gp, "%d", l->col + 1);
-    else
-      fprintf(gp, "(%.17g*$%d)", s->scale, l->col + 1);
-    fprintf(gp, " with %s lt %d title ", pn->held ? "steps" : "lines", i + 1);
-    gp_string(gp, s->label);
-    first = 0;
-  }
-  fprintf(gp, "\n");
-}
-
-/* one plot in the current terminal: a single panel, or a multiplot of panels */
-static void gp_body(FILE *gp, const rp_report *r, int p)
-{
-  int n = plots[p].panel[1].ylabel ? 2 : 1;
-  char title[256];
-  size_t used = (size_t)snprintf(title, sizeof title, "%s  (", plots[p].title);
-  for (const char *c = r->sum.scenario; *c && used + 3 < sizeof title; c++) {
-    if (strchr("_^{}@&~\\", *c))
-      title[used++] = '\\';   /* a literal character in gnuplot's enhanced text */
-    title[used++] = *c;
-  }
-  snprintf(title + used, sizeof title - used, ")");
-  if (n == 1) {
-    fprintf(gp, "set title ");
-    gp_string(gp, title);
-    fprintf(gp, "\n");
-    gp_panel(gp, r, p, 0);
-    return;
-  }
-  fprintf(gp, "set multiplot layout %d,1 title ", n);
-  gp_string(gp, title);
-  fprintf(gp, " font ',12'\nunset title\n");
-  for (int k = 0; k < n; k++) {
-    if (k < n - 1)
-      fprintf(gp, "unset xlabel\n");
-    else
-      fprintf(gp, "set xlabel 't (s)'\n");
-    gp_panel(gp, r, p, k);
-  }
-  fprintf(gp, "unset multiplot\nset xlabel 't (s)'\n");
-}
-
-/* write plots.gp: every drawn plot as PNG then SVG; 0 or -1 */
-static int write_script(const rp_report *r, const char *path)
-{
-  FILE *gp = fopen(path, "w");
-  if (!gp) {
-    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
-    return -1;
-  }
-  gp_preamble(gp, r);
-  for (int p = 0; p < RP_N_PLOTS; p++) {
-    if (!r->drawn[p])
-      continue;
-    int height = plots[p].panel[1].ylabel ? 680 : 440;
-    fprintf(gp, "\n# %s\n", plots[p].name);
-    fprintf(gp, "set terminal pngcairo size 1000,%d enhanced font 'Sans,10' background '#ffffff'\n", height);
-    fprintf(gp, "set output '%s.png'\n", plots[p].name);
-    gp_body(gp, r, p);
-    fprintf(gp, "set terminal svg size 1000,%d dynamic enhanced font 'Sans,10' "
-                "background '#ffffff'\n", height);
-    fprintf(gp, "set output '%s.svg'\n", plots[p].name);
-    gp_body(gp, r, p);
-    fprintf(gp, "unset output\n");
-  }
-  if (fclose(gp) != 0) {
-    cli_error(CMD, "error writing %s", path);
-    return -1;
-  }
-  return 0;
-}
-
-/* check that gnuplot wrote every image; 0, or -1 naming the first one missing */
-static int check_images(const rp_report *r, const char *plots_dir)
-{
-  for (int p = 0; p < RP_N_PLOTS; p++)
-    for (int e = 0; e < 2 && r->drawn[p]; e++) {
-      char path[PATH_MAX + 32];
-      struct stat st;
-      snprintf(path, sizeof path, "%s/%s.%s", plots_dir, plots[p].name, e ? "svg" : "png");
-      if (stat(path, &st) != 0 || st.st_size == 0) {
-        cli_error(CMD, "%s: gnuplot did not write it (see %s/gnuplot.log)", path, plots_dir);
-        return -1;
+    }
+    double t_end = (double)r->sc->steps * r->sc->dt;
+    f->ref_final = ref_at(r, i, t_end);
+    f->step = f->ref_final - ref_at(r, i, 0);
+    f->has_step = fabs(f->step) > 1e-9;
+    int col = find_col(st, loop_columns[i]);
+    double sum = 0;
+    long n = 0;
+    for (long row = 0; col >= 0 && row < st->tab.n_rows; row++) {
+      double t = cli_table_at(&st->tab, row, st->t_col);
+      double e = ref_at(r, i, t) - f->scale * cli_table_at(&st->tab, row, col);
+      if (t >= (isfinite(f->t_step) ? f->t_step : 0) - 1e-9 && isfinite(e)) {
+        sum += e * e;
+        n++;
       }
     }
+    f->rms = n ? sqrt(sum / (double)n) : NAN;
+  }
+}
+
+/* read everything the page and the table need; 0, or -1 with a message */
+static int load(rp_report *r)
+{
+  if (read_summary(r) != 0 || read_scenario(r) != 0)
+    return -1;
+  for (int i = 0; i < RP_N_FILES; i++)
+    if (read_header(r->dir, i, &r->file[i]) != 0)
+      return -1;
+  if (resolve_all(r) != 0 || read_rows(r) != 0)
+    return -1;
+  loop_figures(r);
   return 0;
 }
+
+/* ---- the page ---- */
 
 /* write text HTML-escaped */
 static void html_text(FILE *h, const char *text)
@@ -558,7 +521,7 @@ static void html_text_n(FILE *h, const char *text, size_t n)
   html_text(h, buf);
 }
 
-/* write a gnuplot enhanced-text label as HTML: "J_{xx}" -> J<sub>xx</sub>, "m^2" -> m<sup>2</sup> */
+/* write a label as HTML: "J_{xx}" -> J<sub>xx</sub>, "m^2" -> m<sup>2</sup> */
 static void html_label(FILE *h, const char *label)
 {
   const char *c = label;
@@ -579,116 +542,292 @@ static void html_label(FILE *h, const char *label)
   }
 }
 
+/* a label as plain text for a chart legend: "J_{xx}" -> "J_xx" */
+static void js_label(FILE *h, const char *label)
+{
+  fputc('"', h);
+  for (const char *c = label; *c; c++)
+    if (*c != '{' && *c != '}' && *c != '"' && *c != '\\')
+      fputc(*c, h);
+  fputc('"', h);
+}
+
 /* the page's head and style */
 static void html_head(FILE *h, const rp_report *r)
 {
+  char id[128] = "", name[128] = "";
   fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>hexsim report: ", h);
-  html_text(h, r->sum.scenario);
+  html_text(h, sum_text(r, "/scenario", name, sizeof name) ? name : "?");
   fputs(", run ", h);
-  html_text(h, r->sum.run_id);
-  fputs("</title>\n<style>\n"
+  html_text(h, sum_text(r, "/run_id", id, sizeof id) ? id : "?");
+  /* every script error is counted on the page (a browser test reads it back) */
+  fputs("</title>\n<script>\ndocument.documentElement.dataset.jsErrors = 0;\n"
+        "window.addEventListener('error', function (e) {\n"
+        "  const d = document.documentElement.dataset;\n"
+        "  d.jsErrors = Number(d.jsErrors) + 1;\n"
+        "  d.jsError = String(e.message || e.type);\n"
+        "}, true);\n</script>\n"
+        "<link rel=\"stylesheet\" href=\"dygraphs/dygraph.min.css\">\n"
+        "<script src=\"dygraphs/dygraph.min.js\"></script>\n<style>\n"
         "body { font-family: sans-serif; color: #222; max-width: 1040px; margin: 2em auto;\n"
         "       padding: 0 1em; }\n"
         "table { border-collapse: collapse; margin: 0.5em 0 1.5em; }\n"
-        "th, td { border: 1px solid #ccc; padding: 0.25em 0.7em; text-align: right; }\n"
+        "th, td { border: 1px solid #ccc; padding: 0.25em 0.7em; text-align: right; vertical-align: top; }\n"
         "th { background: #f2f2f2; } td:first-child, th:first-child { text-align: left; }\n"
-        "figure { margin: 1.5em 0 2.5em; } img { max-width: 100%; height: auto; border: 1px solid #eee; }\n"
+        "table.run td { text-align: left; }\n"
+        "figure { margin: 1.5em 0 2.5em; } .chart { width: 1000px; height: 320px; }\n"
+        ".legend { font-size: 0.85em; min-height: 1.4em; margin: 0.2em 0 0.4em; }\n"
         "figcaption { color: #555; font-size: 0.92em; margin-top: 0.3em; }\n"
         ".aborted { color: #b00; font-weight: bold; } .note { color: #555; font-size: 0.92em; }\n"
+        "code { font-size: 0.95em; }\n"
         "</style>\n</head>\n<body>\n", h);
 }
 
-/* one row "name | value" of the run table */
-static void html_kv(FILE *h, const char *key, const char *value, const char *unit)
+/* one row "name | text" of the run table, the text escaped */
+static void html_kv(FILE *h, const char *key, const char *text)
 {
   fprintf(h, "<tr><th>%s</th><td>", key);
-  html_text(h, value);
-  fprintf(h, "%s%s</td></tr>\n", strcmp(value, "-") && unit[0] ? " " : "", strcmp(value, "-") ? unit : "");
+  html_text(h, text && text[0] ? text : "-");
+  fputs("</td></tr>\n", h);
 }
 
-/* the run table */
+/* the scalars of a mapping as "key value, ..." (nested mappings as their own rows) */
+static void html_section(FILE *h, struct fy_node *map, const char *title)
+{
+  struct fy_node_pair *fp;
+  void *it = NULL;
+  char key[64], val[128];
+  int any = 0;
+  fprintf(h, "<tr><th>%s</th><td>", title);
+  while ((fp = fy_node_mapping_iterate(map, &it))) {
+    struct fy_node *k = fy_node_pair_key(fp), *v = fy_node_pair_value(fp);
+    if (!cli_yaml_text(k, key, sizeof key) || !v)
+      continue;
+    if (fy_node_is_mapping(v)) {
+      struct fy_node_pair *fq;
+      void *it2 = NULL;
+      fprintf(h, "%s<b>", any++ ? "<br>" : "");
+      html_text(h, key);
+      fputs("</b>:", h);
+      while ((fq = fy_node_mapping_iterate(v, &it2)))
+        if (cli_yaml_text(fy_node_pair_key(fq), key, sizeof key) &&
+            cli_yaml_text(fy_node_pair_value(fq), val, sizeof val)) {
+          fputs(" ", h);
+          html_text(h, key);
+          fputs(" <code>", h);
+          html_text(h, val);
+          fputs("</code>", h);
+        }
+    } else if (cli_yaml_text(v, val, sizeof val)) {
+      fprintf(h, "%s", any++ ? ", " : "");
+      html_text(h, key);
+      fputs(" <code>", h);
+      html_text(h, val);
+      fputs("</code>", h);
+    }
+  }
+  fputs(any ? "</td></tr>\n" : "-</td></tr>\n", h);
+}
+
+/* the header: what ran, how, with what, when */
 static void html_run(FILE *h, const rp_report *r)
 {
-  const rp_summary *s = &r->sum;
+  char b1[512], b2[512], b3[512], line[1400];
   fputs("<h1>hexsim run report: ", h);
-  html_text(h, s->scenario);
+  html_text(h, sum_text(r, "/scenario", b1, sizeof b1) ? b1 : "?");
   fputs("</h1>\n", h);
-  if (strcmp(s->status, "completed") != 0) {
+  if (r->sc && r->sc->description[0]) {
+    fputs("<p>", h);
+    html_text(h, r->sc->description);
+    fputs("</p>\n", h);
+  }
+  if (!sum_text(r, "/status", b1, sizeof b1) || strcmp(b1, "completed") != 0) {
     fputs("<p class=\"aborted\">The run did not complete: ", h);
-    html_text(h, s->reason);
+    html_text(h, sum_text(r, "/abort_reason", b2, sizeof b2) ? b2 : "unknown reason");
     fputs(". The plots show what was logged.</p>\n", h);
   }
-  fputs("<table>\n", h);
-  html_kv(h, "scenario", s->scenario, "");
-  html_kv(h, "run id", s->run_id, "");
-  html_kv(h, "status", s->status, "");
-  html_kv(h, "steps done", s->steps, "");
-  html_kv(h, "steps planned", s->steps_planned, "");
-  html_kv(h, "base step dt", s->dt, "s");
-  html_kv(h, "simulated time", s->sim_time, "s");
-  html_kv(h, "wall time", s->wall_time, "s");
-  html_kv(h, "speed", s->rate, "steps/s");
-  html_kv(h, "logged every", s->log_every, "steps");
+  fputs("<table class=\"run\">\n", h);
+  html_kv(h, "scenario", sum_text(r, "/scenario", b1, sizeof b1));
+  html_kv(h, "run id", sum_text(r, "/run_id", b1, sizeof b1));
+  html_kv(h, "status", sum_text(r, "/status", b1, sizeof b1));
+  html_kv(h, "controller", sum_text(r, "/controller", b1, sizeof b1));
+  struct fy_node *ctl = r->scen_doc ? cli_yaml_get(fy_document_root(r->scen_doc), "controller", NULL) : NULL;
+  if (ctl && fy_node_is_mapping(ctl))
+    html_section(h, ctl, "gains and settings");
+  struct fy_node *casc = r->scen_doc ? cli_yaml_get(fy_document_root(r->scen_doc), "cascade", NULL) : NULL;
+  if (casc && fy_node_is_mapping(casc))
+    html_section(h, casc, "cascade");
+  if (sum_text(r, "/integrator/kind", b1, sizeof b1)) {
+    double rtol = sum_num(r, "/integrator/rtol"), atol = sum_num(r, "/integrator/atol");
+    double sub = sum_num(r, "/integrator/substeps");
+    if (strcmp(b1, "cvode") == 0)
+      snprintf(line, sizeof line, "CVODE (Adams-Moulton), rtol %.3g, atol %.3g", rtol, atol);
+    else
+      snprintf(line, sizeof line, "%s, %.0f substeps per step", b1, sub);
+    html_kv(h, "integrator", line);
+  }
+  struct fy_node *sets = fy_node_by_path(fy_document_root(r->sum), "/settings", (size_t)-1, FYNWF_DONT_FOLLOW);
+  line[0] = '\0';
+  for (int i = 0; sets && fy_node_is_sequence(sets) && i < fy_node_sequence_item_count(sets); i++)
+    if (cli_yaml_text(fy_node_sequence_get_by_index(sets, i), b1, sizeof b1))
+      snprintf(line + strlen(line), sizeof line - strlen(line), "%s--set %s", i ? " " : "", b1);
+  html_kv(h, "settings", line[0] ? line : "none (the scenario as written)");
+  const char *version = sum_text(r, "/hexsim/version", b1, sizeof b1);
+  const char *commit = sum_text(r, "/hexsim/commit", b2, sizeof b2);
+  snprintf(line, sizeof line, "hexsim %s, commit %.12s%s", version ? version : "?",
+           commit ? commit : "?", commit && strstr(commit, "-dirty") ? " with local changes" : "");
+  html_kv(h, "version", line);
+  if (sum_text(r, "/launch/mode", b1, sizeof b1)) {
+    snprintf(line, sizeof line, "%s", strcmp(b1, "inprocess") == 0 ? "in one process" :
+             "one process per service over DDS");
+    if (sum_text(r, "/launch/hosts/0/host", b2, sizeof b2))
+      snprintf(line + strlen(line), sizeof line - strlen(line), ", logger on %s", b2);
+    if (sum_text(r, "/launch/only", b3, sizeof b3))
+      snprintf(line + strlen(line), sizeof line - strlen(line), " (--only %s)", b3);
+    html_kv(h, "launch", line);
+  }
+  char stamp[32];
+  time_t now = time(NULL);
+  struct tm tm;
+  gmtime_r(&now, &tm);
+  strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  html_kv(h, "run finished", sum_text(r, "/finished_utc", b1, sizeof b1));
+  html_kv(h, "report written", stamp);
+  double steps = sum_num(r, "/steps"), planned = sum_num(r, "/steps_planned"), dt = sum_num(r, "/dt_s");
+  snprintf(line, sizeof line, "%.0f of %.0f steps of %g s, %g s simulated; logged every %.0f steps",
+           steps, planned, dt, sum_num(r, "/sim_time_s"), sum_num(r, "/log_every"));
+  html_kv(h, "steps", line);
+  double wall = sum_num(r, "/wall_time_s"), rate = sum_num(r, "/steps_per_s");
+  fmt_fixed(b1, sizeof b1, wall, wall < 10 ? 2 : 1);
+  snprintf(line, sizeof line, "%s s (%.0f steps/s)", b1, rate);
+  html_kv(h, "wall time", line);
   fputs("</table>\n", h);
 }
 
-/* one metric cell: the value scaled, or "-" */
-static void html_metric(FILE *h, struct fy_node *loop, const char *key, double scale, const char *fmt)
+/* one figure cell: the value at the loop's resolution (or `decimals` if >= 0), or "-" */
+static void html_fig(FILE *h, double v, int decimals)
 {
-  double v;
-  fputs("<td>", h);
-  if (cli_yaml_number(cli_yaml_get(loop, key, NULL), &v) == 0)
-    fprintf(h, fmt, scale * v);
-  else
-    fputs("-", h);
-  fputs("</td>", h);
+  char buf[64];
+  fmt_fixed(buf, sizeof buf, v, decimals);
+  fprintf(h, "<td>%s</td>", buf);
 }
 
-/* the step-response figures of summary.json, angles in degrees */
+/* the step-response figures of the loops that step, the hold figures of the others */
 static void html_metrics(FILE *h, const rp_report *r)
 {
-  static const char *const loops[] = {"altitude", "roll", "pitch", "yaw"};
-  struct fy_node *metrics = fy_node_by_path(fy_document_root(r->sum.doc), "/metrics", (size_t)-1,
-                                            FYNWF_DONT_FOLLOW);
-  fputs("<h2>Step-response figures</h2>\n<p class=\"note\">From summary.json, in the layout of the "
-        "paper's Table 6. Response time: 2 % settling; steady-state error: reference minus the mean "
-        "of the last 10 % of the run; '-': the loop did not settle, or its step was zero.</p>\n"
-        "<table>\n<tr><th>loop</th><th>unit</th><th>response time (s)</th><th>rise time (s)</th>"
-        "<th>overshoot (%)</th><th>steady-state error</th><th>largest |error|</th>"
-        "<th>step at (s)</th></tr>\n", h);
-  for (int i = 0; i < 4; i++) {
-    struct fy_node *loop = cli_yaml_get(metrics, loops[i], NULL);
-    char unit[16];
-    if (!cli_yaml_text(cli_yaml_get(loop, "unit", NULL), unit, sizeof unit))
-      snprintf(unit, sizeof unit, "?");
-    int rad = strcmp(unit, "rad") == 0;
-    fprintf(h, "<tr><td>%s</td><td>%s</td>", loops[i], rad ? "deg" : unit);
-    html_metric(h, loop, "response_time_s", 1.0, "%.3f");
-    html_metric(h, loop, "rise_time_s", 1.0, "%.3f");
-    html_metric(h, loop, "overshoot", 100.0, "%.2f");
-    html_metric(h, loop, "steady_state_error", rad ? RP_DEG : 1.0, "%.5g");
-    html_metric(h, loop, "max_abs_error", rad ? RP_DEG : 1.0, "%.5g");
-    html_metric(h, loop, "t_step_s", 1.0, "%.3g");
-    fputs("</tr>\n", h);
+  int n_step = 0;
+  for (int i = 0; i < 4; i++)
+    n_step += r->loop[i].has_step;
+  if (n_step) {
+    fputs("<h2>Step responses</h2>\n<p class=\"note\">From summary.json, in the layout of the "
+          "paper's Table 6, for the loops whose reference steps. Response time: 2 % settling; "
+          "rise time: 10 % to 90 %; steady-state error: reference minus the mean of the last 10 % of "
+          "the run; '-': the loop did not settle or rise.</p>\n<table>\n<tr><th>loop</th><th>unit</th>"
+          "<th>step</th><th>at (s)</th><th>response time (s)</th><th>rise time (s)</th>"
+          "<th>overshoot (%)</th><th>steady-state error</th><th>largest |error|</th></tr>\n", h);
+    for (int i = 0; i < 4; i++) {
+      const rp_loop *f = &r->loop[i];
+      if (!f->has_step)
+        continue;
+      int d = loop_decimals(f->rad);
+      fprintf(h, "<tr><td>%s</td><td>%s</td>", loop_names[i], f->rad ? "deg" : "m");
+      html_fig(h, r->sc ? f->step : NAN, d);
+      html_fig(h, f->t_step, 3);
+      html_fig(h, f->response, 3);
+      html_fig(h, f->rise, 3);
+      html_fig(h, 100 * f->overshoot, 2);
+      html_fig(h, f->sse, d);
+      html_fig(h, f->max_err, d);
+      fputs("</tr>\n", h);
+    }
+    fputs("</table>\n", h);
   }
-  fputs("</table>\n", h);
+  if (n_step < 4) {
+    fputs("<h2>Holds</h2>\n<p class=\"note\">The loops whose reference stays put: how far the output "
+          "strays from it. Largest |error| from summary.json; RMS error over the logged states; final "
+          "error: reference minus the mean of the last 10 % of the run.</p>\n<table>\n<tr><th>loop</th>"
+          "<th>unit</th><th>reference</th><th>largest |error|</th><th>RMS error</th><th>final error</th>"
+          "</tr>\n", h);
+    for (int i = 0; i < 4; i++) {
+      const rp_loop *f = &r->loop[i];
+      if (f->has_step)
+        continue;
+      int d = loop_decimals(f->rad);
+      fprintf(h, "<tr><td>%s</td><td>%s</td>", loop_names[i], f->rad ? "deg" : "m");
+      html_fig(h, f->ref_final, d);
+      html_fig(h, f->max_err, d);
+      html_fig(h, f->rms, d);
+      html_fig(h, f->sse, d);
+      fputs("</tr>\n", h);
+    }
+    fputs("</table>\n", h);
+  }
 }
 
-/* one figure: the PNG, linked to the SVG, with its caption */
-static void html_figure(FILE *h, int p)
+/* rows to skip between drawn points, so that no line has more than RP_MAX_POINTS */
+static long every(long rows)
+{
+  return rows > RP_MAX_POINTS ? (rows + RP_MAX_POINTS - 1) / RP_MAX_POINTS : 1;
+}
+
+/* one panel as a chart: a div, its legend, and its data and options for the drawing script */
+static void html_chart(FILE *h, const rp_report *r, int p, int k)
+{
+  const rp_panel *pn = &plots[p].panel[k];
+  int file = pn->s[0].file;
+  const rp_file *f = &r->file[file];
+  fprintf(h, "<div class=\"chart\" id=\"chart-%s-%d\"></div><div class=\"legend\" id=\"legend-%s-%d\">"
+          "</div>\n<script>\nhexsimCharts.push({id: \"%s-%d\", ylabel: ", plots[p].name, k, plots[p].name,
+          k, plots[p].name, k);
+  js_label(h, pn->ylabel);
+  fprintf(h, ", stepPlot: %s, labels: [\"t (s)\"", pn->held ? "true" : "false");
+  for (int i = 0; i < RP_MAX_SERIES && pn->s[i].column; i++)
+    if (r->line[p][k][i].col >= 0) {
+      fputs(", ", h);
+      js_label(h, pn->s[i].label);
+    }
+  const int *refs = panel_refs(p, k);
+  int n_ref = 0;
+  for (int j = 0; r->sc && j < 4 && refs[j]; j++, n_ref++)
+    fprintf(h, ", \"%s reference\"", loop_names[refs[j] - 1]);
+  fputs("], refs: ", h);
+  fprintf(h, "%d, data: [\n", n_ref);
+  long step = every(f->tab.n_rows);
+  for (long row = 0; row < f->tab.n_rows; row += step) {
+    double t = cli_table_at(&f->tab, row, f->t_col);
+    fprintf(h, "[%.9g", t);
+    for (int i = 0; i < RP_MAX_SERIES && pn->s[i].column; i++) {
+      int col = r->line[p][k][i].col;
+      if (col < 0)
+        continue;
+      double v = pn->s[i].scale * cli_table_at(&f->tab, row, col);
+      if (isfinite(v))
+        fprintf(h, ",%.7g", v);
+      else
+        fputs(",null", h);
+    }
+    for (int j = 0; j < n_ref; j++)
+      fprintf(h, ",%.7g", ref_at(r, refs[j] - 1, t));
+    fputs(row + step < f->tab.n_rows ? "],\n" : "]\n", h);
+  }
+  fputs("]});\n</script>\n", h);
+}
+
+/* one plot: its panels as charts, with the caption */
+static void html_figure(FILE *h, const rp_report *r, int p)
 {
   const rp_plot *pl = &plots[p];
-  fprintf(h, "<figure id=\"%s\">\n<a href=\"plots/%s.svg\"><img src=\"plots/%s.png\" alt=\"", pl->name,
-          pl->name, pl->name);
+  fprintf(h, "<figure id=\"%s\">\n<h3>", pl->name);
   html_text(h, pl->title);
-  fprintf(h, "\" width=\"1000\"></a>\n<figcaption>");
+  fputs("</h3>\n", h);
+  for (int k = 0; k < RP_MAX_PANELS && pl->panel[k].ylabel; k++)
+    html_chart(h, r, p, k);
+  fputs("<figcaption>", h);
   html_label(h, pl->caption);
-  fprintf(h, " (<a href=\"plots/%s.svg\">SVG</a>, <a href=\"plots/%s.png\">PNG</a>)"
-             "</figcaption>\n</figure>\n",
-          pl->name, pl->name);
+  fputs("</figcaption>\n</figure>\n", h);
 }
 
-/* the ranges of every plotted quantity */
+/* the ranges of every plotted quantity, each to 4 significant digits of its larger end */
 static void html_ranges(FILE *h, const rp_report *r)
 {
   fputs("<h2>Ranges over the run</h2>\n<table>\n<tr><th>quantity</th><th>unit</th><th>min</th>"
@@ -700,19 +839,99 @@ static void html_ranges(FILE *h, const rp_report *r)
         const rp_line *l = &r->line[p][k][i];
         if (l->col < 0)
           continue;
-        char unit[64];
+        char unit[64], a[48], b[48], c[48];
         const char *u = strchr(s->column, '[');
         snprintf(unit, sizeof unit, "%.*s", u ? (int)strcspn(u + 1, "]") : 1, u ? u + 1 : "-");
         fputs("<tr><td>", h);
         html_label(h, s->label);
-        fprintf(h, "</td><td>%s</td>", s->scale == RP_DEG ? "deg" : unit);
-        if (l->n)
-          fprintf(h, "<td>%.6g</td><td>%.6g</td><td>%.6g</td>", l->min, l->max, l->last);
-        else
-          fputs("<td>-</td><td>-</td><td>-</td>", h);
-        fprintf(h, "<td>%s</td></tr>\n", file_names[s->file]);
+        fputs("</td><td>", h);
+        html_label(h, s->scale == RP_DEG ? "deg" : unit);
+        int d = decimals_for(l->min, l->max);
+        fmt_fixed(a, sizeof a, l->n ? l->min : NAN, d);
+        fmt_fixed(b, sizeof b, l->n ? l->max : NAN, d);
+        fmt_fixed(c, sizeof c, l->n ? l->last : NAN, d);
+        fprintf(h, "</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>\n", a, b, c, file_names[s->file]);
       }
   fputs("</table>\n", h);
+}
+
+/* the script that draws every chart, and checks that each one put ink on its canvas */
+static void html_draw_script(FILE *h)
+{
+  fputs("<script>\n"
+        "(function () {\n"
+        "  const colours = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#8c564b',\n"
+        "                   '#e377c2', '#17becf'];\n"
+        "  let drawn = 0, inked = 0;\n"
+        "  for (const c of hexsimCharts) {\n"
+        "    const n = c.labels.length - 1, series = {};\n"
+        "    const cols = [];\n"
+        "    for (let i = 0; i < n; i++) {\n"
+        "      const ref = i >= n - c.refs;\n"
+        "      /* a reference: dashed, in the colour of the quantity it is for */\n"
+        "      cols.push(colours[(ref ? i - (n - c.refs) : i) % colours.length]);\n"
+        "      if (ref) series[c.labels[i + 1]] = {strokePattern: [7, 4], strokeWidth: 1.2};\n"
+        "    }\n"
+        "    const el = document.getElementById('chart-' + c.id);\n"
+        "    const g = new Dygraph(el, c.data, {\n"
+        "      labels: c.labels, ylabel: c.ylabel, xlabel: 't (s)', stepPlot: c.stepPlot,\n"
+        "      colors: cols, series: series, strokeWidth: 1.5, legend: 'always',\n"
+        "      labelsDiv: document.getElementById('legend-' + c.id), labelsSeparateLines: false,\n"
+        "      digitsAfterDecimal: 4, axisLabelWidth: 60, connectSeparatedPoints: true});\n"
+        "    drawn++;\n"
+        "    /* the chart's ink: pixels of the plotted lines on its canvases */\n"
+        "    let ink = 0;\n"
+        "    for (const cv of el.querySelectorAll('canvas')) {\n"
+        "      const px = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data;\n"
+        "      for (let i = 0; i < px.length; i += 4)\n"
+        "        if (px[i + 3] > 0 && Math.max(px[i], px[i + 1], px[i + 2]) - Math.min(px[i], px[i + 1], px[i + 2]) > 60) ink++;\n"
+        "    }\n"
+        "    el.dataset.ink = ink;\n"
+        "    inked += ink > 200;\n"
+        "  }\n"
+        "  document.body.dataset.charts = drawn;\n"
+        "  document.body.dataset.chartsInked = inked;\n"
+        "})();\n"
+        "</script>\n", h);
+}
+
+/* copy a file; 0, or -1 with a message */
+static int copy_file(const char *from, const char *to)
+{
+  FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
+  char buf[65536];
+  size_t n;
+  int bad = !in || !out;
+  while (!bad && (n = fread(buf, 1, sizeof buf, in)) > 0)
+    bad = fwrite(buf, 1, n, out) != n;
+  if (in)
+    fclose(in);
+  if (out && fclose(out) != 0)
+    bad = 1;
+  if (bad)
+    cli_error(CMD, "cannot copy %s to %s: %s%s", from, to, strerror(errno),
+              in ? "" : " (dygraphs: install Debian's libjs-dygraphs)");
+  return bad ? -1 : 0;
+}
+
+/* dygraphs into DIR/dygraphs/, so the page needs nothing outside its folder; 0 or -1 */
+static int copy_dygraphs(const char *dir)
+{
+  char d[PATH_MAX], to[PATH_MAX + 32];
+  snprintf(d, sizeof d, "%s/dygraphs", dir);
+  if (mkdir(d, 0755) != 0 && errno != EEXIST) {
+    cli_error(CMD, "cannot create %s: %s", d, strerror(errno));
+    return -1;
+  }
+  static const char *const files[] = {"dygraph.min.js", "dygraph.min.css"};
+  for (int i = 0; i < 2; i++) {
+    char from[PATH_MAX];
+    snprintf(from, sizeof from, "%s/%s", RP_DYGRAPHS, files[i]);
+    snprintf(to, sizeof to, "%s/%s", d, files[i]);
+    if (copy_file(from, to) != 0)
+      return -1;
+  }
+  return 0;
 }
 
 /* write report.html; 0 or -1 */
@@ -726,20 +945,24 @@ static int write_html(const rp_report *r, const char *path)
   html_head(h, r);
   html_run(h, r);
   html_metrics(h, r);
-  fputs("<h2>Plots</h2>\n<p>", h);
+  fputs("<h2>Plots</h2>\n<p class=\"note\">Drag across a chart to zoom (shift-drag to pan), "
+        "double-click to zoom out; the legend shows the values under the cursor. Dashed: the "
+        "references.</p>\n<p>", h);
   for (int p = 0; p < RP_N_PLOTS; p++)
     if (r->drawn[p]) {
       fprintf(h, "<a href=\"#%s\">", plots[p].name);
       html_text(h, plots[p].name);
       fputs("</a> ", h);
     }
-  fputs("</p>\n", h);
+  fputs("</p>\n<script>const hexsimCharts = [];</script>\n", h);
   for (int p = 0; p < RP_N_PLOTS; p++)
     if (r->drawn[p])
-      html_figure(h, p);
+      html_figure(h, r, p);
   html_ranges(h, r);
-  fputs("<p class=\"note\">Written by hexsim report. Plots: gnuplot, from state.csv, arm.csv and "
-        "command.csv in this folder (plots/plots.gp redraws them).</p>\n</body>\n</html>\n", h);
+  html_draw_script(h);
+  fputs("<p class=\"note\">Written by hexsim report from summary.json, scenario.yaml, state.csv, "
+        "arm.csv and command.csv in this folder; charts by dygraphs (dygraphs/).</p>\n"
+        "</body>\n</html>\n", h);
   if (fclose(h) != 0) {
     cli_error(CMD, "error writing %s", path);
     return -1;
@@ -756,55 +979,107 @@ static int n_drawn(const rp_report *r)
   return n;
 }
 
-/* read everything, draw, write the page */
-static int report(rp_report *r, int quiet)
+/* a report over dir with its trailing slashes cut; NULL when out of memory */
+static rp_report *report_new(const char *dir, char *clean, size_t len)
 {
-  char plots_dir[PATH_MAX], script[PATH_MAX + 16], html[PATH_MAX + 16];
-  if (read_summary(r->dir, &r->sum) != 0)
-    return -1;
+  rp_report *r = calloc(1, sizeof *r);
+  if (!r) {
+    cli_error(CMD, "out of memory");
+    return NULL;
+  }
+  snprintf(clean, len, "%s", dir);
+  for (size_t n = strlen(clean); n > 1 && clean[n - 1] == '/'; n--)
+    clean[n - 1] = '\0';
+  r->dir = clean;
+  return r;
+}
+
+/* free a report */
+static void report_free(rp_report *r)
+{
   for (int i = 0; i < RP_N_FILES; i++)
-    if (read_header(r->dir, i, &r->file[i]) != 0)
-      return -1;
-  if (resolve_all(r) != 0)
-    return -1;
-  for (int i = 0; i < RP_N_FILES; i++)
-    if (scan_file(r, i) != 0)
-      return -1;
-  snprintf(plots_dir, sizeof plots_dir, "%s/plots", r->dir);
-  snprintf(script, sizeof script, "%s/plots.gp", plots_dir);
-  snprintf(html, sizeof html, "%s/report.html", r->dir);
-  if (make_dir(plots_dir) != 0 || write_script(r, script) != 0)
-    return -1;
-  if (!quiet)
-    fprintf(stderr, "hexsim report: drawing %d plots (PNG and SVG) with gnuplot ...\n", n_drawn(r));
-  if (cli_gnuplot(CMD, plots_dir, "plots.gp") != 0 || check_images(r, plots_dir) != 0 ||
-      write_html(r, html) != 0)
-    return -1;
-  char log[PATH_MAX + 16];
-  snprintf(log, sizeof log, "%s/gnuplot.log", plots_dir);
-  unlink(log);
-  if (!quiet)
-    printf("report: %s (%d plots in %s)\n", html, n_drawn(r), plots_dir);
-  return 0;
+    cli_table_free(&r->file[i].tab);
+  if (r->sum)
+    fy_document_destroy(r->sum);
+  if (r->scen_doc)
+    fy_document_destroy(r->scen_doc);
+  free(r->sc);
+  free(r);
 }
 
 /* the report of a run's output folder; see cli.h */
 int cli_report_write(const char *dir, int quiet)
 {
-  rp_report *r = calloc(1, sizeof *r);
-  if (!r) {
-    cli_error(CMD, "out of memory");
+  char clean[PATH_MAX], html[PATH_MAX + 16];
+  rp_report *r = report_new(dir, clean, sizeof clean);
+  if (!r)
     return -1;
-  }
+  snprintf(html, sizeof html, "%s/report.html", r->dir);
+  int rc = load(r) == 0 && copy_dygraphs(r->dir) == 0 && write_html(r, html) == 0 ? 0 : -1;
+  if (rc == 0 && !quiet)
+    printf("report: %s (%d plots)\n", html, n_drawn(r));
+  report_free(r);
+  return rc;
+}
+
+/* one figure of the closing table, right-aligned in width w */
+static void text_fig(FILE *out, double v, int decimals, int w)
+{
+  char buf[64];
+  fmt_fixed(buf, sizeof buf, v, decimals);
+  fprintf(out, " %*s", w, buf);
+}
+
+int cli_report_table(const char *dir, FILE *out)
+{
   char clean[PATH_MAX];
-  snprintf(clean, sizeof clean, "%s", dir);
-  for (size_t n = strlen(clean); n > 1 && clean[n - 1] == '/'; n--)
-    clean[n - 1] = '\0';
-  r->dir = clean;
-  int rc = report(r, quiet);
-  if (r->sum.doc)
-    fy_document_destroy(r->sum.doc);
-  free(r);
+  rp_report *r = report_new(dir, clean, sizeof clean);
+  if (!r)
+    return -1;
+  int rc = load(r);
+  int n_step = 0;
+  for (int i = 0; rc == 0 && i < 4; i++)
+    n_step += r->loop[i].has_step;
+  if (rc == 0 && n_step) {
+    fprintf(out, "\n%-9s %4s %10s %8s %18s %14s %14s %19s %16s\n", "step", "unit", "step", "at (s)",
+            "response time (s)", "rise time (s)", "overshoot (%)", "steady-state error",
+            "largest |error|");
+    for (int i = 0; i < 4; i++) {
+      const rp_loop *f = &r->loop[i];
+      if (!f->has_step)
+        continue;
+      int d = loop_decimals(f->rad);
+      fprintf(out, "%-9s %4s", loop_names[i], f->rad ? "deg" : "m");
+      text_fig(out, r->sc ? f->step : NAN, d, 10);
+      text_fig(out, f->t_step, 3, 8);
+      text_fig(out, f->response, 3, 18);
+      text_fig(out, f->rise, 3, 14);
+      text_fig(out, 100 * f->overshoot, 2, 14);
+      text_fig(out, f->sse, d, 19);
+      text_fig(out, f->max_err, d, 16);
+      fputc('\n', out);
+    }
+  }
+  if (rc == 0 && n_step < 4) {
+    fprintf(out, "\n%-9s %4s %10s %16s %10s %12s\n", "hold", "unit", "reference", "largest |error|",
+            "RMS error", "final error");
+    for (int i = 0; i < 4; i++) {
+      const rp_loop *f = &r->loop[i];
+      if (f->has_step)
+        continue;
+      int d = loop_decimals(f->rad);
+      fprintf(out, "%-9s %4s", loop_names[i], f->rad ? "deg" : "m");
+      text_fig(out, f->ref_final, d, 10);
+      text_fig(out, f->max_err, d, 16);
+      text_fig(out, f->rms, d, 10);
+      text_fig(out, f->sse, d, 12);
+      fputc('\n', out);
+    }
+  }
+  if (rc == 0)
+    fprintf(out, "(as in report.html: response time 2 %% settling, '-' where a loop did not settle or "
+                 "rise; final error: reference minus the mean of the last 10 %% of the run)\n");
+  report_free(r);
   return rc;
 }
 

@@ -507,19 +507,6 @@ static const char *summary_value(struct fy_document *doc, const char *path, char
   return buf;
 }
 
-/* format a number from summary.json with a printf format, or "-" when absent */
-static void summary_cell(struct fy_document *doc, const char *loop, const char *key, const char *fmt,
-                         double scale, char *cell, size_t len)
-{
-  char path[128], buf[64];
-  snprintf(path, sizeof path, "/metrics/%s/%s", loop, key);
-  const char *v = summary_value(doc, path, buf, sizeof buf);
-  if (v)
-    snprintf(cell, len, fmt, strtod(v, NULL) * scale);
-  else
-    snprintf(cell, len, "-");
-}
-
 /* one line with the samples each service rejected, if any did (summary.json's "rejected") */
 static void print_rejected(struct fy_document *doc)
 {
@@ -536,7 +523,7 @@ static void print_rejected(struct fy_document *doc)
     printf("samples rejected: %s (by reason in summary.json, in full in logs/SERVICE.log)\n", line);
 }
 
-/* print the per-loop figures of summary.json */
+/* print the per-loop figures as report.html shows them, and the rejected samples */
 static void print_metrics(const char *out)
 {
   char path[1100];
@@ -544,21 +531,7 @@ static void print_metrics(const char *out)
   struct fy_document *doc = fy_document_build_from_file(NULL, path);
   if (!doc)
     return;
-  static const char *const loops[] = {"altitude", "roll", "pitch", "yaw"};
-  static const char *const units[] = {"m", "deg", "deg", "deg"};
-  printf("\n%-9s %18s %13s %24s %14s\n", "loop", "response time (s)", "overshoot (%)",
-         "steady-state error", "rise time (s)");
-  for (int i = 0; i < 4; i++) {
-    char c1[32], c2[32], c3[32], c4[32], sse[48];
-    double to_unit = i == 0 ? 1.0 : 180.0 / 3.14159265358979323846;
-    summary_cell(doc, loops[i], "response_time_s", "%.3f", 1.0, c1, sizeof c1);
-    summary_cell(doc, loops[i], "overshoot", "%.2f", 100.0, c2, sizeof c2);
-    summary_cell(doc, loops[i], "steady_state_error", "%.5g", to_unit, c3, sizeof c3);
-    summary_cell(doc, loops[i], "rise_time_s", "%.3f", 1.0, c4, sizeof c4);
-    snprintf(sse, sizeof sse, "%s %s", c3, units[i]);
-    printf("%-9s %18s %13s %24s %14s\n", loops[i], c1, c2, sse, c4);
-  }
-  printf("(response time: 2 %% settling; '-': the loop did not settle, or its step was zero)\n");
+  cli_report_table(out, stdout);
   print_rejected(doc);
   fy_document_destroy(doc);
 }

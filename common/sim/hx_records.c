@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 /* ---- rows ---- */
@@ -599,6 +600,12 @@ static void json_provenance(FILE *f, const hx_provenance *pv)
   json_str(f, pv->controller ? pv->controller : "");
   fputs(",\n  \"settings\": ", f);
   json_strs(f, pv->sets, pv->nsets);
+  char stamp[32];
+  time_t now = time(NULL);
+  struct tm tm;
+  gmtime_r(&now, &tm);
+  strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  fprintf(f, ",\n  \"finished_utc\": \"%s\"", stamp);
   json_launch(f, pv);
   fputs("\n}\n", f);
 }
