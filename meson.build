@@ -53,7 +53,7 @@ help2man = find_program('help2man', required : false)
 if help2man.found()
   man_page = find_program('scripts' / 'man-page')
   foreach sub : ['-', 'run', 'massprops', 'report', 'pendulum', 'fit-geometry', 'tune', 'compare',
-                 'security', 'export']
+                 'security', 'export', 'echo']
     page = sub == '-' ? 'hexsim.1' : 'hexsim-' + sub + '.1'
     custom_target(page, output : page, command : [man_page, hexsim, sub, '@OUTPUT@'],
       depends : hexsim, build_by_default : true, install : true,

@@ -98,6 +98,9 @@ int cli_export_main(int argc, char **argv);
  * 0, or -1 with a message */
 int cli_export_mcap(const char *dir, const char *out, int quiet);
 
+/* the echo subcommand */
+int cli_echo_main(int argc, char **argv);
+
 /* the security subcommand */
 int cli_security_main(int argc, char **argv);
 

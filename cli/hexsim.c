@@ -16,6 +16,7 @@ static const cli_command commands[] = {
   {"tune", "Ziegler-Nichols tuning of one of a scenario's PID loops", cli_tune_main},
   {"compare", "run a scenario once per controller over DDS and tabulate their figures", cli_compare_main},
   {"export", "a run's output folder as an MCAP file for Foxglove and other viewers", cli_export_main},
+  {"echo", "print a running co-simulation's samples of one topic, as they come", cli_echo_main},
   {"security", "generate a DDS Security set: CA, identities, governance, permissions", cli_security_main},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);

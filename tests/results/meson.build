@@ -12,3 +12,6 @@ test('install', find_program('install.sh'), suite : 'results', is_parallel : fal
 test('mcap', find_program('mcap.sh'), suite : 'results', is_parallel : false, timeout : 300,
   env : ['HEXSIM=' + hexsim.full_path(), 'NPM_DIR=' + meson.project_build_root() / 'npm'],
   depends : [hexsim] + service_targets)
+# hexsim echo watching a run over DDS (loopback configuration).
+test('echo', find_program('echo.sh'), suite : 'results', is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path()], depends : [hexsim] + service_targets)
