@@ -9,7 +9,9 @@
  */
 #include "cli.h"
 #include "cli_proc.h"
-#include "svc.h"
+#include "hexsim.h"
+#include "svc_args.h"
+#include "svc_dds.h"
 
 #include <getopt.h>
 #include <math.h>
@@ -441,15 +443,15 @@ int cli_echo_main(int argc, char **argv)
   int rc = cli_getopt(CMD, argc, argv, longopts, echo_option, &o, 1, &topic);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   if (!(o.topic = find_topic(topic))) {
     cli_error(CMD, "unknown topic '%s' (`hexsim echo --help` lists them)", topic);
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   if (!o.a.run_id[0]) {
     cli_error(CMD, "--run-id ID is required: the run to watch");
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
@@ -474,10 +476,10 @@ int cli_echo_main(int argc, char **argv)
       cli_error(CMD, "no %s sample of run %s on domain %d within %g s (is it running?)",
                 o.topic->name, o.a.run_id, o.a.domain, o.timeout);
       svc_participant_delete(pp);
-      return 1;
+      return CLI_EXIT_INPUT;
     }
     dds_sleepfor(DDS_MSECS(10));
   }
   svc_participant_delete(pp);
-  return 0;
+  return CLI_EXIT_OK;
 }

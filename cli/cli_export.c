@@ -497,11 +497,11 @@ int cli_export_main(int argc, char **argv)
   int rc = cli_getopt(CMD, argc, argv, longopts, export_option, &o, 1, &dir);
   if (rc != 0) {
     usage(rc > 0 ? stdout : stderr);
-    return rc > 0 ? 0 : 2;
+    return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   }
   if (!o.mcap) {
     cli_error(CMD, "say which format: --mcap");
-    return 2;
+    return CLI_EXIT_USAGE;
   }
-  return cli_export_mcap(dir, o.out, o.quiet) == 0 ? 0 : 1;
+  return cli_export_mcap(dir, o.out, o.quiet) == 0 ? CLI_EXIT_OK : CLI_EXIT_INPUT;
 }

@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "cli_table.h"
 #include "cli_yaml.h"
+#include "hx_yoverlay.h"
 #include "hx_scenario.h"
 
 #include <errno.h>
@@ -168,8 +169,9 @@ typedef struct {
   rp_file file[RP_N_FILES];
   rp_line line[RP_N_PLOTS][RP_MAX_PANELS][RP_MAX_SERIES];
   int drawn[RP_N_PLOTS];     /* 1 if the plot has at least one line */
-  struct fy_document *sum;   /* summary.json */
-  struct fy_document *scen_doc; /* scenario.yaml as a document (the gains), or NULL */
+  hx_yld sum_ld, scen_ld;    /* own the trees below */
+  const hx_ynode *sum;       /* summary.json */
+  const hx_ynode *scen;      /* scenario.yaml as a tree (the gains), or NULL */
   hx_scenario *sc;           /* scenario.yaml loaded (the references), or NULL without it */
   rp_loop loop[4];           /* the loops' figures */
 } rp_report;
@@ -353,20 +355,21 @@ static int read_rows(rp_report *r)
 
 /* 0 if the dotted key is in the document, else -1 with "FILE:LINE: KEY: missing key", LINE that
  * of the mapping that lacks it (1 for the top level) */
-static int require_key(const char *path, struct fy_node *root, const char *key)
+static int require_key(const char *path, const hx_ynode *root, const char *key)
 {
-  struct fy_node *node = root;
+  const hx_ynode *node = root;
   int line = 1;
   for (const char *p = key; node && *p;) {
     char name[64];
     size_t n = strcspn(p, ".");
     snprintf(name, sizeof name, "%.*s", (int)n, p);
-    int at = line;
-    node = cli_yaml_get(node, name, &line);
-    if (!node) {
+    int at = line, i = hx_ymap_find(node, name);
+    if (i < 0) {
       cli_error(CMD, "%s:%d: %s: missing key", path, at, key);
       return -1;
     }
+    line = node->key_line[i];
+    node = node->item[i];
     p += n + (p[n] == '.');
   }
   return 0;
@@ -381,10 +384,12 @@ static int read_summary(rp_report *r)
     cli_error(CMD, "%s: cannot read: %s", path, strerror(errno));
     return -1;
   }
-  r->sum = fy_document_build_from_file(NULL, path);
-  struct fy_node *root = r->sum ? fy_document_root(r->sum) : NULL;
-  if (!root || !fy_node_is_mapping(root)) {
-    cli_error(CMD, "%s: not a JSON object", path);
+  char err[1024];
+  hx_yld_init(&r->sum_ld, err, sizeof err);
+  const hx_ynode *root = r->sum = hx_yload_file(&r->sum_ld, path);
+  r->sum_ld.err = NULL;   /* the message buffer is this function's; no message comes after loading */
+  if (!root) {
+    cli_error(CMD, "%s", err);
     return -1;
   }
   static const char *const required[] = {"run_id", "scenario", "status", "metrics.altitude",
@@ -407,15 +412,16 @@ static int read_scenario(rp_report *r)
     cli_error(CMD, "%s", r->sc ? err : "out of memory");
     return -1;
   }
-  r->scen_doc = fy_document_build_from_file(NULL, path);
+  hx_yld_init(&r->scen_ld, NULL, 0);
+  r->scen = hx_yload_file(&r->scen_ld, path);
   return 0;
 }
 
 /* a scalar of summary.json by path, or NULL */
 static const char *sum_text(const rp_report *r, const char *path, char *buf, size_t len)
 {
-  struct fy_node *n = fy_node_by_path(fy_document_root(r->sum), path, (size_t)-1, FYNWF_DONT_FOLLOW);
-  if (!cli_yaml_text(n, buf, len) || strcmp(buf, "null") == 0)
+  const hx_ynode *n = hx_yat_path(r->sum, path);
+  if (!n || !cli_yaml_text(n, buf, len) || strcmp(buf, "null") == 0)
     return NULL;
   return buf;
 }
@@ -424,8 +430,8 @@ static const char *sum_text(const rp_report *r, const char *path, char *buf, siz
 static double sum_num(const rp_report *r, const char *path)
 {
   double v;
-  struct fy_node *n = fy_node_by_path(fy_document_root(r->sum), path, (size_t)-1, FYNWF_DONT_FOLLOW);
-  return cli_yaml_number(n, &v) == 0 ? v : NAN;
+  const hx_ynode *n = hx_yat_path(r->sum, path);
+  return n && cli_yaml_number(n, &v) == 0 ? v : NAN;
 }
 
 /* the reference of loop i at t (shown unit) */
@@ -443,11 +449,11 @@ static void loop_figures(rp_report *r)
   for (int i = 0; i < 4; i++) {
     rp_loop *f = &r->loop[i];
     char path[96], unit[16];
-    snprintf(path, sizeof path, "/metrics/%s/unit", loop_names[i]);
+    snprintf(path, sizeof path, "metrics.%s.unit", loop_names[i]);
     f->rad = sum_text(r, path, unit, sizeof unit) && strcmp(unit, "rad") == 0;
     f->scale = f->rad ? RP_DEG : 1.0;
 #define LOOP_NUM(field, key) \
-    snprintf(path, sizeof path, "/metrics/%s/%s", loop_names[i], key); \
+    snprintf(path, sizeof path, "metrics.%s.%s", loop_names[i], key); \
     f->field = sum_num(r, path)
     LOOP_NUM(t_step, "t_step_s");
     LOOP_NUM(response, "response_time_s");
@@ -557,9 +563,9 @@ static void html_head(FILE *h, const rp_report *r)
 {
   char id[128] = "", name[128] = "";
   fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>hexsim report: ", h);
-  html_text(h, sum_text(r, "/scenario", name, sizeof name) ? name : "?");
+  html_text(h, sum_text(r, "scenario", name, sizeof name) ? name : "?");
   fputs(", run ", h);
-  html_text(h, sum_text(r, "/run_id", id, sizeof id) ? id : "?");
+  html_text(h, sum_text(r, "run_id", id, sizeof id) ? id : "?");
   /* every script error is counted on the page (a browser test reads it back) */
   fputs("</title>\n<script>\ndocument.documentElement.dataset.jsErrors = 0;\n"
         "window.addEventListener('error', function (e) {\n"
@@ -591,36 +597,29 @@ static void html_kv(FILE *h, const char *key, const char *text)
   fputs("</td></tr>\n", h);
 }
 
-/* the scalars of a mapping as "key value, ..." (nested mappings as their own rows) */
-static void html_section(FILE *h, struct fy_node *map, const char *title)
+/* the scalars of a mapping as "key value, ..." (nested mappings as their own lines) */
+static void html_section(FILE *h, const hx_ynode *map, const char *title)
 {
-  struct fy_node_pair *fp;
-  void *it = NULL;
-  char key[64], val[128];
+  char val[128];
   int any = 0;
   fprintf(h, "<tr><th>%s</th><td>", title);
-  while ((fp = fy_node_mapping_iterate(map, &it))) {
-    struct fy_node *k = fy_node_pair_key(fp), *v = fy_node_pair_value(fp);
-    if (!cli_yaml_text(k, key, sizeof key) || !v)
-      continue;
-    if (fy_node_is_mapping(v)) {
-      struct fy_node_pair *fq;
-      void *it2 = NULL;
+  for (int i = 0; i < map->n; i++) {
+    const hx_ynode *v = map->item[i];
+    if (v->kind == HX_YMAP) {
       fprintf(h, "%s<b>", any++ ? "<br>" : "");
-      html_text(h, key);
+      html_text(h, map->key[i]);
       fputs("</b>:", h);
-      while ((fq = fy_node_mapping_iterate(v, &it2)))
-        if (cli_yaml_text(fy_node_pair_key(fq), key, sizeof key) &&
-            cli_yaml_text(fy_node_pair_value(fq), val, sizeof val)) {
+      for (int j = 0; j < v->n; j++)
+        if (cli_yaml_text(v->item[j], val, sizeof val)) {
           fputs(" ", h);
-          html_text(h, key);
+          html_text(h, v->key[j]);
           fputs(" <code>", h);
           html_text(h, val);
           fputs("</code>", h);
         }
     } else if (cli_yaml_text(v, val, sizeof val)) {
       fprintf(h, "%s", any++ ? ", " : "");
-      html_text(h, key);
+      html_text(h, map->key[i]);
       fputs(" <code>", h);
       html_text(h, val);
       fputs("</code>", h);
@@ -634,55 +633,55 @@ static void html_run(FILE *h, const rp_report *r)
 {
   char b1[512], b2[512], b3[512], line[1400];
   fputs("<h1>hexsim run report: ", h);
-  html_text(h, sum_text(r, "/scenario", b1, sizeof b1) ? b1 : "?");
+  html_text(h, sum_text(r, "scenario", b1, sizeof b1) ? b1 : "?");
   fputs("</h1>\n", h);
   if (r->sc && r->sc->description[0]) {
     fputs("<p>", h);
     html_text(h, r->sc->description);
     fputs("</p>\n", h);
   }
-  if (!sum_text(r, "/status", b1, sizeof b1) || strcmp(b1, "completed") != 0) {
+  if (!sum_text(r, "status", b1, sizeof b1) || strcmp(b1, "completed") != 0) {
     fputs("<p class=\"aborted\">The run did not complete: ", h);
-    html_text(h, sum_text(r, "/abort_reason", b2, sizeof b2) ? b2 : "unknown reason");
+    html_text(h, sum_text(r, "abort_reason", b2, sizeof b2) ? b2 : "unknown reason");
     fputs(". The plots show what was logged.</p>\n", h);
   }
   fputs("<table class=\"run\">\n", h);
-  html_kv(h, "scenario", sum_text(r, "/scenario", b1, sizeof b1));
-  html_kv(h, "run id", sum_text(r, "/run_id", b1, sizeof b1));
-  html_kv(h, "status", sum_text(r, "/status", b1, sizeof b1));
-  html_kv(h, "controller", sum_text(r, "/controller", b1, sizeof b1));
-  struct fy_node *ctl = r->scen_doc ? cli_yaml_get(fy_document_root(r->scen_doc), "controller", NULL) : NULL;
-  if (ctl && fy_node_is_mapping(ctl))
+  html_kv(h, "scenario", sum_text(r, "scenario", b1, sizeof b1));
+  html_kv(h, "run id", sum_text(r, "run_id", b1, sizeof b1));
+  html_kv(h, "status", sum_text(r, "status", b1, sizeof b1));
+  html_kv(h, "controller", sum_text(r, "controller", b1, sizeof b1));
+  const hx_ynode *ctl = r->scen ? hx_ymap_get(r->scen, "controller") : NULL;
+  if (ctl && ctl->kind == HX_YMAP)
     html_section(h, ctl, "gains and settings");
-  struct fy_node *casc = r->scen_doc ? cli_yaml_get(fy_document_root(r->scen_doc), "cascade", NULL) : NULL;
-  if (casc && fy_node_is_mapping(casc))
+  const hx_ynode *casc = r->scen ? hx_ymap_get(r->scen, "cascade") : NULL;
+  if (casc && casc->kind == HX_YMAP)
     html_section(h, casc, "cascade");
-  if (sum_text(r, "/integrator/kind", b1, sizeof b1)) {
-    double rtol = sum_num(r, "/integrator/rtol"), atol = sum_num(r, "/integrator/atol");
-    double sub = sum_num(r, "/integrator/substeps");
+  if (sum_text(r, "integrator.kind", b1, sizeof b1)) {
+    double rtol = sum_num(r, "integrator.rtol"), atol = sum_num(r, "integrator.atol");
+    double sub = sum_num(r, "integrator.substeps");
     if (strcmp(b1, "cvode") == 0)
       snprintf(line, sizeof line, "CVODE (Adams-Moulton), rtol %.3g, atol %.3g", rtol, atol);
     else
       snprintf(line, sizeof line, "%s, %.0f substeps per step", b1, sub);
     html_kv(h, "integrator", line);
   }
-  struct fy_node *sets = fy_node_by_path(fy_document_root(r->sum), "/settings", (size_t)-1, FYNWF_DONT_FOLLOW);
+  const hx_ynode *sets = hx_ymap_get(r->sum, "settings");
   line[0] = '\0';
-  for (int i = 0; sets && fy_node_is_sequence(sets) && i < fy_node_sequence_item_count(sets); i++)
-    if (cli_yaml_text(fy_node_sequence_get_by_index(sets, i), b1, sizeof b1))
+  for (int i = 0; sets && sets->kind == HX_YSEQ && i < sets->n; i++)
+    if (cli_yaml_text(sets->item[i], b1, sizeof b1))
       snprintf(line + strlen(line), sizeof line - strlen(line), "%s--set %s", i ? " " : "", b1);
   html_kv(h, "settings", line[0] ? line : "none (the scenario as written)");
-  const char *version = sum_text(r, "/hexsim/version", b1, sizeof b1);
-  const char *commit = sum_text(r, "/hexsim/commit", b2, sizeof b2);
+  const char *version = sum_text(r, "hexsim.version", b1, sizeof b1);
+  const char *commit = sum_text(r, "hexsim.commit", b2, sizeof b2);
   snprintf(line, sizeof line, "hexsim %s, commit %.12s%s", version ? version : "?",
            commit ? commit : "?", commit && strstr(commit, "-dirty") ? " with local changes" : "");
   html_kv(h, "version", line);
-  if (sum_text(r, "/launch/mode", b1, sizeof b1)) {
+  if (sum_text(r, "launch.mode", b1, sizeof b1)) {
     snprintf(line, sizeof line, "%s", strcmp(b1, "inprocess") == 0 ? "in one process" :
              "one process per service over DDS");
-    if (sum_text(r, "/launch/hosts/0/host", b2, sizeof b2))
+    if (sum_text(r, "launch.hosts[0].host", b2, sizeof b2))
       snprintf(line + strlen(line), sizeof line - strlen(line), ", logger on %s", b2);
-    if (sum_text(r, "/launch/only", b3, sizeof b3))
+    if (sum_text(r, "launch.only", b3, sizeof b3))
       snprintf(line + strlen(line), sizeof line - strlen(line), " (--only %s)", b3);
     html_kv(h, "launch", line);
   }
@@ -691,13 +690,13 @@ static void html_run(FILE *h, const rp_report *r)
   struct tm tm;
   gmtime_r(&now, &tm);
   strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S UTC", &tm);
-  html_kv(h, "run finished", sum_text(r, "/finished_utc", b1, sizeof b1));
+  html_kv(h, "run finished", sum_text(r, "finished_utc", b1, sizeof b1));
   html_kv(h, "report written", stamp);
-  double steps = sum_num(r, "/steps"), planned = sum_num(r, "/steps_planned"), dt = sum_num(r, "/dt_s");
+  double steps = sum_num(r, "steps"), planned = sum_num(r, "steps_planned"), dt = sum_num(r, "dt_s");
   snprintf(line, sizeof line, "%.0f of %.0f steps of %g s, %g s simulated; logged every %.0f steps",
-           steps, planned, dt, sum_num(r, "/sim_time_s"), sum_num(r, "/log_every"));
+           steps, planned, dt, sum_num(r, "sim_time_s"), sum_num(r, "log_every"));
   html_kv(h, "steps", line);
-  double wall = sum_num(r, "/wall_time_s"), rate = sum_num(r, "/steps_per_s");
+  double wall = sum_num(r, "wall_time_s"), rate = sum_num(r, "steps_per_s");
   fmt_fixed(b1, sizeof b1, wall, wall < 10 ? 2 : 1);
   snprintf(line, sizeof line, "%s s (%.0f steps/s)", b1, rate);
   html_kv(h, "wall time", line);
@@ -999,10 +998,8 @@ static void report_free(rp_report *r)
 {
   for (int i = 0; i < RP_N_FILES; i++)
     cli_table_free(&r->file[i].tab);
-  if (r->sum)
-    fy_document_destroy(r->sum);
-  if (r->scen_doc)
-    fy_document_destroy(r->scen_doc);
+  hx_yld_free(&r->sum_ld);   /* a loader never started is all zeros: nothing to free */
+  hx_yld_free(&r->scen_ld);
   free(r->sc);
   free(r);
 }
@@ -1097,14 +1094,14 @@ int cli_report_main(int argc, char **argv)
     }
     if (ch != 'q') {
       usage(stderr);
-      return 2;
+      return CLI_EXIT_USAGE;
     }
     quiet = 1;
   }
   if (optind != argc - 1) {
     cli_error(CMD, "expected one DIR, the output folder of a run");
     usage(stderr);
-    return 2;
+    return CLI_EXIT_USAGE;
   }
   return cli_report_write(argv[optind], quiet) == 0 ? 0 : 1;
 }

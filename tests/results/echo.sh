@@ -3,7 +3,7 @@
 # over DDS, it prints every VehicleState the plant wrote (JSON Lines, the same numbers as
 # state.csv), every logged state of PlantRecords, and RunStatus up to "completed", then exits 0;
 # the run it watched is byte-identical to the same run in process. No run: exit 1 after
-# --timeout; an unknown topic: exit 2.
+# --timeout; an unknown topic: exit 4 (a usage error).
 source "$(dirname "$0")/../integration/lib.sh"
 id=$(run_id echo)
 "$HEXSIM" echo VehicleState --run-id "$id" --json > "$TMP/vs.jsonl" 2> "$TMP/vs.err" &
@@ -55,6 +55,6 @@ done
 "$HEXSIM" echo VehicleState --run-id "$(run_id nobody)" --timeout 1 > /dev/null 2> "$TMP/none.err"
 [ $? -eq 1 ] && grep -q "no VehicleState sample of run" "$TMP/none.err" || fail "no run: not exit 1 with a message"
 "$HEXSIM" echo NoSuchTopic --run-id x > /dev/null 2>&1
-[ $? -eq 2 ] || fail "an unknown topic is not a usage error"
+[ $? -eq 4 ] || fail "an unknown topic is not a usage error (exit 4)"
 check_no_leftovers "$id"
 finish
