@@ -53,6 +53,9 @@ struct option;
 int cli_getopt(const char *cmd, int argc, char **argv, const struct option *longopts,
                cli_option_fn opt, void *ctx, int want_scenario, const char **scenario);
 
+/* mkdir -p: path and every missing folder above it; 0, or -1 (errno set) */
+int cli_mkdirs(const char *path);
+
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 

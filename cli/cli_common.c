@@ -9,6 +9,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -163,6 +164,21 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
   if (want_scenario)
     *scenario = argv[optind];
   return 0;
+}
+
+int cli_mkdirs(const char *path)
+{
+  char tmp[1200];
+  snprintf(tmp, sizeof tmp, "%s", path);
+  for (char *p = tmp + 1; *p; p++) {
+    if (*p != '/')
+      continue;
+    *p = '\0';
+    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+      return -1;
+    *p = '/';
+  }
+  return (mkdir(tmp, 0777) != 0 && errno != EEXIST) ? -1 : 0;
 }
 
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */

@@ -5,28 +5,12 @@
 
 #include <errno.h>
 #include <string.h>
-#include <sys/stat.h>
 
-/* mkdir -p; 0 or -1 */
-static int mkdirs(const char *path)
-{
-  char tmp[1200];
-  snprintf(tmp, sizeof tmp, "%s", path);
-  for (char *p = tmp + 1; *p; p++) {
-    if (*p != '/')
-      continue;
-    *p = '\0';
-    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
-      return -1;
-    *p = '/';
-  }
-  return (mkdir(tmp, 0777) != 0 && errno != EEXIST) ? -1 : 0;
-}
 
 int cli_prov_scenario(const char *cmd, const char *out, const char *scenario, const cli_sets *sets)
 {
   char err[1024];
-  if (mkdirs(out) != 0) {
+  if (cli_mkdirs(out) != 0) {
     cli_error(cmd, "cannot create %s: %s", out, strerror(errno));
     return -1;
   }

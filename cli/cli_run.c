@@ -9,6 +9,7 @@
 #include "cli_proc.h"
 #include "hexsim.h"
 #include "hx_cosim.h"
+#include "hx_records.h"
 #include "hx_scenario.h"
 #include "svc_args.h"
 #include "svc_dds.h"
@@ -168,18 +169,7 @@ static int check_only(const char *list)
 /* 1 if this host runs the named service */
 static int runs_here(const run_opts *o, const char *name)
 {
-  if (!o->only)
-    return 1;
-  size_t len = strlen(name);
-  for (const char *p = o->only; *p;) {
-    size_t n = strcspn(p, ",");
-    if (n == len && strncmp(p, name, n) == 0)
-      return 1;
-    p += n;
-    if (*p == ',')
-      p++;
-  }
-  return 0;
+  return hx_records_runs(o->only, name);
 }
 
 /* check --secure: DIR/SERVICE.xml readable for the launcher and every service started here (the
@@ -315,21 +305,6 @@ static int check_files(const run_opts *o)
   return check_secure(o);
 }
 
-/* mkdir -p; 0 or -1 */
-static int make_dirs(const char *path)
-{
-  char tmp[1200];
-  snprintf(tmp, sizeof tmp, "%s", path);
-  for (char *p = tmp + 1; *p; p++) {
-    if (*p != '/')
-      continue;
-    *p = '\0';
-    if (mkdir(tmp, 0755) != 0 && errno != EEXIST)
-      return -1;
-    *p = '/';
-  }
-  return (mkdir(tmp, 0755) != 0 && errno != EEXIST) ? -1 : 0;
-}
 
 /* the arguments every service takes: run id, domain, configuration or security set, quiet */
 static void common_args(cli_proc *p, run_opts *o)
@@ -440,7 +415,7 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
   const char *controller = sc->controller;
   int n = 0;
   snprintf(logs, sizeof logs, "%s/logs", o->out);
-  if (make_dirs(logs) != 0) {
+  if (cli_mkdirs(logs) != 0) {
     cli_error(CMD, "cannot create %s: %s", logs, strerror(errno));
     return -1;
   }

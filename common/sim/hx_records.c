@@ -549,11 +549,12 @@ int hx_records_scenario(const char *dir, const char *path, const char *const *se
   return bad ? -1 : 0;
 }
 
-/* 1 if name is in the comma-separated list */
-static int in_list(const char *list, const char *name)
+int hx_records_runs(const char *only, const char *name)
 {
   size_t len = strlen(name);
-  for (const char *p = list; *p;) {
+  if (!only)
+    return 1;
+  for (const char *p = only; *p;) {
     size_t n = strcspn(p, ",");
     if (n == len && strncmp(p, name, n) == 0)
       return 1;
@@ -574,7 +575,7 @@ static void json_launch(FILE *f, const hx_provenance *pv)
   if (gethostname(host, sizeof(host) - 1) != 0)
     snprintf(host, sizeof(host), "unknown");
   for (int i = 0; i < 5; i++) {
-    if (!pv->only || in_list(pv->only, all[i]))
+    if (hx_records_runs(pv->only, all[i]))
       here[nh++] = all[i];
     else
       elsewhere[ne++] = all[i];

@@ -132,6 +132,8 @@ void hx_records_services(hx_run_summary *sum);
 
 /* write summary.json (to a temporary name, renamed into place); 0 or -1 */
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
+/* 1 if the --only list ("logger,plant"; NULL: every service) names the service */
+int hx_records_runs(const char *only, const char *name);
 /* write dir/scenario.yaml (dir exists): the scenario file with its settings, flattened as run;
  * 0, or -1 with a message in err */
 int hx_records_scenario(const char *dir, const char *path, const char *const *sets, int nsets,
