@@ -662,7 +662,7 @@ static void html_run(FILE *h, const rp_report *r)
     if (strcmp(b1, "cvode") == 0)
       snprintf(line, sizeof line, "CVODE (Adams-Moulton), rtol %.3g, atol %.3g", rtol, atol);
     else
-      snprintf(line, sizeof line, "%s, %.0f substeps per step", b1, sub);
+      snprintf(line, sizeof line, "%s, %.0f substep%s per step", b1, sub, sub == 1 ? "" : "s");
     html_kv(h, "integrator", line);
   }
   const hx_ynode *sets = hx_ymap_get(r->sum, "settings");

@@ -3,6 +3,7 @@
  * `hexsim CMD ...` dispatches to one subcommand; each has its own --help.
  */
 #include "cli.h"
+#include "hx_install.h"
 
 #include <string.h>
 
@@ -64,7 +65,7 @@ int main(int argc, char **argv)
     return 0;
   }
   if (strcmp(argv[1], "--version") == 0) {
-    printf("hexsim %s\n", HEXSIM_VERSION);
+    printf("hexsim %s (commit %s)\n", hx_version(), hx_commit());
     return 0;
   }
   const cli_command *c = find_command(argv[1]);

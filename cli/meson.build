@@ -4,4 +4,4 @@
 hexsim_sources = files('hexsim.c', 'cli_common.c', 'cli_massprops.c', 'cli_run.c', 'cli_proc.c',
   'cli_report.c', 'cli_pendulum.c', 'cli_fit.c', 'cli_yaml.c', 'cli_tune.c', 'cli_security.c',
   'cli_compare.c', 'cli_prov.c', 'cli_table.c', 'cli_export.c', 'cli_echo.c')
-hexsim_c_args = ['-DHEXSIM_VERSION="' + meson.project_version() + '"']
+hexsim_c_args = []

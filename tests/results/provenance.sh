@@ -23,8 +23,12 @@ for d in ip dds; do
     fail "$d: settings are $(field "$s" 'd["settings"]')"
   [ "$(field "$s" 'd["controller"]')" = pid ] || fail "$d: controller $(field "$s" 'd["controller"]')"
   [ "$(field "$s" 'd["integrator"]["kind"]')" = cvode ] || fail "$d: integrator"
-  [ "$(field "$s" 'd["hexsim"]["commit"]')" = "$(git describe --always --dirty --abbrev=40 \
-      --match no-tag-matches-this 2>/dev/null || echo unknown)" ] || fail "$d: commit is not this tree's"
+  commit=$(field "$s" 'd["hexsim"]["commit"]')
+  [ "hexsim $(field "$s" 'd["hexsim"]["version"]') (commit $commit)" = "$("$HEXSIM" --version)" ] ||
+    fail "$d: version and commit are not the build's ($("$HEXSIM" --version))"
+  if git rev-parse --git-dir > /dev/null 2>&1; then
+    git cat-file -e "${commit%-dirty}^{commit}" 2> /dev/null || fail "$d: commit $commit is not in the repository"
+  fi
   [ "$(field "$s" 'len(d["launch"]["hosts"][0]["services"])')" = 5 ] || fail "$d: hosts"
 done
 [ "$(field "$TMP/ip/summary.json" 'd["launch"]["mode"]')" = inprocess ] || fail "in-process mode"
