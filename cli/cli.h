@@ -59,13 +59,25 @@ int cli_mkdirs(const char *path);
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 
-/* the run's controller: name (--controller, NULL: the scenario's controller.name) checked against
- * the controller table and put in sc->controller; 0, or -1 after "unknown controller 'NAME'
- * (known: ...)" naming the option or the scenario's key */
-int cli_controller(const char *cmd, hx_scenario *sc, const char *name);
+/* print "FILE:LINE: KEY: msg" for a key of a loaded scenario, at the file (or --set setting) and
+ * line its value came from (the scenario loaded again from sc->path with sets; line 0 when the
+ * key is absent) */
+void cli_key_error(const hx_scenario *sc, const cli_sets *sets, const char *key, const char *msg);
+
+/* 0 if the scenario's controller.name is an entry of the controller table, else -1 after
+ * "FILE:LINE: controller.name: unknown controller 'NAME' (known: ...)" */
+int cli_controller(const hx_scenario *sc, const cli_sets *sets);
+
+/* --controller NAME: 0 if NAME is an entry of the controller table, added to sets as
+ * controller.name=NAME (so that the scenario every runner and service loads names it); else -1
+ * after "--controller: unknown controller 'NAME' (known: ...)" (one use per process) */
+int cli_controller_option(const char *cmd, const char *name, cli_sets *sets);
 
 /* the last non-empty line of a file (at most len - 1 characters of it), or "" */
 void cli_last_line(const char *path, char *line, size_t len);
+
+/* mkdir -p path; 0, or -1 with a message */
+int cli_make_dirs(const char *cmd, const char *path);
 
 /* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
 int cli_gnuplot(const char *cmd, const char *dir, const char *script);
@@ -118,6 +130,15 @@ int cli_export_mcap(const char *dir, const char *out, int quiet);
 
 /* the echo subcommand */
 int cli_echo_main(int argc, char **argv);
+
+/* the sweep subcommand */
+int cli_sweep_main(int argc, char **argv);
+
+/* the maps (DIR/maps/, PNG and SVG, by gnuplot) and DIR/sweep.html of a sweep's DIR/sweep.csv,
+ * over the swept keys map ("KX,KY"; NULL: the first two); doc (NULL: none): also a Markdown page
+ * with the maps beside it, naming the command (args[0..nargs), after `hexsim sweep`) that made
+ * it. 0, or -1 with a message */
+int cli_sweep_report(const char *dir, const char *map, const char *doc, char *const *args, int nargs);
 
 /* the security subcommand */
 int cli_security_main(int argc, char **argv);
