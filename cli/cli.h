@@ -53,6 +53,9 @@ struct option;
 int cli_getopt(const char *cmd, int argc, char **argv, const struct option *longopts,
                cli_option_fn opt, void *ctx, int want_scenario, const char **scenario);
 
+/* copy the file from to the file to (truncated); 0, or -1 with a message */
+int cli_copy_file(const char *cmd, const char *from, const char *to);
+
 /* mkdir -p: path and every missing folder above it; 0, or -1 (errno set) */
 int cli_mkdirs(const char *path);
 

@@ -167,6 +167,25 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
   return 0;
 }
 
+int cli_copy_file(const char *cmd, const char *from, const char *to)
+{
+  FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
+  char buf[65536];
+  size_t n;
+  int bad = !in || !out, err = errno;
+  while (!bad && (n = fread(buf, 1, sizeof buf, in)) > 0)
+    bad = fwrite(buf, 1, n, out) != n;
+  if (bad && errno)
+    err = errno;
+  if (in)
+    fclose(in);
+  if (out && fclose(out) != 0)
+    bad = 1;
+  if (bad)
+    cli_error(cmd, "cannot copy %s to %s: %s", from, to, strerror(err));
+  return bad ? -1 : 0;
+}
+
 int cli_mkdirs(const char *path)
 {
   char tmp[1200];

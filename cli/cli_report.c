@@ -894,25 +894,6 @@ static void html_draw_script(FILE *h)
         "</script>\n", h);
 }
 
-/* copy a file; 0, or -1 with a message */
-static int copy_file(const char *from, const char *to)
-{
-  FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
-  char buf[65536];
-  size_t n;
-  int bad = !in || !out;
-  while (!bad && (n = fread(buf, 1, sizeof buf, in)) > 0)
-    bad = fwrite(buf, 1, n, out) != n;
-  if (in)
-    fclose(in);
-  if (out && fclose(out) != 0)
-    bad = 1;
-  if (bad)
-    cli_error(CMD, "cannot copy %s to %s: %s%s", from, to, strerror(errno),
-              in ? "" : " (dygraphs: install Debian's libjs-dygraphs)");
-  return bad ? -1 : 0;
-}
-
 /* dygraphs into DIR/dygraphs/, so the page needs nothing outside its folder; 0 or -1 */
 static int copy_dygraphs(const char *dir)
 {
@@ -927,7 +908,11 @@ static int copy_dygraphs(const char *dir)
     char from[PATH_MAX];
     snprintf(from, sizeof from, "%s/%s", RP_DYGRAPHS, files[i]);
     snprintf(to, sizeof to, "%s/%s", d, files[i]);
-    if (copy_file(from, to) != 0)
+    if (access(from, R_OK) != 0) {
+      cli_error(CMD, "%s: %s (install Debian's libjs-dygraphs)", from, strerror(errno));
+      return -1;
+    }
+    if (cli_copy_file(CMD, from, to) != 0)
       return -1;
   }
   return 0;

@@ -336,24 +336,6 @@ static int write_html(const char *dir, const table *t, const limits *lim, char l
   return 0;
 }
 
-/* copy a file; 0 or -1 */
-static int copy_file(const char *from, const char *to)
-{
-  FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
-  char buf[65536];
-  size_t n;
-  int bad = !out;
-  while (!bad && (n = fread(buf, 1, sizeof buf, in)) > 0)
-    bad = fwrite(buf, 1, n, out) != n;
-  if (in)
-    fclose(in);
-  if (out && fclose(out) != 0)
-    bad = 1;
-  if (bad)
-    cli_error(CMD, "cannot copy %s to %s", from, to);
-  return bad ? -1 : 0;
-}
-
 /* which limit a row's figures break first (the largest ratio), for the document */
 static const char *binding_limit(const table *t, long r, const limits *lim)
 {
@@ -444,7 +426,7 @@ static int write_doc(const char *dir, const char *doc, const table *t, const lim
       file_name(maps[c].label, name, sizeof name);
       snprintf(from, sizeof from, "%s/maps/%s.%s", dir, name, e ? "svg" : "png");
       snprintf(to, sizeof to, "%s/%s.%s", sub, name, e ? "svg" : "png");
-      if (copy_file(from, to) < 0)
+      if (cli_copy_file(CMD, from, to) < 0)
         return -1;
     }
   FILE *f = fopen(doc, "w");

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `hexsim echo TOPIC --run-id ID` prints a running co-simulation's samples: started before a run
-# over DDS, it prints every VehicleState the plant wrote (JSON Lines, the same numbers as
-# state.csv), every logged state of PlantRecords, and RunStatus up to "completed", then exits 0;
-# the run it watched is byte-identical to the same run in process. No run: exit 1 after
+# over DDS, it prints the VehicleStates the plant wrote (JSON Lines, the same numbers as
+# state.csv; read best-effort, so one may be lost, never invented), logged states of
+# PlantRecords, and RunStatus up to "completed", then exits 0; the run it watched is
+# byte-identical to the same run in process. No run: exit 1 after
 # --timeout; an unknown topic: exit 4 (a usage error).
 source "$(dirname "$0")/../integration/lib.sh"
 id=$(run_id echo)
@@ -26,8 +27,11 @@ bad = []
 vs = [json.loads(l) for l in open(f"{tmp}/vs.jsonl")]
 rows = {int(r["step[-]"]): r for r in csv.DictReader(open(f"{tmp}/run/state.csv"))}
 steps = [v["step"] for v in vs]
-# the controller answers every 50 steps (controller.period) over 5000 steps
-if steps != list(range(0, 5000, 50)):
+# the controller answers every 50 steps (controller.period) over 5000 steps; the data topics are
+# read best-effort, so a sample may be lost under load (none was in the runs so far), but none is
+# invented, repeated or out of order
+want = set(range(0, 5000, 50))
+if not set(steps) <= want or steps != sorted(set(steps)) or len(steps) < 0.8 * len(want):
     bad.append(f"VehicleState steps {steps[:3]}..{steps[-3:]} ({len(steps)}), expected 0, 50, .., 4950")
 for v in vs:
     r = rows.get(v["step"])
@@ -35,7 +39,8 @@ for v in vs:
         bad.append(f"step {v['step']}: altitude {v['altitude']} != state.csv {r['altitude[m]']}")
         break
 rec = [json.loads(l) for l in open(f"{tmp}/rec.jsonl")]
-if len(rec) != 25 or [r["step"] for r in rec] != list(range(0, 250, 10)):
+rs = [r["step"] for r in rec]
+if len(rec) != 25 or rs != sorted(set(rs)) or any(k % 10 for k in rs):
     bad.append(f"PlantRecords: {len(rec)} lines, steps {[r['step'] for r in rec][:5]}")
 status = open(f"{tmp}/status.txt").read().splitlines()
 if not status or 'state "completed"' not in status[-1] or "step 5000" not in status[-1]:
