@@ -19,8 +19,8 @@ ENV DEBIAN_FRONTEND=noninteractive LANG=C.UTF-8
 COPY scripts/install-deps /opt/hexsim/src/scripts/install-deps
 RUN /opt/hexsim/src/scripts/install-deps --build && rm -rf /var/lib/apt/lists/*
 COPY . /opt/hexsim/src
-# the sources sit at /opt/hexsim/src in both stages: the services' default
-# Cyclone configuration is compiled in as a path into the source tree
+# the sources sit at /opt/hexsim/src in both stages (the scenarios); the installed programs find
+# their default Cyclone configuration under the prefix (share/hexsim/config)
 RUN rm -rf /opt/hexsim/src/build* \
  && meson setup /opt/hexsim/build /opt/hexsim/src --prefix=/usr/local \
  && meson compile -C /opt/hexsim/build -j 2 \
@@ -41,6 +41,9 @@ RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends libddsc0debian $(cat /tmp/runtime-packages) \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /tmp/runtime-packages
 COPY --from=build /opt/hexsim/root/usr/local /usr/local
+# the services install into libexec/hexsim (hexsim run finds them there); compose starts them by
+# name, so they are on PATH too
+ENV PATH=/usr/local/libexec/hexsim:$PATH
 COPY --from=build /opt/hexsim/src/scenarios /opt/hexsim/src/scenarios
 COPY --from=build /opt/hexsim/src/config /opt/hexsim/src/config
 
