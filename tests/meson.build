@@ -12,6 +12,7 @@ subdir('multihost')
 subdir('security')
 subdir('oracle')
 subdir('container')
+subdir('results')
 
 # Benchmarks that print figures (tests/bench/); built, never run as tests.
 executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_ctl_dep)
