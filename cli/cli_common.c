@@ -167,6 +167,40 @@ int cli_getopt(const char *cmd, int argc, char **argv, const struct option *long
   return 0;
 }
 
+int cli_copy_file(const char *cmd, const char *from, const char *to)
+{
+  FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
+  char buf[65536];
+  size_t n;
+  int bad = !in || !out, err = errno;
+  while (!bad && (n = fread(buf, 1, sizeof buf, in)) > 0)
+    bad = fwrite(buf, 1, n, out) != n;
+  if (bad && errno)
+    err = errno;
+  if (in)
+    fclose(in);
+  if (out && fclose(out) != 0)
+    bad = 1;
+  if (bad)
+    cli_error(cmd, "cannot copy %s to %s: %s", from, to, strerror(err));
+  return bad ? -1 : 0;
+}
+
+int cli_mkdirs(const char *path)
+{
+  char tmp[1200];
+  snprintf(tmp, sizeof tmp, "%s", path);
+  for (char *p = tmp + 1; *p; p++) {
+    if (*p != '/')
+      continue;
+    *p = '\0';
+    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+      return -1;
+    *p = '/';
+  }
+  return (mkdir(tmp, 0777) != 0 && errno != EEXIST) ? -1 : 0;
+}
+
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 void cli_key_error(const hx_scenario *sc, const cli_sets *sets, const char *key, const char *msg)
 {

@@ -10,6 +10,7 @@
 #include "hexsim.h"
 #include "hx_cosim.h"
 #include "hx_ctl.h"
+#include "hx_records.h"
 #include "hx_scenario.h"
 #include "svc_args.h"
 #include "svc_dds.h"
@@ -64,6 +65,7 @@ typedef struct {
   int quiet;                    /* --quiet: no progress */
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
+  int mcap;                     /* --mcap: also OUT/run.mcap (hexsim export) */
   svc_args svc;                 /* the options the services take, checked as they check them */
   char instance[17];            /* this launch of the run, 16 hex digits (the clock's --instance) */
 } run_opts;
@@ -95,7 +97,7 @@ static void usage(FILE *out)
           "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
           "                  [--window W] [--startup-timeout S] [--deadline S] [--controller NAME]\n"
           "                  [--controller-cmd COMMAND] [--quiet]\n"
-          "                  [--no-report] [--inprocess]\n"
+          "                  [--no-report] [--inprocess] [--mcap]\n"
           "\n"
           "Run a scenario as a co-simulation: clock, plant, arm, controller and logger as separate\n"
           "processes exchanging samples over Cyclone DDS.\n"
@@ -127,6 +129,7 @@ static void usage(FILE *out)
           "  --inprocess          run every participant in this one process, without DDS: the same\n"
           "                       step functions in the protocol's order, byte-identical CSVs; for\n"
           "                       tuning, sweeps and batches\n"
+          "  --mcap               also write OUT/run.mcap, as `hexsim export OUT --mcap` does\n"
           "\n"
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
@@ -181,18 +184,7 @@ static int check_only(const char *list)
 /* 1 if this host runs the named service */
 static int runs_here(const run_opts *o, const char *name)
 {
-  if (!o->only)
-    return 1;
-  size_t len = strlen(name);
-  for (const char *p = o->only; *p;) {
-    size_t n = strcspn(p, ",");
-    if (n == len && strncmp(p, name, n) == 0)
-      return 1;
-    p += n;
-    if (*p == ',')
-      p++;
-  }
-  return 0;
+  return hx_records_runs(o->only, name);
 }
 
 /* check --secure: DIR/SERVICE.xml readable for the launcher and every service started here (the
@@ -245,7 +237,7 @@ static int check_service_options(run_opts *o)
 static int parse_args(int argc, char **argv, run_opts *o)
 {
   enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_SECURE, O_WINDOW, O_STARTUP, O_DEADLINE,
-         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS };
+         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS, O_MCAP };
   static const struct option longopts[] = {
     {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
     {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
@@ -256,6 +248,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     {"controller-cmd", required_argument, NULL, O_CONTROLLER_CMD},
     {"quiet", no_argument, NULL, O_QUIET},           {"no-report", no_argument, NULL, O_NO_REPORT},
     {"inprocess", no_argument, NULL, O_INPROCESS},   {"help", no_argument, NULL, 'h'},
+    {"mcap", no_argument, NULL, O_MCAP},
     {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   optind = 1;
@@ -284,6 +277,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     case O_QUIET: o->quiet = 1; break;
     case O_NO_REPORT: o->no_report = 1; break;
     case O_INPROCESS: o->inprocess = 1; break;
+    case O_MCAP: o->mcap = 1; break;
     case 'h': return 1;
     default: return -1;
     }
@@ -326,21 +320,6 @@ static int check_files(const run_opts *o)
   return check_secure(o);
 }
 
-/* mkdir -p; 0 or -1 */
-static int make_dirs(const char *path)
-{
-  char tmp[1200];
-  snprintf(tmp, sizeof tmp, "%s", path);
-  for (char *p = tmp + 1; *p; p++) {
-    if (*p != '/')
-      continue;
-    *p = '\0';
-    if (mkdir(tmp, 0755) != 0 && errno != EEXIST)
-      return -1;
-    *p = '/';
-  }
-  return (mkdir(tmp, 0755) != 0 && errno != EEXIST) ? -1 : 0;
-}
 
 /* the arguments every service takes: run id, domain, configuration or security set, quiet */
 static void common_args(cli_proc *p, run_opts *o)
@@ -453,7 +432,7 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
   const char *controller = sc->controller;
   int n = 0;
   snprintf(logs, sizeof logs, "%s/logs", o->out);
-  if (make_dirs(logs) != 0) {
+  if (cli_mkdirs(logs) != 0) {
     cli_error(CMD, "cannot create %s: %s", logs, strerror(errno));
     return -1;
   }
@@ -596,19 +575,6 @@ static const char *summary_value(struct fy_document *doc, const char *path, char
   return buf;
 }
 
-/* format a number from summary.json with a printf format, or "-" when absent */
-static void summary_cell(struct fy_document *doc, const char *loop, const char *key, const char *fmt,
-                         double scale, char *cell, size_t len)
-{
-  char path[128], buf[64];
-  snprintf(path, sizeof path, "/metrics/%s/%s", loop, key);
-  const char *v = summary_value(doc, path, buf, sizeof buf);
-  if (v)
-    snprintf(cell, len, fmt, strtod(v, NULL) * scale);
-  else
-    snprintf(cell, len, "-");
-}
-
 /* one line with the samples each service rejected, if any did (summary.json's "rejected") */
 static void print_rejected(struct fy_document *doc)
 {
@@ -625,7 +591,7 @@ static void print_rejected(struct fy_document *doc)
     printf("samples rejected: %s (by reason in summary.json, in full in logs/SERVICE.log)\n", line);
 }
 
-/* print the per-loop figures of summary.json */
+/* print the per-loop figures as report.html shows them, and the rejected samples */
 static void print_metrics(const char *out)
 {
   char path[1100];
@@ -633,21 +599,7 @@ static void print_metrics(const char *out)
   struct fy_document *doc = fy_document_build_from_file(NULL, path);
   if (!doc)
     return;
-  static const char *const loops[] = {"altitude", "roll", "pitch", "yaw"};
-  static const char *const units[] = {"m", "deg", "deg", "deg"};
-  printf("\n%-9s %18s %13s %24s %14s\n", "loop", "response time (s)", "overshoot (%)",
-         "steady-state error", "rise time (s)");
-  for (int i = 0; i < 4; i++) {
-    char c1[32], c2[32], c3[32], c4[32], sse[48];
-    double to_unit = i == 0 ? 1.0 : 180.0 / 3.14159265358979323846;
-    summary_cell(doc, loops[i], "response_time_s", "%.3f", 1.0, c1, sizeof c1);
-    summary_cell(doc, loops[i], "overshoot", "%.2f", 100.0, c2, sizeof c2);
-    summary_cell(doc, loops[i], "steady_state_error", "%.5g", to_unit, c3, sizeof c3);
-    summary_cell(doc, loops[i], "rise_time_s", "%.3f", 1.0, c4, sizeof c4);
-    snprintf(sse, sizeof sse, "%s %s", c3, units[i]);
-    printf("%-9s %18s %13s %24s %14s\n", loops[i], c1, c2, sse, c4);
-  }
-  printf("(response time: 2 %% settling; '-': the loop did not settle, or its step was zero)\n");
+  cli_report_table(out, stdout);
   print_rejected(doc);
   fy_document_destroy(doc);
 }
@@ -814,6 +766,17 @@ static int check_domain_room(dds_entity_t pp, int domain)
   return -1;
 }
 
+/* summary.json's provenance (the controller that ran, the settings, the hosts), and run.mcap */
+static void run_provenance(const run_opts *o, const hx_scenario *sc)
+{
+  const char *controller = o->controller_cmd ? o->controller_cmd
+                                             : (o->controller ? o->controller : sc->controller);
+  cli_prov_summary(CMD, o->out, controller, &o->sets, o->inprocess, o->only);
+  /* like the report, a view of the files: a failure is said but does not fail the run */
+  if (o->mcap)
+    cli_export_mcap(o->out, NULL, 1);
+}
+
 /* launch, watch until every local service has ended, conclude */
 static int launch(run_opts *o, const hx_scenario *sc)
 {
@@ -880,6 +843,8 @@ static int launch(run_opts *o, const hx_scenario *sc)
   if (w.tty && !o->quiet && w.t_progress > w.t_start)
     fprintf(stderr, "\r\033[K");
   svc_participant_delete(pp);
+  if (runs_here(o, "logger"))
+    run_provenance(o, sc);
   return conclude(o, procs, n, &w);
 }
 
@@ -890,7 +855,10 @@ static int run_inprocess(const run_opts *o, const hx_scenario *sc)
     fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s, in process\n", sc->name, o->run_id,
             sc->steps, sc->dt);
   hx_cosim_result res;
-  if (hx_cosim_run(sc, o->run_id, o->out, &res) < 0) {
+  int rc = hx_cosim_run(sc, o->run_id, o->out, &res);
+  if (res.started)
+    run_provenance(o, sc);
+  if (rc < 0) {
     if (!res.started) {
       cli_error(CMD, "%s", res.reason);
       return 1;
@@ -935,6 +903,8 @@ int cli_run_main(int argc, char **argv)
     default_run_id(o.run_id, sizeof o.run_id, sc.name);
   if (!o.out[0])
     snprintf(o.out, sizeof o.out, "out/%s", o.run_id);
+  if (cli_prov_scenario(CMD, o.out, o.scenario, &o.sets) != 0)
+    return CLI_EXIT_INPUT;
   rc = o.inprocess ? run_inprocess(&o, &sc) : launch(&o, &sc);
   if (o.cmd_words.we_wordv)
     wordfree(&o.cmd_words);

@@ -11,9 +11,9 @@
 #define SVC_CTL_MAX_OPTS 8   /* service options one controller takes */
 
 /* answer state st with the controller's command and write it (lock held); 0 or -1. The arm's
- * mass properties of step k are computed here by hx_armsim_massprops, the very function the arm
- * calls for its ArmMassProps samples (the arm's motion is prescribed by the scenario), rather
- * than read from that topic: the start-up barrier makes only the arm's writer match the plant */
+ * mass properties of step k are computed here by hx_armsim_massprops (those at t_k of the motion
+ * the arm sends as ArmMotion; the arm's motion is prescribed by the scenario), rather than read
+ * from that topic: the start-up barrier makes only the arm's writer match the plant */
 static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
 {
   hexsim_ActuatorCommand s;

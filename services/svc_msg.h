@@ -22,6 +22,10 @@ void svc_record_from(const hexsim_PlantRecord *s, hx_plant_record *m);
 void svc_mp_to(const hx_massprops *m, hexsim_MassProps *s);
 /* mass properties from MassProps (IDL) */
 void svc_mp_from(const hexsim_MassProps *s, hx_massprops *m);
+/* JointMotion (an element of ArmMotion) from a step's joint motion */
+void svc_motion_to(const hx_arm_motion *m, hexsim_JointMotion *s);
+/* a step's joint motion from a JointMotion element */
+void svc_motion_from(const hexsim_JointMotion *s, hx_arm_motion *m);
 /* ArmState (an element of ArmStates) from an arm record */
 void svc_arm_to(const hx_arm_msg *m, hexsim_ArmState *s);
 /* arm record from an ArmState element */

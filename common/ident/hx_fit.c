@@ -5,6 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "hx_math.h"
+
 static const char *const figure_names[HX_FIT_NFIG] = {"X_B", "Y_B", "Z_B", "Jxx", "Jyy",
                                                       "Jzz", "Jxy", "Jxz", "Jyz"};
 
@@ -162,38 +164,6 @@ static int jacobian(const hx_fit_lm_cfg *cfg, hx_fit_residual_fn f, void *ctx, c
   return 0;
 }
 
-/* solve a x = b for symmetric positive definite a (n x n, overwritten) by Cholesky; 0 or -1 */
-static int cholesky_solve(double *a, int n, const double *b, double *x)
-{
-  for (int j = 0; j < n; j++) {
-    double d = a[j * n + j];
-    for (int k = 0; k < j; k++)
-      d -= a[j * n + k] * a[j * n + k];
-    if (!(d > 0.0))
-      return -1;
-    a[j * n + j] = sqrt(d);
-    for (int i = j + 1; i < n; i++) {
-      double s = a[i * n + j];
-      for (int k = 0; k < j; k++)
-        s -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = s / a[j * n + j];
-    }
-  }
-  for (int i = 0; i < n; i++) {
-    double s = b[i];
-    for (int k = 0; k < i; k++)
-      s -= a[i * n + k] * x[k];
-    x[i] = s / a[i * n + i];
-  }
-  for (int i = n - 1; i >= 0; i--) {
-    double s = x[i];
-    for (int k = i + 1; k < n; k++)
-      s -= a[k * n + i] * x[k];
-    x[i] = s / a[i * n + i];
-  }
-  return 0;
-}
-
 /* normal equations: A = J^T J, g = J^T r */
 static void normal_equations(int m, int n, const double *J, const double *r, double *A, double *g)
 {
@@ -234,7 +204,7 @@ static int damped_step(const hx_fit_lm_cfg *cfg, const double *p, const double *
       B[j * n + j] += lambda * fmax(A[j * n + j], 1e-12 * dmax + 1e-300);
     rhs[j] = pin ? 0.0 : -g[j];
   }
-  return cholesky_solve(B, n, rhs, delta);
+  return hx_mn_solve_spd(B, n, rhs, delta);
 }
 
 /* try damped steps, raising the damping until one lowers the cost; returns 1 if one did

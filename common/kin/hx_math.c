@@ -414,6 +414,38 @@ void hx_q_deriv(double qdot[4], const double q[4], const double w[3])
   }
 }
 
+/* solve a x = b for symmetric positive definite a (n x n, overwritten) by Cholesky; 0 or -1 */
+int hx_mn_solve_spd(double *a, int n, const double *b, double *x)
+{
+  for (int j = 0; j < n; j++) {
+    double d = a[j * n + j];
+    for (int k = 0; k < j; k++)
+      d -= a[j * n + k] * a[j * n + k];
+    if (!(d > 0.0))
+      return -1;
+    a[j * n + j] = sqrt(d);
+    for (int i = j + 1; i < n; i++) {
+      double s = a[i * n + j];
+      for (int k = 0; k < j; k++)
+        s -= a[i * n + k] * a[j * n + k];
+      a[i * n + j] = s / a[j * n + j];
+    }
+  }
+  for (int i = 0; i < n; i++) {
+    double s = b[i];
+    for (int k = 0; k < i; k++)
+      s -= a[i * n + k] * x[k];
+    x[i] = s / a[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; i--) {
+    double s = x[i];
+    for (int k = i + 1; k < n; k++)
+      s -= a[k * n + i] * x[k];
+    x[i] = s / a[i * n + i];
+  }
+  return 0;
+}
+
 /* x = a^-1 b for a 4x4 system, Gaussian elimination with partial pivoting; -1 if singular */
 int hx_m4_solve(double x[4], const double a_in[16], const double b_in[4])
 {
@@ -451,4 +483,51 @@ int hx_m4_solve(double x[4], const double a_in[16], const double b_in[4])
     x[k] = s / a[4 * k + k];
   }
   return 0;
+}
+
+/* next number of the splitmix64 sequence */
+uint64_t hx_splitmix64(uint64_t *s)
+{
+  uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/* uniform double in [0, 1) from the top 53 bits (exact, so machine independent) */
+double hx_rand_unit(uint64_t *s)
+{
+  return (double)(hx_splitmix64(s) >> 11) * 0x1.0p-53;
+}
+
+/* unit quaternion of a rotation matrix (Shepperd's method) */
+void hx_q_from_m3(double q[4], const double r[9])
+{
+  double tr = r[0] + r[4] + r[8];
+  if (tr > 0) {
+    double s = 2 * sqrt(tr + 1);
+    q[0] = 0.25 * s;
+    q[1] = (r[7] - r[5]) / s;
+    q[2] = (r[2] - r[6]) / s;
+    q[3] = (r[3] - r[1]) / s;
+  } else if (r[0] > r[4] && r[0] > r[8]) {
+    double s = 2 * sqrt(1 + r[0] - r[4] - r[8]);
+    q[0] = (r[7] - r[5]) / s;
+    q[1] = 0.25 * s;
+    q[2] = (r[1] + r[3]) / s;
+    q[3] = (r[2] + r[6]) / s;
+  } else if (r[4] > r[8]) {
+    double s = 2 * sqrt(1 + r[4] - r[0] - r[8]);
+    q[0] = (r[2] - r[6]) / s;
+    q[1] = (r[1] + r[3]) / s;
+    q[2] = 0.25 * s;
+    q[3] = (r[5] + r[7]) / s;
+  } else {
+    double s = 2 * sqrt(1 + r[8] - r[0] - r[4]);
+    q[0] = (r[3] - r[1]) / s;
+    q[1] = (r[2] + r[6]) / s;
+    q[2] = (r[5] + r[7]) / s;
+    q[3] = 0.25 * s;
+  }
+  hx_q_normalize(q);
 }

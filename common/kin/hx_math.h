@@ -8,6 +8,8 @@
 #ifndef HX_MATH_H
 #define HX_MATH_H
 
+#include <stdint.h>
+
 #define HX_PI 3.14159265358979323846
 
 /* degrees to radians */
@@ -74,6 +76,9 @@ double hx_m3_asymmetry(const double a[9]);
 int hx_m3_is_spd(const double a[9]);
 /* x = a^-1 b for a 4x4 row-major system (partial pivoting); returns 0, or -1 if a is singular */
 int hx_m4_solve(double x[4], const double a[16], const double b[4]);
+/* solve a x = b for a symmetric positive definite n x n a (row-major, overwritten by its
+ * Cholesky factor); 0, or -1 if a is not positive definite */
+int hx_mn_solve_spd(double *a, int n, const double *b, double *x);
 /* rotation matrix of angle a (rad) about the unit axis u (Rodrigues) */
 void hx_m3_axis_angle(double res[9], const double u[3], double a);
 /* rotation matrix R = Rz(yaw) Ry(pitch) Rx(roll), angles in rad (body to world) */
@@ -92,7 +97,14 @@ void hx_q_from_euler(double res[4], double roll, double pitch, double yaw);
 void hx_q_to_euler(double e[3], const double q[4]);
 /* rotation matrix (body to world) of a unit quaternion */
 void hx_q_to_m3(double res[9], const double q[4]);
+/* unit quaternion of a rotation matrix (Shepperd's method) */
+void hx_q_from_m3(double q[4], const double r[9]);
 /* qdot = 0.5 * q (x) (0, w): the kinematics of a body-to-world quaternion, w in body axes */
 void hx_q_deriv(double qdot[4], const double q[4], const double w[3]);
+
+/* next number of the splitmix64 sequence in *s: integer arithmetic only, the same draw on every machine */
+uint64_t hx_splitmix64(uint64_t *s);
+/* uniform double in [0, 1) from the top 53 bits of the next splitmix64 number (exact) */
+double hx_rand_unit(uint64_t *s);
 
 #endif

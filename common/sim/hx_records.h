@@ -11,10 +11,14 @@
  * byte-identical CSVs. Rows are built whole and written in blocks of whole
  * rows, so a file never holds a partial line.
  *
- * summary.json: status, abort reason, steps and times, and the step-response
- * figures (hx_metrics) of the four loops against the scenario's references,
- * computed from the states the log holds (every logged step and the final
- * state), so they can be recomputed from state.csv.
+ * summary.json: its schema version (docs/summary.schema.json), the hexsim
+ * version and commit, status, abort reason, steps and times, the integrator,
+ * and the step-response figures (hx_metrics) of the four loops against the
+ * scenario's references, computed from the states the log holds (every logged
+ * step and the final state), so they can be recomputed from state.csv. The
+ * launcher then adds what only it knows (hx_records_provenance): the
+ * controller that ran, the --set list, and which host ran which service; and
+ * it writes scenario.yaml, the flattened scenario as run.
  */
 #ifndef HX_RECORDS_H
 #define HX_RECORDS_H
@@ -62,6 +66,7 @@ typedef struct {
 
 #define HX_SUMMARY_ROOM 16384      /* bytes set aside for summary.json when the files open */
 
+#define HX_SUMMARY_SCHEMA 1        /* summary.json's schema_version (docs/summary.schema.json) */
 #define HX_SUM_SERVICES 9          /* services summary.json counts rejections of: participants + the clock */
 
 /* what one service rejected, for summary.json's "rejected" */
@@ -81,6 +86,15 @@ typedef struct {
   int n_services;                  /* entries of rejected[], <= HX_SUM_SERVICES */
   hx_sum_service rejected[HX_SUM_SERVICES]; /* each service's rejected samples */
 } hx_run_summary;
+
+/* what the launcher of a run knows beyond its scenario, for summary.json */
+typedef struct {
+  const char *controller;          /* the controller that ran (its name, or the command run) */
+  const char *const *sets;         /* the KEY=VALUE settings laid over the scenario, in order */
+  int nsets;                       /* entries of sets */
+  int inprocess;                   /* 1: one process (hx_cosim); 0: one process per service */
+  const char *only;                /* the services this host ran ("logger,plant"), NULL: all */
+} hx_provenance;
 
 /* header of state.csv */
 void hx_records_head_state(const hx_scenario *sc, hx_row *r);
@@ -131,6 +145,15 @@ void hx_records_services(hx_run_summary *sum);
 
 /* write summary.json (into the room set aside at open, renamed into place); 0 or -1 */
 int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_run_summary *sum);
+/* 1 if the --only list ("logger,plant"; NULL: every service) names the service */
+int hx_records_runs(const char *only, const char *name);
+/* write dir/scenario.yaml (dir exists): the scenario file with its settings, flattened as run;
+ * 0, or -1 with a message in err */
+int hx_records_scenario(const char *dir, const char *path, const char *const *sets, int nsets,
+                        char *err, size_t errlen);
+/* add the launcher's provenance to dir/summary.json as hx_records_summary wrote it, with this
+ * host's name and the services it ran; 0, or -1 */
+int hx_records_provenance(const char *dir, const hx_provenance *pv);
 /* flush and close the CSV files; 0, or -1 if any write failed */
 int hx_records_close(hx_records *rec);
 /* after hx_records_summary (or instead of it): close everything and give the summary's room

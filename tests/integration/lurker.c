@@ -43,9 +43,9 @@ int main(int argc, char **argv)
 {
   svc_args a;
   const dds_topic_descriptor_t *desc[] = {&hexsim_VehicleState_desc, &hexsim_ActuatorCommand_desc,
-                                          &hexsim_ArmMassProps_desc, &hexsim_PlantRecords_desc,
+                                          &hexsim_ArmMotion_desc, &hexsim_PlantRecords_desc,
                                           &hexsim_ArmStates_desc};
-  const char *names[] = {"hexsim_VehicleState", "hexsim_ActuatorCommand", "hexsim_ArmMassProps",
+  const char *names[] = {"hexsim_VehicleState", "hexsim_ActuatorCommand", "hexsim_ArmMotion",
                          "hexsim_PlantRecords", "hexsim_ArmStates"};
   enum { N_TOPICS = sizeof(names) / sizeof(names[0]) };
   dds_entity_t rd[2 * N_TOPICS], pp;

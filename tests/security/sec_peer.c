@@ -235,7 +235,7 @@ static const struct { const char *name; const dds_topic_descriptor_t *desc; } fo
   {"hexsim_VehicleState", &hexsim_VehicleState_desc},
   {"hexsim_ActuatorCommand", &hexsim_ActuatorCommand_desc},
   {"hexsim_PlantRecords", &hexsim_PlantRecords_desc},
-  {"hexsim_ArmMassProps", &hexsim_ArmMassProps_desc}, {"hexsim_ArmStates", &hexsim_ArmStates_desc},
+  {"hexsim_ArmMotion", &hexsim_ArmMotion_desc}, {"hexsim_ArmStates", &hexsim_ArmStates_desc},
 };
 
 /* the launch's partition hexsim.RUN_ID.INSTANCE from the run's RunParams (the logger's grant

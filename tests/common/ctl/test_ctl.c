@@ -30,13 +30,13 @@
 static int first_state(const hx_scenario *sc, hx_vehicle_msg *s)
 {
   hx_plantsim *p = calloc(1, sizeof(*p));
-  hx_massprops mp;
+  hx_arm_motion m;
   hx_plantsim_out out;
   char err[256];
   int rc = -1;
-  hx_armsim_massprops(sc, 0, &mp);
+  hx_armsim_motion(sc, 0, &m);
   if (p && hx_plantsim_init(sc, p, err, sizeof(err)) == 0 &&
-      hx_plantsim_start(sc, p, &mp, &out, err, sizeof(err)) == 0) {
+      hx_plantsim_start(sc, p, &m, &out, err, sizeof(err)) == 0) {
     *s = out.state;
     rc = 0;
   }
