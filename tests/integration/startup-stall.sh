@@ -5,7 +5,8 @@
 # before the peer's own reader had matched, and the first sample, written then, never reached
 # that reader (volatile): the run stalled at step 0 ("plant waits for arm; arm waits for plant").
 #  1. Deterministic: with the lurker there and no logger, the plant (PlantRecords writer) and the
-#     arm (ArmStates writer) must still wait for the logger: the start-up abort says so. A
+#     arm (ArmStates writer) must still wait for the logger: the start-up abort says so (or names
+#     the writer still short of it, when a service's own start-up bound ends first). A
 #     barrier counting the lurker's readers has them ready and the message names the logger only.
 #  2. A bounded loop of short runs, each with the lurker in its partitions: every one completes,
 #     with the same CSVs as the first.
@@ -32,11 +33,14 @@ id=$(run_id nologger)
 rc=$?
 grep -m1 "not ready" "$TMP/nologger.err"
 [ "$rc" -ne 0 ] || fail "a run without a logger exited 0"
+# each of them says so in the clock's message, or (its own start-up bound ended first) fails
+# naming the writer still short of the logger
 for who in plant arm; do
-  grep -q "$who waits for logger" "$TMP/nologger.err" ||
-    fail "the $who did not wait for the logger: it took the lurker's reader for the logger's"
+  grep -q -e "$who waits for logger" -e "\"$who\" failed: start-up: [A-Za-z]* writer matched" \
+    "$TMP/nologger.err" ||
+    { fail "the $who did not wait for the logger: it took the lurker's reader for the logger's"
+      tail -3 "$TMP/nologger.err" >&2; }
 done
-grep -q "waits for logger" "$TMP/nologger.err" || tail -5 "$TMP/nologger.err" >&2
 check_no_leftovers "$id"
 
 # 2. short runs with the lurker present: none stalls
