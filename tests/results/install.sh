@@ -30,9 +30,12 @@ for f in bin/hexsim libexec/hexsim/hexsim-clock libexec/hexsim/hexsim-logger \
   [ -e "$P/$f" ] || fail "not installed: $f"
 done
 [ -e "$P/bin/hexsim-clock" ] && fail "services installed in bin/"
-# no path of the trees in what a binary uses (its debug information names the build folder)
+# no path of the trees in what a binary uses (its debug information names the build folder; a
+# build folder outside the sources leaves relative "../" source names in SVC_CHECK's __FILE__,
+# which name a line in messages and are never opened)
 for b in "$P/bin/hexsim" "$P/libexec/hexsim/"* "$P/$LIBDIR/libhexsim.so.1"; do
-  objcopy --strip-debug "$b" "$TMP/stripped" && grep -q -e "$SRC" -e "$BUILD" "$TMP/stripped" &&
+  objcopy --strip-debug "$b" "$TMP/stripped" &&
+    strings "$TMP/stripped" | grep -v '^\.\./' | grep -q -e "$SRC" -e "$BUILD" &&
     fail "$b holds a path of the source or build tree"
 done
 
