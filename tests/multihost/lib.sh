@@ -85,7 +85,8 @@ mh_setup() {
 
 # write the Cyclone configuration of host index $2 (0..2) to $1: bound to that
 # host's address, multicast off, unicast discovery of its own address (the
-# other participants on that host) and of the other hosts' addresses
+# other participants on that host) and of the other hosts' addresses; with
+# MH_DDS_INTERNAL set, its text (XML elements) goes into <Internal> as well
 mh_dds_config() {
   local file=$1 self=$2 j
   {
@@ -118,7 +119,8 @@ XML
         <WhcHigh>2 MB</WhcHigh>
         <WhcHighInit>2 MB</WhcHighInit>
         <WhcAdaptive>false</WhcAdaptive>
-      </Watermarks>
+      </Watermarks>${MH_DDS_INTERNAL:+
+      $MH_DDS_INTERNAL}
     </Internal>
   </Domain>
 </CycloneDDS>
