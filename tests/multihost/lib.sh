@@ -85,8 +85,10 @@ mh_setup() {
 
 # write the Cyclone configuration of host index $2 (0..2) to $1: bound to that
 # host's address, multicast off, unicast discovery of its own address (the
-# other participants on that host) and of the other hosts' addresses; with
-# MH_DDS_INTERNAL set, its text (XML elements) goes into <Internal> as well
+# other participants on that host) and of the other hosts' addresses. The
+# text of MH_DDS_INTERNAL (XML elements) goes into <Internal> as well: by
+# default the repair timing of repair.xml (docs/deployment.md); empty, Cyclone's
+MH_DDS_INTERNAL=${MH_DDS_INTERNAL-$(sed '/<!--/,/-->/d' "$ROOT/tests/multihost/repair.xml")}
 mh_dds_config() {
   local file=$1 self=$2 j
   {
