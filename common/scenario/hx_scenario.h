@@ -24,6 +24,15 @@
 
 #define HX_PATH_MAX 512
 #define HX_TEXT_MAX 256
+
+/* the stability envelope: the limits a run must stay within to pass (a limit absent: +inf) */
+typedef struct {
+  int set;                          /* 1 if the scenario has an `envelope:` section */
+  double max_tilt;                  /* rad, largest tilt of z_B from the vertical, > 0 */
+  double max_pos_err;               /* m, largest distance of O from its reference, > 0 */
+  double max_sat;                   /* s, longest total time with a rotor command at a limit, >= 0 */
+} hx_envelope;
+
 typedef struct {
   char path[HX_PATH_MAX];           /* file it was loaded from ("<string>" for text) */
   char name[HX_NAME_MAX * 2];       /* short name */
@@ -37,6 +46,7 @@ typedef struct {
   double duration;                  /* s, simulated time, > 0 */
   long steps;                       /* number of base steps, round(duration / dt) */
   int log_every;                    /* logger decimation, base steps per logged row, >= 1 */
+  double arm_speed;                 /* 1, factor on the speed of the arm's motion (1: as written), > 0 */
 
   hx_traj joint[HX_MAX_JOINTS];     /* rad, prescribed motion of each joint (arm.n_joints of them) */
 
@@ -59,6 +69,7 @@ typedef struct {
   hx_ol_kind openloop_kind;         /* the open-loop controller's channels (`openloop.kind`) */
   char openloop_table[HX_PATH_MAX]; /* its table of deviations from the hover trim: a path
                                      * relative to the working directory ("" none) */
+  hx_envelope envelope;             /* the pass criterion of a sweep's points */
 } hx_scenario;
 
 /* base steps each controller command holds for: the scenario's controller period, at least 1 */
