@@ -109,7 +109,7 @@ static void usage(FILE *out)
           "  --secure DIR         DDS Security on: every service (and this launcher, for RunStatus)\n"
           "                       uses its identity's configuration DIR/SERVICE.xml of a\n"
           "                       `hexsim security init DIR` set; excludes --dds-config\n"
-          "  --window W           steps the clock grants ahead (default 256; 1 = strict lock-step);\n"
+          "  --window W           steps the clock grants ahead (default 128; 1 = strict lock-step);\n"
           "                       results are identical for every W\n"
           "  --startup-timeout S  bound of the start-up barrier, s (default 30)\n"
           "  --deadline S         abort when no participant advances for S s (default 5)\n"

@@ -82,7 +82,7 @@ static void svc_usage(const char *prog, unsigned which, const char *what)
     printf("  --out DIR              output directory (created; default \"out\")\n");
   if (which & SVC_OPT_CLOCK)
     printf("  --window W             steps granted ahead of the slowest acknowledgement, 1..%d\n"
-           "                         (default 256; 1 = strict lock-step); results do not depend on it\n"
+           "                         (default 128; 1 = strict lock-step); results do not depend on it\n"
            "  --ack-every N          steps between batched acknowledgements (default W/2, >= 1)\n"
            "  --deadline S           step deadline: abort if no participant advances for S s (default 5)\n"
            "  --timeout S            services give up after S s without progress (default 15)\n"
@@ -126,7 +126,7 @@ static void svc_args_defaults(svc_args *a, const char *prog)
   a->prog = prog;
   strcpy(a->run_id, "default");
   a->out_dir = "out";
-  a->window = 256;  /* wide enough that acknowledgements, grants and batches cost little (docs/protocol.md) */
+  a->window = 128;  /* wide enough that acknowledgements, grants and batches cost little (docs/protocol.md) */
   a->deadline = 5.0;
   a->startup_timeout = 30.0;
   a->timeout = 15.0;
