@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A forger holding a valid certificate of the set, the logger's: every other identity's topic is
 # refused to it (each one's StepAck topic, RunParams, RunStatus, StepGrant, VehicleState,
-# ActuatorCommand, PlantRecords, ArmMassProps, ArmStates), and on its own StepAck topic it
+# ActuatorCommand, PlantRecords, ArmMotion, ArmStates), and on its own StepAck topic it
 # acknowledges step 19999 in the name of plant, arm, controller and logger. A secured clock alone
 # (`--only clock`) must not take that for a run: the acknowledgements naming others are rejected
 # as forged, nobody else ever becomes ready, the run is aborted at the start-up timeout, exit 2.
@@ -25,7 +25,7 @@ grep -q "rejected StepAck" "$TMP/forged/logs/clock.log" || fail "the clock did n
 [ "$(peer_value forger written)" -gt 0 ] 2>/dev/null || fail "the forger wrote nothing: the test proves nothing"
 for kind in hexsim_StepAck_plant hexsim_StepAck_arm hexsim_StepAck_controller hexsim_RunParams \
             hexsim_RunStatus hexsim_StepGrant hexsim_VehicleState hexsim_ActuatorCommand \
-            hexsim_PlantRecords hexsim_ArmMassProps hexsim_ArmStates; do
+            hexsim_PlantRecords hexsim_ArmMotion hexsim_ArmStates; do
   grep -q "^refused $kind " "$TMP/forger.peer" || fail "the logger's identity may write $kind"
 done
 finish
