@@ -27,11 +27,15 @@
  * largest exceeds 1 mm or 0.05 deg, or if the two engines disagree on
  * the composite CG at the start (a check of the model's construction). ORACLE_TRACE=1 prints
  * both states every 0.5 s; ORACLE_KEEP_MJCF=1 keeps the generated model file.
+ * ORACLE_SUBSTEPS=S sets MuJoCo's steps per base step (default 4); ORACLE_TIME=1 also times each
+ * engine's share of every step (the plant's hx_armsim_motion and hx_plantsim_step; MuJoCo's
+ * steps with the driver's callback) and prints both rates and their ratio (tests/bench/engine).
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <mujoco/mujoco.h>
@@ -42,7 +46,23 @@
 #include "hx_rotor.h"
 
 #define DURATION 10.0          /* s */
-#define SUBSTEPS 4             /* MuJoCo steps per base step */
+#define SUBSTEPS_DEFAULT 4     /* MuJoCo steps per base step, unless ORACLE_SUBSTEPS says */
+
+/* MuJoCo steps per base step: ORACLE_SUBSTEPS (1..64), else SUBSTEPS_DEFAULT */
+static int substeps(void)
+{
+  const char *s = getenv("ORACLE_SUBSTEPS");
+  int n = s ? atoi(s) : SUBSTEPS_DEFAULT;
+  return n >= 1 && n <= 64 ? n : SUBSTEPS_DEFAULT;
+}
+
+/* monotonic time, s */
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 #define NV_MAX (6 + HX_MAX_JOINTS)
 
 /* the driver's state, read by MuJoCo's control callback */
@@ -187,7 +207,7 @@ static int write_mjcf(const hx_scenario *sc, const double p0[3], const double q0
   fprintf(f, "<mujoco model='%s'>\n<compiler angle='radian' inertiafromgeom='false'/>\n",
           sc->name);
   fprintf(f, "<option timestep='%.17g' integrator='RK4' gravity='0 0 %.17g'>\n"
-          "<flag contact='disable'/>\n</option>\n<worldbody>\n", sc->dt / SUBSTEPS,
+          "<flag contact='disable'/>\n</option>\n<worldbody>\n", sc->dt / substeps(),
           sc->plant.gravity);
   fprintf(f, "<body name='airframe' pos='%.17g %.17g %.17g' quat='%.17g %.17g %.17g %.17g'>\n"
           "<freejoint/>\n", p0[0], p0[1], p0[2], q0[0], q0[1], q0[2], q0[3]);
@@ -417,7 +437,8 @@ int main(int argc, char **argv)
   printf("%s: composite CG at the start, MuJoCo - hexsim: %.2e m; mass %.6f kg (hexsim %.6f)\n",
          sc.name, cg_err, m->body_subtreemass[o.air], mp0.mass);
 
-  double worst_pos = 0, worst_att = 0;
+  double worst_pos = 0, worst_att = 0, t_hx = 0, t_mj = 0;   /* s, each engine's share */
+  int nsub = substeps();
   int fail = cg_err > 1e-9 || fabs(m->body_subtreemass[o.air] - mp0.mass) > 1e-9 * mp0.mass;
   for (int64_t k = 0; k < sc.steps; k++) {
     hx_cmd_msg cmd;
@@ -426,8 +447,11 @@ int main(int argc, char **argv)
     cmd.hold_steps = 1;
     cmd.n_rotors = sc.plant.rotor.n;
     commands(&sc, trim, k, cmd.omega);
+    double t0 = now_s();
     hx_armsim_motion(&sc, k, &mo);
-    if (hx_plantsim_step(&sc, &p, &cmd, &mo, &out, err, sizeof(err)) < 0) {
+    int failed = hx_plantsim_step(&sc, &p, &cmd, &mo, &out, err, sizeof(err)) < 0;
+    t_hx += now_s() - t0;
+    if (failed) {
       fprintf(stderr, "oracle: %s\n", err);
       return 1;
     }
@@ -442,14 +466,16 @@ int main(int argc, char **argv)
     }
     o.k = k;
     memcpy(o.cmd, cmd.omega, sizeof(o.cmd));
+    double t1 = now_s();
     if (hinge_jump(m, d, &o) < 0) {
       fprintf(stderr, "oracle: singular mass matrix at step %lld\n", (long long)k);
       return 1;
     }
-    for (int s = 0; s < SUBSTEPS; s++)
+    for (int s = 0; s < nsub; s++)
       mj_step(m, d);
     d->time = (double)(k + 1) * sc.dt;   /* no drift of MuJoCo's clock over the substeps */
     rotor_speeds(&o, d->time, o.omega_k);
+    t_mj += now_s() - t1;
 
     double dp[3], att;
     hx_v3_sub(dp, d->qpos, st->pos_o);
@@ -470,6 +496,10 @@ int main(int argc, char **argv)
   fail |= !(worst_pos <= max_pos_m) || !(worst_att <= max_att_deg);
   printf("%s: largest over %.0f s: %.3e mm (limit %.3g), %.3e deg (limit %.3g): %s\n", sc.name,
          DURATION, 1e3 * worst_pos, 1e3 * max_pos_m, worst_att, max_att_deg, fail ? "FAIL" : "ok");
+  if (getenv("ORACLE_TIME"))
+    printf("%s: timing: hexsim plant %.0f steps/s, MuJoCo RK4 x%d substeps (with the driver's "
+           "callback) %.0f steps/s, ratio hexsim/MuJoCo %.2f\n", sc.name, (double)sc.steps / t_hx,
+           nsub, (double)sc.steps / t_mj, t_mj / t_hx);
   mjcb_control = NULL;
   mj_deleteData(d);
   mj_deleteModel(m);
