@@ -116,7 +116,7 @@ static int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data)
 {
   hx_integ *ig = user_data;
   const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, ig->in, t, &ig->mp_cache);
-  return hx_dyn_deriv_mp(&ig->pcfg, ig->in, mp, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot))
+  return hx_dyn_deriv_mp(&ig->pcfg, ig->in, mp, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot))
              == 0 ? 0 : 1;
 }
 
@@ -334,7 +334,7 @@ static int rk_rhs(hx_integ *ig, const hx_plant_input *in, double t, const double
 {
   ig->stats.rhs_evals++;
   const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, in, t, &ig->mp_cache);
-  if (hx_dyn_deriv_mp(&ig->pcfg, in, mp, x, xdot) != 0) {
+  if (hx_dyn_deriv_mp(&ig->pcfg, in, mp, t, x, xdot) != 0) {
     set_msg(ig->msg, sizeof(ig->msg), "non-finite derivative at t = %.9g s", t);
     return -1;
   }

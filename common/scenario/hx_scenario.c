@@ -368,12 +368,82 @@ static const hx_yfield rotors_f[] = {
 };
 static const hx_ytable rotors_tab = HX_YTABLE(rotors_f, NULL, check_rotors);
 
+/* wind: a steady [n, e, d] vector, or a mapping of steady wind, turbulence and gusts (hx_wind.h) */
+static const char *const turb_names[] = {"off", "light", "moderate", "severe", NULL};
+
+/* the sinusoids' band is not empty */
+static int check_turb(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
+{
+  const hx_turb_cfg *tc = base;
+  if (!(tc->f_max > tc->f_min)) {
+    return hx_yfail_key(ld, map, parent, "f_max", "must be > f_min (got %g <= %g)", tc->f_max, tc->f_min);
+  }
+  return 0;
+}
+
+static const hx_yfield turb_f[] = {
+  HX_YOPT("level", HX_FT_ENUM, hx_turb_cfg, level, HX_CK_NONE, HX_TURB_OFF, .names = turb_names),
+  HX_YOPT("altitude", HX_FT_NUM, hx_turb_cfg, altitude, HX_CK_NONNEG, NAN),
+  HX_YOPT("airspeed", HX_FT_NUM, hx_turb_cfg, airspeed, HX_CK_NONNEG, 0),
+  HX_YOPT("w20", HX_FT_NUM, hx_turb_cfg, w20, HX_CK_NONNEG, 0),
+  HX_YOPT("f_min", HX_FT_NUM, hx_turb_cfg, f_min, HX_CK_POS, 0.001),
+  HX_YOPT("f_max", HX_FT_NUM, hx_turb_cfg, f_max, HX_CK_POS, 20),
+};
+static const hx_ytable turb_tab = HX_YTABLE(turb_f, NULL, check_turb);
+
+static const hx_yfield gust_f[] = {
+  HX_YREQ("start", HX_FT_NUM, hx_gust, start, HX_CK_NONNEG),
+  HX_YREQ("length", HX_FT_NUM, hx_gust, length, HX_CK_POS),
+  HX_YOPT("hold", HX_FT_NUM, hx_gust, hold, HX_CK_NONNEG, 0),
+  HX_YREQ("amplitude", HX_FT_VEC3, hx_gust, amp, HX_CK_NONE),
+};
+static const hx_ytable gust_tab = HX_YTABLE(gust_f, NULL, NULL);
+static const hx_ylist gusts_list = {&gust_tab, sizeof(hx_gust), 0, HX_WIND_MAX_GUSTS,
+                                    offsetof(hx_wind_cfg, gust), offsetof(hx_wind_cfg, n_gusts), NULL};
+
+static const hx_yfield wind_f[] = {
+  HX_YOPT("steady", HX_FT_VEC3, hx_wind_cfg, steady, HX_CK_NONE, 0),
+  HX_YOPT("turbulence", HX_FT_SUB, hx_wind_cfg, turb, HX_CK_NONE, 0, .sub = &turb_tab),
+  HX_YOPT("gusts", HX_FT_LIST, hx_wind_cfg, gust, HX_CK_NONE, 0, .list = &gusts_list),
+};
+static const hx_ytable wind_tab = HX_YTABLE(wind_f, NULL, NULL);
+
+static int read_wind(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, void *base)
+{
+  hx_wind_cfg *w = base;
+  memset(w, 0, sizeof(*w));
+  if (n && n->kind == HX_YSEQ) {
+    w->turb.altitude = NAN;
+    return hx_yval_numbers(ld, n, 3, 3, 1, w->steady);
+  }
+  return hx_yread_map(ld, n, parent, &wind_tab, w);
+}
+
+/* the turbulence's lines from the run's seed, its altitude by default the initial one */
+static int prepare_wind(hx_yld *ld, const hx_ynode *root, hx_scenario *sc)
+{
+  char msg[512];
+  hx_turb_cfg *tc = &sc->plant.wind.turb;
+  if (isnan(tc->altitude)) {
+    tc->altitude = -sc->init_pos[2];
+  }
+  if (hx_wind_prepare(&sc->plant.wind, sc->seed, msg, sizeof(msg)) == 0) {
+    return 0;
+  }
+  const hx_ynode *plant = hx_ymap_get(root, "plant"), *wind = hx_ymap_get(plant, "wind");
+  size_t mark = hx_ykey_push(ld, "plant");
+  hx_ykey_push(ld, "wind");
+  int rc = hx_yfail_key(ld, wind, plant, "turbulence", "%s", msg);
+  hx_ykey_pop(ld, mark);
+  return rc;
+}
+
 static const hx_yfield plant_f[] = {
   HX_YREQ("rotors", HX_FT_SUB, hx_plant_cfg, rotor, HX_CK_NONE, .sub = &rotors_tab),
   HX_YREQ("gravity", HX_FT_NUM, hx_plant_cfg, gravity, HX_CK_NONNEG),
   HX_YREQ("k_t", HX_FT_NUM, hx_plant_cfg, k_t, HX_CK_NONNEG),
   HX_YREQ("k_r", HX_FT_NUM, hx_plant_cfg, k_r, HX_CK_NONNEG),
-  HX_YREQ("wind", HX_FT_VEC3, hx_plant_cfg, wind, HX_CK_NONE),
+  HX_YREQ("wind", HX_FT_CUSTOM, hx_plant_cfg, wind, HX_CK_NONE, .custom = read_wind),
   HX_YOPT("coupling", HX_FT_ENUM, hx_plant_cfg, coupling, HX_CK_NONE, HX_COUPLING_FULL, .names = coupling_names),
   HX_YOPT("arm_hold", HX_FT_ENUM, hx_plant_cfg, arm_hold, HX_CK_NONE, HX_HOLD_EXACT, .names = hold_names),
 };
@@ -676,18 +746,18 @@ static const hx_yfield root_f[] = {
   {.key = "envelope", .type = HX_FT_SUB, .off = offsetof(hx_scenario, envelope), .sub = &envelope_tab},
 };
 
-/* absent north / east references hold the initial position */
+/* absent north / east references hold the initial position; the wind is prepared */
 static int check_root(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
 {
   hx_scenario *sc = base;
-  (void)ld, (void)map, (void)parent;
+  (void)parent;
   for (int i = 0; i < 2; i++) {
     if (sc->ref_ne[i].kind == HX_TRAJ_CONST && isnan(sc->ref_ne[i].offset)) {
       sc->ref_ne[i].offset = sc->init_pos[i];
       hx_traj_prepare(&sc->ref_ne[i]);
     }
   }
-  return 0;
+  return prepare_wind(ld, map, sc);
 }
 static const hx_ytable root_tab = HX_YTABLE(root_f, NULL, check_root);
 

@@ -2,10 +2,12 @@
 # linked with the library it exercises (and so with the layers below it).
 unit_tests = {
   'kin' : {'math' : hx_kin_dep, 'arm' : hx_kin_dep, 'quad' : hx_kin_dep},
-  'model' : {'rotor' : hx_model_dep, 'dyn' : hx_model_dep, 'integ' : hx_model_dep},
+  'model' : {'rotor' : hx_model_dep, 'dyn' : hx_model_dep, 'integ' : hx_model_dep,
+            'wind' : hx_scen_dep},
   'signal' : {'traj' : hx_signal_dep, 'metrics' : hx_signal_dep},
   'laws' : {'pid' : hx_laws_dep, 'alloc' : hx_scen_dep, 'openloop' : hx_laws_dep,
-            'cascade' : hx_ctl_dep},
+            'cascade' : hx_ctl_dep, 'indi' : hx_study_dep,
+            'geometric' : hx_study_dep},
   'yaml' : {'ytree' : hx_yaml_dep, 'yparse' : hx_yaml_dep, 'yoverlay' : hx_yaml_dep,
              'yemit' : hx_yaml_dep, 'yschema' : hx_yaml_dep},
   'scenario' : {'scenario' : hx_scen_dep},

@@ -43,6 +43,7 @@
 #include "hx_armsim.h"
 #include "hx_math.h"
 #include "hx_plantsim.h"
+#include "hx_wind.h"
 #include "hx_rotor.h"
 
 #define DURATION 10.0          /* s */
@@ -268,9 +269,10 @@ static void applied_forces(const mjModel *m, mjData *d, oracle *o)
   }
   /* drag: on the composite CG's air-relative velocity, and on the body rates */
   mj_subtreeVel(m, d);
-  double f[3], mb[3], mw[3];
+  double f[3], mb[3], mw[3], wind[3];
+  hx_wind_at(&sc->plant.wind, d->time, wind);
   for (int k = 0; k < 3; k++)
-    f[k] = -sc->plant.k_t * (d->subtree_linvel[3 * o->air + k] - sc->plant.wind[k]);
+    f[k] = -sc->plant.k_t * (d->subtree_linvel[3 * o->air + k] - wind[k]);
   mj_applyFT(m, d, f, zero, d->subtree_com + 3 * o->air, o->air, o->fext);
   hx_v3_scale(mb, d->qvel + 3, -sc->plant.k_r);   /* a free joint's angular velocity is in B */
   hx_m3_mulv(mw, R, mb);
