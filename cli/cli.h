@@ -53,6 +53,12 @@ struct option;
 int cli_getopt(const char *cmd, int argc, char **argv, const struct option *longopts,
                cli_option_fn opt, void *ctx, int want_scenario, const char **scenario);
 
+/* copy the file from to the file to (truncated); 0, or -1 with a message */
+int cli_copy_file(const char *cmd, const char *from, const char *to);
+
+/* mkdir -p: path and every missing folder above it; 0, or -1 (errno set) */
+int cli_mkdirs(const char *path);
+
 /* load a scenario with its --set items; 0, or 1 after printing the loader's message */
 int cli_load_scenario(const char *path, const cli_sets *sets, hx_scenario *sc);
 
@@ -79,6 +85,15 @@ int cli_make_dirs(const char *cmd, const char *path);
 /* run gnuplot on DIR/SCRIPT in DIR, its output to DIR/gnuplot.log; 0, or -1 with a message */
 int cli_gnuplot(const char *cmd, const char *dir, const char *script);
 
+/* write OUT/scenario.yaml (OUT created): the scenario with its settings, flattened as run;
+ * 0, or -1 with a message */
+int cli_prov_scenario(const char *cmd, const char *out, const char *scenario, const cli_sets *sets);
+
+/* add to OUT/summary.json the controller that ran, the settings, and which services this host ran
+ * (only: the --only list, or NULL for every one); 0, or -1 with a message */
+int cli_prov_summary(const char *cmd, const char *out, const char *controller, const cli_sets *sets,
+                     int inprocess, const char *only);
+
 /* the run subcommand */
 int cli_run_main(int argc, char **argv);
 
@@ -88,10 +103,14 @@ int cli_massprops_main(int argc, char **argv);
 /* the report subcommand */
 int cli_report_main(int argc, char **argv);
 
-/* write DIR/report.html and its plots (DIR/plots/, PNG and SVG, drawn by gnuplot) from the
- * output folder of a run; quiet: no progress and no closing line. Returns 0, or -1 with a
- * message on stderr naming the file and what is missing */
+/* write DIR/report.html (interactive plots, dygraphs copied into DIR/dygraphs/) from the output
+ * folder of a run; quiet: no closing line. Returns 0, or -1 with a message on stderr naming the
+ * file and what is missing */
 int cli_report_write(const char *dir, int quiet);
+
+/* print the loops' figures of a run folder as report.html shows them (step responses of the
+ * loops that step, holds of the others, the same columns and rounding); 0, or -1 with a message */
+int cli_report_table(const char *dir, FILE *out);
 
 /* the pendulum subcommand */
 int cli_pendulum_main(int argc, char **argv);
@@ -104,6 +123,16 @@ int cli_tune_main(int argc, char **argv);
 
 /* the compare subcommand */
 int cli_compare_main(int argc, char **argv);
+
+/* the export subcommand */
+int cli_export_main(int argc, char **argv);
+
+/* write a run folder's files as an MCAP file (out NULL: DIR/run.mcap); quiet: no closing line.
+ * 0, or -1 with a message */
+int cli_export_mcap(const char *dir, const char *out, int quiet);
+
+/* the echo subcommand */
+int cli_echo_main(int argc, char **argv);
 
 /* the sweep subcommand */
 int cli_sweep_main(int argc, char **argv);

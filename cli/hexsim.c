@@ -3,6 +3,7 @@
  * `hexsim CMD ...` dispatches to one subcommand; each has its own --help.
  */
 #include "cli.h"
+#include "hx_install.h"
 
 #include <string.h>
 
@@ -15,6 +16,8 @@ static const cli_command commands[] = {
   {"fit-geometry", "fit a scenario's unknown dimensions to the paper's Tables 2 and 3", cli_fit_main},
   {"tune", "Ziegler-Nichols tuning of one of a scenario's PID loops", cli_tune_main},
   {"compare", "run a scenario once per controller over DDS and tabulate their figures", cli_compare_main},
+  {"export", "a run's output folder as an MCAP file for Foxglove and other viewers", cli_export_main},
+  {"echo", "print a running co-simulation's samples of one topic, as they come", cli_echo_main},
   {"sweep", "run a scenario in process over a grid of settings: figures and stability envelope",
    cli_sweep_main},
   {"security", "generate a DDS Security set: CA, identities, governance, permissions", cli_security_main},
@@ -64,7 +67,7 @@ int main(int argc, char **argv)
     return 0;
   }
   if (strcmp(argv[1], "--version") == 0) {
-    printf("hexsim %s\n", HEXSIM_VERSION);
+    printf("hexsim %s (commit %s)\n", hx_version(), hx_commit());
     return 0;
   }
   const cli_command *c = find_command(argv[1]);
