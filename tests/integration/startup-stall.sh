@@ -5,8 +5,7 @@
 # before the peer's own reader had matched, and the first sample, written then, never reached
 # that reader (volatile): the run stalled at step 0 ("plant waits for arm; arm waits for plant").
 #  1. Deterministic: with the lurker there and no logger, the plant (PlantRecords writer) and the
-#     arm (ArmStates writer) must still wait for the logger: the start-up abort says so (or names
-#     the writer still short of it, when a service's own start-up bound ends first). A
+#     arm (ArmStates writer) must still wait for the logger: the start-up abort says so. A
 #     barrier counting the lurker's readers has them ready and the message names the logger only.
 #  2. A bounded loop of short runs, each with the lurker in its partitions: every one completes,
 #     with the same CSVs as the first.
@@ -25,19 +24,23 @@ for _ in $(seq 1 200); do
 done
 grep -q '^ready' "$TMP/lurker.out" || { fail "the lurker did not start: $(cat "$TMP/lurker.err")"; finish; }
 
-# 1. no logger: the lurker's readers must not stand in for it
+# 1. no logger: the lurker's readers must not stand in for it. The clock's barrier (6 s) ends
+# before the services' own start-up bound (20 s), so its message says whom each one waits for
 id=$(run_id nologger)
-# (a start-up bound long enough for every service to be present even on a loaded machine)
-"$HEXSIM" run scenarios/hover-arm.yaml --only clock,plant,arm,controller --startup-timeout 8 \
+svc=$(dirname "$HEXSIM")/services
+pids=()
+for s in plant arm controller-pid; do
+  "$svc/hexsim-$s" --run-id "$id" --domain "$DOMAIN" --startup-timeout 20 > "$TMP/nologger-$s.log" 2>&1 &
+  pids+=($!); STARTED_PIDS+=($!)
+done
+"$HEXSIM" run scenarios/hover-arm.yaml --only clock --startup-timeout 6 \
   --domain "$DOMAIN" --run-id "$id" --out "$TMP/nologger" > "$TMP/nologger.out" 2> "$TMP/nologger.err"
 rc=$?
+for p in "${pids[@]}"; do wait "$p"; done
 grep -m1 "not ready" "$TMP/nologger.err"
 [ "$rc" -ne 0 ] || fail "a run without a logger exited 0"
-# each of them says so in the clock's message, or (its own start-up bound ended first) fails
-# naming the writer still short of the logger
 for who in plant arm; do
-  grep -q -e "$who waits for logger" -e "\"$who\" failed: start-up: [A-Za-z]* writer matched" \
-    "$TMP/nologger.err" ||
+  grep -q "$who waits for logger" "$TMP/nologger.err" ||
     { fail "the $who did not wait for the logger: it took the lurker's reader for the logger's"
       tail -3 "$TMP/nologger.err" >&2; }
 done
