@@ -371,13 +371,14 @@ static int echo_option(int ch, const char *arg, void *ctx)
 
 /* a reader of the topic in the run's partition: state topics as their writers offer them
  * (reliable, durable, keep-last), data topics best-effort with a deep history. RunParams is in
- * "hexsim.<run_id>", every other topic in the launch's "hexsim.<run_id>.<instance>" */
+ * "hexsim.<run_id>", every other topic in the launch's "hexsim.<run_id>.<instance>": the
+ * wildcard "hexsim.<run_id>.*" matches it before the launch is known, so a reader made before
+ * the run starts misses none of its samples */
 static dds_entity_t echo_reader(const echo_opts *o, dds_entity_t pp, const echo_topic *t)
 {
   char partition[96], name[64];
-  if (o->a.instance && strcmp(t->name, "RunParams") != 0)
-    snprintf(partition, sizeof partition, "hexsim.%s.%016llx", o->a.run_id,
-             (unsigned long long)o->a.instance);
+  if (strcmp(t->name, "RunParams") != 0)
+    snprintf(partition, sizeof partition, "hexsim.%s.*", o->a.run_id);
   else
     snprintf(partition, sizeof partition, "hexsim.%s", o->a.run_id);
   snprintf(name, sizeof name, "hexsim_%s", t->name);
@@ -398,27 +399,6 @@ static dds_entity_t echo_reader(const echo_opts *o, dds_entity_t pp, const echo_
   dds_delete_qos(pq);
   dds_delete_qos(q);
   return SVC_CHECK(CMD, rd, "dds_create_reader");
-}
-
-/* the launch's instance from the run's RunParams, waiting until the timeout from t_start:
- * every topic but RunParams lives in that launch's partition; 0, or -1 when none came */
-static int echo_find_launch(echo_opts *o, dds_entity_t pp, double t_start)
-{
-  dds_entity_t rd = echo_reader(o, pp, find_topic("RunParams"));
-  while (!o->a.instance && !echo_stop_flag && cli_now() - t_start <= o->timeout) {
-    void *ptr[1] = {NULL};
-    dds_sample_info_t info;
-    while (dds_take(rd, ptr, &info, 1, 1) > 0) {
-      const hexsim_RunParams *rp = ptr[0];
-      if (info.valid_data && strcmp(rp->run_id, o->a.run_id) == 0 && rp->instance != 0)
-        o->a.instance = rp->instance;
-      dds_return_loan(rd, ptr, 1);
-    }
-    if (!o->a.instance)
-      dds_sleepfor(DDS_MSECS(10));
-  }
-  dds_delete(rd);
-  return o->a.instance ? 0 : -1;
 }
 
 /* print every sample waiting on rd, up to the line limit */
@@ -486,17 +466,11 @@ int cli_echo_main(int argc, char **argv)
   sigaction(SIGTERM, &sa, NULL);
   sigaction(SIGPIPE, &sa, NULL);
   dds_entity_t pp = svc_participant(&o.a, "launcher");
-  double t_start = cli_now(), t_over = 0;
-  if (echo_find_launch(&o, pp, t_start) < 0) {
-    cli_error(CMD, "no %s sample of run %s on domain %d within %g s (is it running? not even its "
-              "RunParams came)", o.topic->name, o.a.run_id, o.a.domain, o.timeout);
-    svc_participant_delete(pp);
-    return echo_stop_flag ? CLI_EXIT_OK : CLI_EXIT_INPUT;
-  }
   dds_entity_t rd = echo_reader(&o, pp, o.topic);
   const echo_topic *status = find_topic("RunStatus");
   dds_entity_t rd_status = echo_reader(&o, pp, status);
   line_out out = {o.json, 0, 0, o.count};
+  double t_start = cli_now(), t_over = 0;
   while (!echo_stop_flag) {
     /* the run's end first, so that the samples that came before it are all printed */
     if (!t_over && run_over(rd_status))
