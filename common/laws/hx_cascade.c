@@ -36,11 +36,7 @@ static double ff(double v)
 void hx_cascade_reset(const hx_cascade_cfg *cfg, hx_cascade_state *st)
 {
   memset(st, 0, sizeof(*st));
-  double kt = hx_rotor_kt(&cfg->rotor);
-  double w = (kt > 0 && cfg->rotor.n > 0) ? sqrt(cfg->mass * cfg->gravity / (cfg->rotor.n * kt)) : 0;
-  if (!isfinite(w))
-    w = 0;
-  w = fmin(fmax(w, cfg->rotor.omega_min), cfg->rotor.omega_max);
+  double w = hx_law_hover_speed(&cfg->rotor, cfg->mass, cfg->gravity);
   for (int i = 0; i < HX_MAX_ROTORS; i++)
     st->omega_last[i] = i < cfg->rotor.n ? w : 0;
 }
