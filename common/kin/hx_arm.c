@@ -127,49 +127,84 @@ static void tensor_rate(double res[9], const double w[3], const double I[9])
   hx_m3_sub(res, a, b);
 }
 
+/* one body's pose and rates in B: a row of hx_arm_kin */
+typedef struct {
+  double r[3];      /* m, CG */
+  double rd[3];     /* m/s, CG velocity relative to B */
+  double rdd[3];    /* m/s^2, CG acceleration relative to B */
+  double R[9];      /* principal axes in B */
+  double w[3];      /* rad/s, angular velocity relative to B */
+  double wd[3];     /* rad/s^2, its rate */
+  double I[9];      /* kg m^2, inertia about the CG, axes of B */
+  double I_dot[9];  /* kg m^2/s, its rate */
+} body_motion;
+
 /* pose and rates of one body riding on frame f */
-static void body_kin(const hx_body_cfg *b, const hx_frame *f, hx_arm_kin *kin, int i)
+static void body_kin(const hx_body_cfg *b, const hx_frame *f, body_motion *bm)
 {
   double s[3], ws[3], acc[3];
   hx_m3_mulv(s, f->R, b->pos);
-  hx_v3_add(kin->r[i], f->p, s);
+  hx_v3_add(bm->r, f->p, s);
   hx_v3_cross(ws, f->W, s);
-  hx_v3_add(kin->rd[i], f->v, ws);
+  hx_v3_add(bm->rd, f->v, ws);
   rigid_accel(acc, f->W, f->A, s);
-  hx_v3_add(kin->rdd[i], f->a, acc);
+  hx_v3_add(bm->rdd, f->a, acc);
 
-  hx_m3_mul(kin->R[i], f->R, b->rot);
-  hx_v3_copy(kin->w[i], f->W);
-  hx_v3_copy(kin->wd[i], f->A);
+  hx_m3_mul(bm->R, f->R, b->rot);
+  hx_v3_copy(bm->w, f->W);
+  hx_v3_copy(bm->wd, f->A);
 
   double jl[9];
   body_inertia_local(jl, b);
-  hx_m3_rotate(kin->I[i], kin->R[i], jl);
-  tensor_rate(kin->I_dot[i], kin->w[i], kin->I[i]);
+  hx_m3_rotate(bm->I, bm->R, jl);
+  tensor_rate(bm->I_dot, bm->w, bm->I);
+}
+
+/* frames 1..n_joints at (q, qd, qdd) after frame 0 = B at rest; returns n_joints (clamped) */
+static int arm_frames(const hx_arm_cfg *cfg, const double *q, const double *qd, const double *qdd,
+                      hx_frame frame[HX_MAX_JOINTS + 1])
+{
+  int nj = cfg->n_joints < HX_MAX_JOINTS ? cfg->n_joints : HX_MAX_JOINTS;
+  memset(&frame[0], 0, sizeof(frame[0]));
+  hx_m3_eye(frame[0].R);
+  for (int k = 1; k <= nj; k++) {
+    joint_step(&frame[k], &frame[k-1], &cfg->joint[k-1],
+               q ? q[k-1] : 0.0, qd ? qd[k-1] : 0.0, qdd ? qdd[k-1] : 0.0);
+  }
+  return nj;
+}
+
+/* the frame body i rides on; an out-of-range index falls back to B rather than reading past
+ * the frames */
+static const hx_frame *body_frame(const hx_arm_cfg *cfg, const hx_frame *frame, int nj, int i)
+{
+  int f = cfg->body[i].frame;
+  return &frame[f < 0 || f > nj ? 0 : f];
+}
+
+/* number of arm bodies (clamped) */
+static int arm_bodies(const hx_arm_cfg *cfg)
+{
+  return cfg->n_bodies < HX_MAX_BODIES ? cfg->n_bodies : HX_MAX_BODIES;
 }
 
 /* forward kinematics of every arm body; NULL q, qd or qdd count as zero */
 void hx_arm_kinematics(const hx_arm_cfg *cfg, const double *q, const double *qd,
                        const double *qdd, hx_arm_kin *kin)
 {
-  int nj = cfg->n_joints < HX_MAX_JOINTS ? cfg->n_joints : HX_MAX_JOINTS;
-  int nb = cfg->n_bodies < HX_MAX_BODIES ? cfg->n_bodies : HX_MAX_BODIES;
   hx_frame frame[HX_MAX_JOINTS + 1];
-  memset(frame, 0, sizeof(frame));
-  hx_m3_eye(frame[0].R);
-
-  for (int k = 1; k <= nj; k++) {
-    joint_step(&frame[k], &frame[k-1], &cfg->joint[k-1],
-               q ? q[k-1] : 0.0, qd ? qd[k-1] : 0.0, qdd ? qdd[k-1] : 0.0);
-  }
-
-  // an out-of-range frame index falls back to B rather than reading past the array
+  int nj = arm_frames(cfg, q, qd, qdd, frame), nb = arm_bodies(cfg);
   for (int i = 0; i < nb; i++) {
-    int f = cfg->body[i].frame;
-    if (f < 0 || f > nj) {
-      f = 0;
-    }
-    body_kin(&cfg->body[i], &frame[f], kin, i);
+    body_motion bm;
+    body_kin(&cfg->body[i], body_frame(cfg, frame, nj, i), &bm);
+    hx_v3_copy(kin->r[i], bm.r);
+    hx_v3_copy(kin->rd[i], bm.rd);
+    hx_v3_copy(kin->rdd[i], bm.rdd);
+    hx_m3_copy(kin->R[i], bm.R);
+    hx_v3_copy(kin->w[i], bm.w);
+    hx_v3_copy(kin->wd[i], bm.wd);
+    hx_m3_copy(kin->I[i], bm.I);
+    hx_m3_copy(kin->I_dot[i], bm.I_dot);
   }
 }
 
@@ -179,80 +214,120 @@ void hx_arm_kinematics(const hx_arm_cfg *cfg, const double *q, const double *qd,
 static void steiner_rate(double res[9], const double r[3], const double rd[3])
 {
   double d = 2.0 * hx_v3_dot(r, rd);
-  for (int i = 0; i < 3; i++) {
-    for (int j = 0; j < 3; j++) {
-      res[3*i+j] = (i == j ? d : 0.0) - rd[i] * r[j] - r[i] * rd[j];
-    }
-  }
+  double x = r[0], y = r[1], z = r[2], u = rd[0], v = rd[1], w = rd[2];
+  // off the diagonal 0.0 - a - b, not -a - b: the same bits where a product is zero
+  res[0] = d - u * x - x * u;   res[1] = 0.0 - u * y - x * v; res[2] = 0.0 - u * z - x * w;
+  res[3] = 0.0 - v * x - y * u; res[4] = d - v * y - y * v;   res[5] = 0.0 - v * z - y * w;
+  res[6] = 0.0 - w * x - z * u; res[7] = 0.0 - w * y - z * v; res[8] = d - w * z - z * w;
 }
 
-/* composite mass properties and their rates from the kinematics */
-void hx_arm_massprops_kin(const hx_arm_cfg *cfg, const hx_arm_kin *kin, hx_massprops *mp)
-{
-  int nb = cfg->n_bodies < HX_MAX_BODIES ? cfg->n_bodies : HX_MAX_BODIES;
-  double mr[3] = {0}, mrd[3] = {0}, mrdd[3] = {0};
-  double Jo_dot[9] = {0}, h_o[3] = {0}, h_o_dot[3] = {0};
+/* the sums over the bodies that the composite mass properties come from */
+typedef struct {
+  double mr[3];       /* kg m, sum m r */
+  double mrd[3];      /* kg m/s, sum m rd */
+  double mrdd[3];     /* kg m/s^2, sum m rdd */
+  double Jo_dot[9];   /* kg m^2/s, rate of the inertia about O */
+  double h_o[3];      /* kg m^2/s, relative angular momentum about O */
+  double h_o_dot[3];  /* kg m^2/s^2, its rate */
+} mp_sums;
 
-  // the airframe sits at O at rest in B: it adds mass and J, nothing to the sums of m r
+/* the airframe's share: it sits at O at rest in B, so it adds mass and J, nothing to the sums
+ * of m r */
+static void mp_begin(const hx_arm_cfg *cfg, hx_massprops *mp, mp_sums *s)
+{
+  memset(s, 0, sizeof(*s));
   mp->mass = cfg->airframe_mass;
   hx_m3_copy(mp->J_o, cfg->airframe_inertia);
+}
 
-  for (int i = 0; i < nb; i++) {
-    double m = cfg->body[i].mass, tmp[9], v[3];
-    const double *r = kin->r[i], *rd = kin->rd[i], *rdd = kin->rdd[i];
-    mp->mass += m;
-    hx_v3_addscl(mr, mr, r, m);
-    hx_v3_addscl(mrd, mrd, rd, m);
-    hx_v3_addscl(mrdd, mrdd, rdd, m);
+/* add one body of mass m moving by bm */
+static void mp_add_body(double m, const body_motion *bm, hx_massprops *mp, mp_sums *s)
+{
+  double tmp[9], v[3];
+  const double *r = bm->r, *rd = bm->rd, *rdd = bm->rdd;
+  mp->mass += m;
+  hx_v3_addscl(s->mr, s->mr, r, m);
+  hx_v3_addscl(s->mrd, s->mrd, rd, m);
+  hx_v3_addscl(s->mrdd, s->mrdd, rdd, m);
 
-    // J_o = sum R J R^T + m (|r|^2 I - r r^T), and its rate
-    hx_m3_add(mp->J_o, mp->J_o, kin->I[i]);
-    hx_m3_steiner(tmp, r);
-    hx_m3_addscl(mp->J_o, mp->J_o, tmp, m);
-    hx_m3_add(Jo_dot, Jo_dot, kin->I_dot[i]);
-    steiner_rate(tmp, r, rd);
-    hx_m3_addscl(Jo_dot, Jo_dot, tmp, m);
+  // J_o = sum R J R^T + m (|r|^2 I - r r^T), and its rate
+  hx_m3_add(mp->J_o, mp->J_o, bm->I);
+  hx_m3_steiner(tmp, r);
+  hx_m3_addscl(mp->J_o, mp->J_o, tmp, m);
+  hx_m3_add(s->Jo_dot, s->Jo_dot, bm->I_dot);
+  steiner_rate(tmp, r, rd);
+  hx_m3_addscl(s->Jo_dot, s->Jo_dot, tmp, m);
 
-    // relative angular momentum about O: J w + m r x rd; its rate I_dot w + J wd + m r x rdd
-    hx_m3_mulv(v, kin->I[i], kin->w[i]);
-    hx_v3_add(h_o, h_o, v);
-    hx_v3_cross(v, r, rd);
-    hx_v3_addscl(h_o, h_o, v, m);
-    hx_m3_mulv(v, kin->I_dot[i], kin->w[i]);
-    hx_v3_add(h_o_dot, h_o_dot, v);
-    hx_m3_mulv(v, kin->I[i], kin->wd[i]);
-    hx_v3_add(h_o_dot, h_o_dot, v);
-    hx_v3_cross(v, r, rdd);
-    hx_v3_addscl(h_o_dot, h_o_dot, v, m);
-  }
+  // relative angular momentum about O: J w + m r x rd; its rate I_dot w + J wd + m r x rdd
+  hx_m3_mulv(v, bm->I, bm->w);
+  hx_v3_add(s->h_o, s->h_o, v);
+  hx_v3_cross(v, r, rd);
+  hx_v3_addscl(s->h_o, s->h_o, v, m);
+  hx_m3_mulv(v, bm->I_dot, bm->w);
+  hx_v3_add(s->h_o_dot, s->h_o_dot, v);
+  hx_m3_mulv(v, bm->I, bm->wd);
+  hx_v3_add(s->h_o_dot, s->h_o_dot, v);
+  hx_v3_cross(v, r, rdd);
+  hx_v3_addscl(s->h_o_dot, s->h_o_dot, v, m);
+}
 
+/* the composite CG and the properties about it from the sums */
+static void mp_end(const mp_sums *s, hx_massprops *mp)
+{
   double M = mp->mass, inv = M > 0.0 ? 1.0 / M : 0.0;
-  hx_v3_scale(mp->c, mr, inv);
-  hx_v3_scale(mp->cd, mrd, inv);
-  hx_v3_scale(mp->cdd, mrdd, inv);
+  hx_v3_scale(mp->c, s->mr, inv);
+  hx_v3_scale(mp->cd, s->mrd, inv);
+  hx_v3_scale(mp->cdd, s->mrdd, inv);
 
   // move from O to the composite CG: J_c = J_o - M S(c), J_c_dot = J_o_dot - M S_dot(c, cd)
   double tmp[9];
   hx_m3_steiner(tmp, mp->c);
   hx_m3_addscl(mp->J_c, mp->J_o, tmp, -M);
   steiner_rate(tmp, mp->c, mp->cd);
-  hx_m3_addscl(mp->J_c_dot, Jo_dot, tmp, -M);
+  hx_m3_addscl(mp->J_c_dot, s->Jo_dot, tmp, -M);
 
   // h_rel = h_o - M c x cd: this term is the airframe's own share, rho = -c (docs/model.md §3)
   double v[3];
   hx_v3_cross(v, mp->c, mp->cd);
-  hx_v3_addscl(mp->h_rel, h_o, v, -M);
+  hx_v3_addscl(mp->h_rel, s->h_o, v, -M);
   hx_v3_cross(v, mp->c, mp->cdd);
-  hx_v3_addscl(mp->h_rel_dot, h_o_dot, v, -M);
+  hx_v3_addscl(mp->h_rel_dot, s->h_o_dot, v, -M);
 }
 
-/* composite mass properties at (q, qd, qdd) */
+/* composite mass properties and their rates from the kinematics */
+void hx_arm_massprops_kin(const hx_arm_cfg *cfg, const hx_arm_kin *kin, hx_massprops *mp)
+{
+  mp_sums s;
+  mp_begin(cfg, mp, &s);
+  for (int i = 0, nb = arm_bodies(cfg); i < nb; i++) {
+    body_motion bm;
+    hx_v3_copy(bm.r, kin->r[i]);
+    hx_v3_copy(bm.rd, kin->rd[i]);
+    hx_v3_copy(bm.rdd, kin->rdd[i]);
+    hx_v3_copy(bm.w, kin->w[i]);
+    hx_v3_copy(bm.wd, kin->wd[i]);
+    hx_m3_copy(bm.I, kin->I[i]);
+    hx_m3_copy(bm.I_dot, kin->I_dot[i]);
+    mp_add_body(cfg->body[i].mass, &bm, mp, &s);
+  }
+  mp_end(&s, mp);
+}
+
+/* composite mass properties at (q, qd, qdd): kinematics and sums body by body, the same
+ * operations as hx_arm_kinematics followed by hx_arm_massprops_kin without keeping the rows */
 void hx_arm_massprops(const hx_arm_cfg *cfg, const double *q, const double *qd,
                       const double *qdd, hx_massprops *mp)
 {
-  hx_arm_kin kin;
-  hx_arm_kinematics(cfg, q, qd, qdd, &kin);
-  hx_arm_massprops_kin(cfg, &kin, mp);
+  hx_frame frame[HX_MAX_JOINTS + 1];
+  int nj = arm_frames(cfg, q, qd, qdd, frame), nb = arm_bodies(cfg);
+  mp_sums s;
+  mp_begin(cfg, mp, &s);
+  for (int i = 0; i < nb; i++) {
+    body_motion bm;
+    body_kin(&cfg->body[i], body_frame(cfg, frame, nj, i), &bm);
+    mp_add_body(cfg->body[i].mass, &bm, mp, &s);
+  }
+  mp_end(&s, mp);
 }
 
 //---------------------------------- motion over a step --------------------------------------------
@@ -293,7 +368,7 @@ void hx_arm_motion_at(const hx_arm_motion *m, int n, double h, double s, double 
 void hx_arm_wrench(const hx_arm_cfg *cfg, const hx_arm_kin *kin, const double a_o_minus_g[3],
                    const double w[3], const double wd[3], double force[3], double moment[3])
 {
-  int nb = cfg->n_bodies < HX_MAX_BODIES ? cfg->n_bodies : HX_MAX_BODIES;
+  int nb = arm_bodies(cfg);
   double F[3] = {0}, Mo[3] = {0};
 
   for (int i = 0; i < nb; i++) {

@@ -4,10 +4,18 @@
  * stored row-major (m[3*i+j] is row i, column j), a quaternion double[4]
  * as (w, x, y, z). Output arguments come first and may alias inputs unless
  * a function says otherwise.
+ *
+ * The small vector and matrix operations are defined here, inline: the arm's
+ * kinematics and the equations of motion are chains of them, evaluated at
+ * every integrator stage, and a call per 3-vector addition cost about a third
+ * of their time. Inlined, each keeps its own order of operations, so the
+ * results are the same to the bit where the compiler fuses no a * b + c into
+ * one rounding (x86-64's baseline instruction set has no fused multiply-add).
  */
 #ifndef HX_MATH_H
 #define HX_MATH_H
 
+#include <math.h>
 #include <stdint.h>
 
 #define HX_PI 3.14159265358979323846
@@ -18,52 +26,175 @@ double hx_deg2rad(double deg);
 double hx_rad2deg(double rad);
 
 /* res = 0 */
-void hx_v3_zero(double res[3]);
+static inline void hx_v3_zero(double res[3])
+{
+  res[0] = res[1] = res[2] = 0.0;
+}
 /* res = a */
-void hx_v3_copy(double res[3], const double a[3]);
+static inline void hx_v3_copy(double res[3], const double a[3])
+{
+  res[0] = a[0];
+  res[1] = a[1];
+  res[2] = a[2];
+}
 /* res = a + b */
-void hx_v3_add(double res[3], const double a[3], const double b[3]);
+static inline void hx_v3_add(double res[3], const double a[3], const double b[3])
+{
+  res[0] = a[0] + b[0];
+  res[1] = a[1] + b[1];
+  res[2] = a[2] + b[2];
+}
 /* res = a - b */
-void hx_v3_sub(double res[3], const double a[3], const double b[3]);
+static inline void hx_v3_sub(double res[3], const double a[3], const double b[3])
+{
+  res[0] = a[0] - b[0];
+  res[1] = a[1] - b[1];
+  res[2] = a[2] - b[2];
+}
 /* res = s * a */
-void hx_v3_scale(double res[3], const double a[3], double s);
+static inline void hx_v3_scale(double res[3], const double a[3], double s)
+{
+  res[0] = s * a[0];
+  res[1] = s * a[1];
+  res[2] = s * a[2];
+}
 /* res = a + s * b */
-void hx_v3_addscl(double res[3], const double a[3], const double b[3], double s);
+static inline void hx_v3_addscl(double res[3], const double a[3], const double b[3], double s)
+{
+  res[0] = a[0] + s * b[0];
+  res[1] = a[1] + s * b[1];
+  res[2] = a[2] + s * b[2];
+}
 /* a . b */
-double hx_v3_dot(const double a[3], const double b[3]);
+static inline double hx_v3_dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 /* res = a x b (res must not alias a or b) */
-void hx_v3_cross(double res[3], const double a[3], const double b[3]);
+static inline void hx_v3_cross(double res[3], const double a[3], const double b[3])
+{
+  res[0] = a[1] * b[2] - a[2] * b[1];
+  res[1] = a[2] * b[0] - a[0] * b[2];
+  res[2] = a[0] * b[1] - a[1] * b[0];
+}
 /* |a| */
-double hx_v3_norm(const double a[3]);
+static inline double hx_v3_norm(const double a[3])
+{
+  return sqrt(hx_v3_dot(a, a));
+}
 
 /* res = 0 */
-void hx_m3_zero(double res[9]);
+static inline void hx_m3_zero(double res[9])
+{
+  res[0] = res[1] = res[2] = res[3] = res[4] = res[5] = res[6] = res[7] = res[8] = 0.0;
+}
 /* res = identity */
-void hx_m3_eye(double res[9]);
+static inline void hx_m3_eye(double res[9])
+{
+  hx_m3_zero(res);
+  res[0] = res[4] = res[8] = 1.0;
+}
 /* res = a */
-void hx_m3_copy(double res[9], const double a[9]);
+static inline void hx_m3_copy(double res[9], const double a[9])
+{
+  hx_v3_copy(res, a);
+  hx_v3_copy(res + 3, a + 3);
+  hx_v3_copy(res + 6, a + 6);
+}
 /* res = a + b */
-void hx_m3_add(double res[9], const double a[9], const double b[9]);
+static inline void hx_m3_add(double res[9], const double a[9], const double b[9])
+{
+  hx_v3_add(res, a, b);
+  hx_v3_add(res + 3, a + 3, b + 3);
+  hx_v3_add(res + 6, a + 6, b + 6);
+}
 /* res = a - b */
-void hx_m3_sub(double res[9], const double a[9], const double b[9]);
+static inline void hx_m3_sub(double res[9], const double a[9], const double b[9])
+{
+  hx_v3_sub(res, a, b);
+  hx_v3_sub(res + 3, a + 3, b + 3);
+  hx_v3_sub(res + 6, a + 6, b + 6);
+}
 /* res = s * a */
-void hx_m3_scale(double res[9], const double a[9], double s);
+static inline void hx_m3_scale(double res[9], const double a[9], double s)
+{
+  hx_v3_scale(res, a, s);
+  hx_v3_scale(res + 3, a + 3, s);
+  hx_v3_scale(res + 6, a + 6, s);
+}
 /* res = a + s * b */
-void hx_m3_addscl(double res[9], const double a[9], const double b[9], double s);
-/* res = a * b (res must not alias a or b) */
-void hx_m3_mul(double res[9], const double a[9], const double b[9]);
+static inline void hx_m3_addscl(double res[9], const double a[9], const double b[9], double s)
+{
+  hx_v3_addscl(res, a, b, s);
+  hx_v3_addscl(res + 3, a + 3, b + 3, s);
+  hx_v3_addscl(res + 6, a + 6, b + 6, s);
+}
+/* res = a * b (res may alias a or b: both are read first) */
+static inline void hx_m3_mul(double res[9], const double a[9], const double b[9])
+{
+  double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4], a5 = a[5], a6 = a[6], a7 = a[7],
+         a8 = a[8];
+  double b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3], b4 = b[4], b5 = b[5], b6 = b[6], b7 = b[7],
+         b8 = b[8];
+  res[0] = a0 * b0 + a1 * b3 + a2 * b6;
+  res[1] = a0 * b1 + a1 * b4 + a2 * b7;
+  res[2] = a0 * b2 + a1 * b5 + a2 * b8;
+  res[3] = a3 * b0 + a4 * b3 + a5 * b6;
+  res[4] = a3 * b1 + a4 * b4 + a5 * b7;
+  res[5] = a3 * b2 + a4 * b5 + a5 * b8;
+  res[6] = a6 * b0 + a7 * b3 + a8 * b6;
+  res[7] = a6 * b1 + a7 * b4 + a8 * b7;
+  res[8] = a6 * b2 + a7 * b5 + a8 * b8;
+}
 /* res = a^T (res must not alias a) */
-void hx_m3_transpose(double res[9], const double a[9]);
-/* res = a * v (res must not alias v) */
-void hx_m3_mulv(double res[3], const double a[9], const double v[3]);
-/* res = a^T * v (res must not alias v) */
-void hx_m3_mulTv(double res[3], const double a[9], const double v[3]);
-/* res = r * a * r^T: a tensor rotated by r (res must not alias a or r) */
-void hx_m3_rotate(double res[9], const double r[9], const double a[9]);
+static inline void hx_m3_transpose(double res[9], const double a[9])
+{
+  res[0] = a[0]; res[1] = a[3]; res[2] = a[6];
+  res[3] = a[1]; res[4] = a[4]; res[5] = a[7];
+  res[6] = a[2]; res[7] = a[5]; res[8] = a[8];
+}
+/* res = a * v (res may alias v: v is read first) */
+static inline void hx_m3_mulv(double res[3], const double a[9], const double v[3])
+{
+  double x = v[0], y = v[1], z = v[2];
+  res[0] = a[0] * x + a[1] * y + a[2] * z;
+  res[1] = a[3] * x + a[4] * y + a[5] * z;
+  res[2] = a[6] * x + a[7] * y + a[8] * z;
+}
+/* res = a^T * v (res may alias v: v is read first) */
+static inline void hx_m3_mulTv(double res[3], const double a[9], const double v[3])
+{
+  double x = v[0], y = v[1], z = v[2];
+  res[0] = a[0] * x + a[3] * y + a[6] * z;
+  res[1] = a[1] * x + a[4] * y + a[7] * z;
+  res[2] = a[2] * x + a[5] * y + a[8] * z;
+}
+/* res = r * a * r^T: a tensor rotated by r (res may alias a or r) */
+static inline void hx_m3_rotate(double res[9], const double r[9], const double a[9])
+{
+  double ra[9], rt[9];
+  hx_m3_mul(ra, r, a);
+  hx_m3_transpose(rt, r);
+  hx_m3_mul(res, ra, rt);
+}
 /* res = [v]x, the cross-product matrix: [v]x * u = v x u */
-void hx_m3_skew(double res[9], const double v[3]);
+static inline void hx_m3_skew(double res[9], const double v[3])
+{
+  // read v first: res may alias v's storage
+  double x = v[0], y = v[1], z = v[2];
+  res[0] = 0.0; res[1] = -z;  res[2] = y;
+  res[3] = z;   res[4] = 0.0; res[5] = -x;
+  res[6] = -y;  res[7] = x;   res[8] = 0.0;
+}
 /* res = |v|^2 I - v v^T: the parallel-axis term for a unit mass at v */
-void hx_m3_steiner(double res[9], const double v[3]);
+static inline void hx_m3_steiner(double res[9], const double v[3])
+{
+  double x = v[0], y = v[1], z = v[2];
+  double n2 = x * x + y * y + z * z;
+  res[0] = n2 - x * x; res[1] = -x * y;     res[2] = -x * z;
+  res[3] = -y * x;     res[4] = n2 - y * y; res[5] = -y * z;
+  res[6] = -z * x;     res[7] = -z * y;     res[8] = n2 - z * z;
+}
 /* determinant of a */
 double hx_m3_det(const double a[9]);
 /* res = a^-1; returns 0 on success, -1 when a is singular (|det| < 1e-300) */
