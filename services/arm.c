@@ -25,6 +25,7 @@ typedef struct {
   dds_entity_t wr_mp;            /* ArmMotion writer */
   dds_entity_t wr_arm;           /* ArmStates writer */
   int64_t mp_next;               /* next step whose motion is to be sent */
+  hx_arm_motion motion;          /* the motion of step mp_next - 1 (the next one starts at its end) */
   int64_t rec_next;              /* next PlantRecord step expected */
   int64_t rec_last;              /* step of the last PlantRecord taken, -1 before */
   svc_pin pin_rec;               /* the plant's PlantRecords writer */
@@ -42,9 +43,14 @@ static int arm_write_batch(armsvc *s, int64_t last)
   memset(&b, 0, sizeof(b));
   snprintf(b.run_id, sizeof(b.run_id), "%s", s->peer.args->run_id);
   b.step = s->mp_next;
+  hx_arm_motion m = s->motion;
   for (uint32_t j = 0; j < n; j++) {
-    hx_arm_motion m;
-    hx_armsim_motion(&s->peer.sc, s->mp_next + (int64_t)j, &m);
+    int64_t k = s->mp_next + (int64_t)j;
+    hx_arm_motion prev = m;
+    if (k > 0)
+      hx_armsim_motion_next(&s->peer.sc, k, &prev, &m);
+    else
+      hx_armsim_motion(&s->peer.sc, k, &m);
     svc_motion_to(&m, &s->batch[j]);
   }
   b.motion._buffer = s->batch;
@@ -55,6 +61,7 @@ static int arm_write_batch(armsvc *s, int64_t last)
     return -1;
   }
   s->mp_next += n;
+  s->motion = m;
   return 0;
 }
 

@@ -28,6 +28,7 @@ typedef struct {
   int64_t rec_last;             /* step of the last plant record taken, -1 before */
   int64_t arm_last;             /* step of the last arm record the logger took, -1 before */
   int64_t mp_last;              /* step of the last arm motion the plant took, -1 before */
+  hx_arm_motion motion;         /* that motion (the next one starts where it ends) */
   hx_val_counts val[CS_N];      /* each participant's verdicts on the samples it took */
 } cosim;
 
@@ -121,10 +122,18 @@ static int cosim_deliver(const hx_scenario *sc, cosim *c, const hx_plantsim_out 
 static int cosim_motion(const hx_scenario *sc, cosim *c, int64_t k, hx_arm_motion *m, char *err,
                         size_t errlen)
 {
-  hx_armsim_motion(sc, k, m);
-  if (k <= c->mp_last)
+  if (k == c->mp_last) {
+    *m = c->motion;
+    return 0;
+  }
+  if (k > 0 && k == c->mp_last + 1)
+    hx_armsim_motion_next(sc, k, &c->motion, m);
+  else
+    hx_armsim_motion(sc, k, m);
+  if (k < c->mp_last)
     return 0;
   c->mp_last = k;
+  c->motion = *m;
   return cosim_take(c, CS_PLANT, "ArmMotion", k, hx_validate_motion(sc, m), err, errlen);
 }
 

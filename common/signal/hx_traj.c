@@ -138,6 +138,13 @@ static int traj_points(const hx_traj *tr)
   return tr->n < 1 ? 0 : (tr->n > HX_TRAJ_MAX_POINTS ? HX_TRAJ_MAX_POINTS : tr->n);
 }
 
+/* 1 if the motion runs at t as seen from after t (from_before 0) or from before it: the one
+ * thing the side changes, and only at t0 itself */
+static int traj_moving(const hx_traj *tr, double t, int from_before)
+{
+  return from_before ? t > tr->t0 : t >= tr->t0;
+}
+
 /* value, rate and acceleration at t, the rates from after t (from_before 0) or from before it.
  * Before t0 the function holds its t0 value with zero rates; at t0 itself the motion runs after
  * it, so a sine that starts at rest with a non-zero acceleration has that acceleration there */
@@ -145,7 +152,7 @@ static void traj_eval_side(const hx_traj *tr, double t, int from_before, double 
                            double *vdd)
 {
   double tau = t > tr->t0 ? t - tr->t0 : 0;
-  int moving = from_before ? t > tr->t0 : t >= tr->t0;
+  int moving = traj_moving(tr, t, from_before);
   int n = traj_points(tr);
   traj_val r = {tr->offset, 0, 0};
   switch (tr->kind) {
@@ -170,6 +177,12 @@ void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vd
 void hx_traj_eval_before(const hx_traj *tr, double t, double *v, double *vd, double *vdd)
 {
   traj_eval_side(tr, t, 1, v, vd, vdd);
+}
+
+/* 1 if both sides give the same at t: the side enters traj_eval_side only through traj_moving */
+int hx_traj_sides_agree(const hx_traj *tr, double t)
+{
+  return traj_moving(tr, t, 0) == traj_moving(tr, t, 1);
 }
 
 /* widen [*lo, *hi] to hold x */

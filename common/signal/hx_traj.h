@@ -46,6 +46,9 @@ void hx_traj_eval(const hx_traj *tr, double t, double *v, double *vd, double *vd
 /* the same with the rates as the motion ran before t (at t0: zero, the rest before it) */
 void hx_traj_eval_before(const hx_traj *tr, double t, double *v, double *vd, double *vdd);
 
+/* 1 if hx_traj_eval and hx_traj_eval_before give the same bits at t (everywhere but at t0) */
+int hx_traj_sides_agree(const hx_traj *tr, double t);
+
 /* bounds of the value over [t_begin, t_end]: exact for const, sine, waypoints and steps whose
  * blends do not overlap (overlapping blends: the hull of the levels involved, which encloses it);
  * random: the guaranteed bounds mid +- sum |r_amp|, within [lo, hi] */

@@ -19,6 +19,24 @@ void hx_armsim_motion(const hx_scenario *sc, int64_t k, hx_arm_motion *m)
     hx_traj_eval_before(&sc->joint[j], t1, &m->q1[j], &m->qd1[j], &m->qdd1[j]);
 }
 
+void hx_armsim_motion_next(const hx_scenario *sc, int64_t k, const hx_arm_motion *prev,
+                           hx_arm_motion *m)
+{
+  double t0 = (double)k * sc->dt, t1 = (double)(k + 1) * sc->dt;
+  memset(m, 0, sizeof(*m));
+  for (int j = 0; j < sc->arm.n_joints; j++) {
+    const hx_traj *tr = &sc->joint[j];
+    if (hx_traj_sides_agree(tr, t0)) {
+      m->q0[j] = prev->q1[j];
+      m->qd0[j] = prev->qd1[j];
+      m->qdd0[j] = prev->qdd1[j];
+    } else {
+      hx_traj_eval(tr, t0, &m->q0[j], &m->qd0[j], &m->qdd0[j]);
+    }
+    hx_traj_eval_before(tr, t1, &m->q1[j], &m->qd1[j], &m->qdd1[j]);
+  }
+}
+
 void hx_armsim_massprops(const hx_scenario *sc, int64_t k, hx_massprops *mp)
 {
   double q[HX_MAX_JOINTS] = {0}, qd[HX_MAX_JOINTS] = {0}, qdd[HX_MAX_JOINTS] = {0};

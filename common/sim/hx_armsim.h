@@ -29,6 +29,12 @@ void hx_armsim_joints(const hx_scenario *sc, int64_t k, double *q, double *qd, d
 /* the joints over step k: at t_k with the rates from after it, at t_k+1 from before it */
 void hx_armsim_motion(const hx_scenario *sc, int64_t k, hx_arm_motion *m);
 
+/* the same from the motion of step k - 1 (prev): each joint's start is prev's end, where the
+ * trajectory gives the same from both sides of t_k (everywhere but at its start time), so
+ * only the ends are evaluated: half the work of a run of steps, the same bits */
+void hx_armsim_motion_next(const hx_scenario *sc, int64_t k, const hx_arm_motion *prev,
+                           hx_arm_motion *m);
+
 /* composite mass properties of step k (at t_k, as the motion of step k starts), in B */
 void hx_armsim_massprops(const hx_scenario *sc, int64_t k, hx_massprops *mp);
 

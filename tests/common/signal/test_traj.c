@@ -289,6 +289,33 @@ static void test_start_side(void)
   CHECK(vd == 0 && vdd == 0);
 }
 
+/* hx_traj_sides_agree says exactly where the two sides give the same bits: every kind, on a
+ * grid through its start time t0 (where a moving sine or random kind differs) and its points */
+static void test_sides_agree(void)
+{
+  hx_traj kinds[] = {make_sine(), make_steps(0.5), make_steps(0), make_waypoints(), make_random(7)};
+  for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+    hx_traj *tr = &kinds[i];
+    int differ = 0;
+    for (int k = -20; k <= 400; k++) {
+      double t = k == 0 ? tr->t0 : tr->t0 + 0.01 * k, a[3], b[3];
+      hx_traj_eval(tr, t, &a[0], &a[1], &a[2]);
+      hx_traj_eval_before(tr, t, &b[0], &b[1], &b[2]);
+      int same = memcmp(a, b, sizeof(a)) == 0;
+      CHECK(!same || hx_traj_sides_agree(tr, t) || k == 0);
+      CHECK(same || !hx_traj_sides_agree(tr, t));
+      differ += !same;
+    }
+    CHECK(hx_traj_sides_agree(tr, tr->t0) == 0);
+    CHECK(differ <= 1);
+  }
+  hx_traj sine = make_sine();
+  double v, vd, vdd, vb, vdb, vddb;
+  hx_traj_eval(&sine, sine.t0, &v, &vd, &vdd);
+  hx_traj_eval_before(&sine, sine.t0, &vb, &vdb, &vddb);
+  CHECK(vd != vdb || vdd != vddb);
+}
+
 /* a motion run at speed s gives at t what the original gave at s t, rate times s, acceleration
  * times s^2: every kind, with a start time t0 */
 static void test_time_scale(void)
@@ -315,6 +342,7 @@ static void test_time_scale(void)
 int main(void)
 {
   test_start_side();
+  test_sides_agree();
   test_time_scale();
   test_derivatives();
   test_values();

@@ -3,7 +3,8 @@
  * - The mass properties of step k are those of the scenario's joint motion at
  *   t_k = k dt (hx_arm_massprops of the trajectories' values), bit for bit.
  * - The motion over step k: its ends are the trajectories at t_k and t_k+1, each from inside
- *   the step, so consecutive steps meet bit for bit except where a motion starts at speed.
+ *   the step, so consecutive steps meet bit for bit except where a motion starts at speed;
+ *   a run of them each from the one before is the same as each on its own.
  * - The arm's record carries the same mass properties, bit for bit, as the
  *   batch the plant gets: the log shows exactly what the plant integrated.
  * - With the arm held still (manipulator.yaml) and the airframe hovering
@@ -70,6 +71,20 @@ static void test_motion(const hx_scenario *sc, const hx_scenario *hard)
   CHECK(memcmp(before.q1, after.q0, sizeof(before.q1)) == 0);
 }
 
+/* a run of motions each from the one before (hx_armsim_motion_next) is the same, bit for bit,
+ * as each step's on its own: through arm-hard's start of two motions at speed at 0.2 s */
+static void test_motion_next(const hx_scenario *sc)
+{
+  hx_arm_motion prev, m, ref;
+  hx_armsim_motion(sc, 0, &prev);
+  for (int64_t k = 1; k < 600; k++) {
+    hx_armsim_motion_next(sc, k, &prev, &m);
+    hx_armsim_motion(sc, k, &ref);
+    CHECK(memcmp(&m, &ref, sizeof(m)) == 0);
+    prev = m;
+  }
+}
+
 /* the record's mass properties are the plant's, bit for bit; joints and time as at t_k */
 static void test_record(const hx_scenario *sc)
 {
@@ -118,6 +133,8 @@ int main(void)
   if (load("scenarios/hover-arm.yaml", &moving) == 0 && load("scenarios/arm-hard.yaml", &hard) == 0) {
     test_massprops(&moving);
     test_motion(&moving, &hard);
+    test_motion_next(&moving);
+    test_motion_next(&hard);
     test_record(&moving);
   }
   if (load("scenarios/manipulator.yaml", &held) == 0)
