@@ -219,6 +219,30 @@ double hx_m3_det(const double a[9])
        + a[2] * (a[3] * a[7] - a[4] * a[6]);
 }
 
+/* Eigenvalues of a symmetric 3x3 by the trigonometric form of the cubic's roots: with
+ * q = tr(a)/3 and a = q I + p B, the eigenvalues are q + 2p cos(phi + 2 pi k / 3) where
+ * cos(3 phi) = det(B)/2. Exact for a diagonal a (p1 == 0 below), which keeps a diagonal
+ * inertia's principal moments the very numbers of the file. */
+void hx_m3_sym_eigenvalues(const double a[9], double ev[3])
+{
+  double p1 = a[1] * a[1] + a[2] * a[2] + a[5] * a[5];
+  if (p1 == 0.0) {
+    ev[0] = fmin(a[0], fmin(a[4], a[8]));
+    ev[2] = fmax(a[0], fmax(a[4], a[8]));
+    ev[1] = a[0] == ev[0] ? fmin(a[4], a[8]) : a[0] == ev[2] ? fmax(a[4], a[8]) : a[0];
+    return;
+  }
+  double q = (a[0] + a[4] + a[8]) / 3.0;
+  double d0 = a[0] - q, d1 = a[4] - q, d2 = a[8] - q;
+  double p = sqrt((d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * p1) / 6.0);
+  double b[9] = {d0 / p, a[1] / p, a[2] / p, a[1] / p, d1 / p, a[5] / p, a[2] / p, a[5] / p, d2 / p};
+  double r = fmax(-1.0, fmin(1.0, hx_m3_det(b) / 2.0));
+  double phi = acos(r) / 3.0;
+  ev[2] = q + 2.0 * p * cos(phi);
+  ev[0] = q + 2.0 * p * cos(phi + 2.0 * M_PI / 3.0);
+  ev[1] = fmin(fmax(3.0 * q - ev[0] - ev[2], ev[0]), ev[2]);   /* rounding keeps the order */
+}
+
 /* res = a^-1 by the adjugate; 0 on success, -1 if singular */
 int hx_m3_inv(double res[9], const double a[9])
 {

@@ -74,6 +74,8 @@ int hx_m3_solve_spd(double x[3], const double a[9], const double b[3]);
 double hx_m3_asymmetry(const double a[9]);
 /* 1 if the symmetric matrix a is positive definite (Sylvester's criterion), else 0 */
 int hx_m3_is_spd(const double a[9]);
+/* ev = the eigenvalues of the symmetric matrix a, ascending (closed form; a's upper triangle) */
+void hx_m3_sym_eigenvalues(const double a[9], double ev[3]);
 /* x = a^-1 b for a 4x4 row-major system (partial pivoting); returns 0, or -1 if a is singular */
 int hx_m4_solve(double x[4], const double a[16], const double b[4]);
 /* solve a x = b for a symmetric positive definite n x n a (row-major, overwritten by its

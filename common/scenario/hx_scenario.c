@@ -25,6 +25,8 @@
 #include "hx_yschema.h"
 
 #define HX_ASYM_TOL 1e-9     /* relative asymmetry an inertia matrix may have (rounding in the file) */
+#define HX_TRIANGLE_TOL 1e-6 /* relative slack of the triangle rule: rounding in the file and in the
+                              * closed-form eigenvalues (about 1e-8 near repeated ones) */
 #define HX_LIMIT_TOL 1e-9    /* rad, slack when a joint trajectory touches a joint limit exactly */
 #define HX_STEPS_TOL 1e-9    /* relative slack of duration / dt against an integer */
 
@@ -147,7 +149,10 @@ static int read_traj(hx_yld *ld, hx_ynode *n, const hx_ynode *parent, hx_traj *t
 
 static const char *const shape_names[] = {"point", "box", "cylinder", "sphere", "inertia", NULL};
 
-/* an inertia matrix is symmetric and positive definite */
+/* an inertia matrix is symmetric and positive definite, and a rigid body can have it: its
+ * principal moments obey the triangle inequality (J1 + J2 >= J3, since J1 + J2 - J3 =
+ * 2 sum m z^2 in the principal axes), with room for the file's rounding; MuJoCo refuses
+ * such a body too */
 static int check_inertia(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, const double J[9])
 {
   double asym = hx_m3_asymmetry(J);
@@ -156,6 +161,14 @@ static int check_inertia(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent
   }
   if (!hx_m3_is_spd(J)) {
     return hx_yfail_key(ld, map, parent, "inertia", "must be positive definite");
+  }
+  double ev[3];
+  hx_m3_sym_eigenvalues(J, ev);
+  if (ev[0] + ev[1] < ev[2] * (1.0 - HX_TRIANGLE_TOL)) {
+    return hx_yfail_key(ld, map, parent, "inertia",
+                        "principal moments %g, %g, %g kg m^2 break the triangle inequality "
+                        "(%g + %g < %g): no rigid body has them", ev[0], ev[1], ev[2], ev[0],
+                        ev[1], ev[2]);
   }
   return 0;
 }

@@ -322,6 +322,34 @@ static void test_spd(rng_t *g)
   CHECK(hx_m3_is_spd(pd));
 }
 
+/* eigenvalues of R D R^T are D's, sorted, for random rotations, also with repeated ones */
+static void test_sym_eigenvalues(rng_t *g)
+{
+  double worst = 0.0;
+  for (int n = 0; n < 2000; n++) {
+    double d[3] = {urand(g, 0.1, 5), urand(g, 0.1, 5), urand(g, 0.1, 5)};
+    if (n % 4 == 1) {
+      d[1] = d[0];   /* a double eigenvalue */
+    }
+    if (n % 4 == 2) {
+      d[2] = d[1] = d[0];   /* a triple one: a multiple of I */
+    }
+    double dm[9] = {d[0], 0, 0, 0, d[1], 0, 0, 0, d[2]}, r[9], a[9], ev[3];
+    hx_m3_from_euler(r, urand(g, -3, 3), urand(g, -1.5, 1.5), urand(g, -3, 3));
+    hx_m3_rotate(a, r, dm);
+    hx_m3_sym_eigenvalues(a, ev);
+    double lo = fmin(d[0], fmin(d[1], d[2])), hi = fmax(d[0], fmax(d[1], d[2]));
+    double want[3] = {lo, d[0] + d[1] + d[2] - lo - hi, hi};
+    worst = fmax(worst, maxdiff(ev, want, 3) / hi);
+    CHECK(ev[0] <= ev[1] && ev[1] <= ev[2]);
+  }
+  printf("symmetric eigenvalues: worst relative deviation %.2e\n", worst);
+  CHECK(worst < 1e-7);   /* near repeated eigenvalues acos loses half the digits */
+  double diag[9] = {3, 0, 0, 0, 1, 0, 0, 0, 2}, ev[3];
+  hx_m3_sym_eigenvalues(diag, ev);
+  CHECK(ev[0] == 1 && ev[1] == 2 && ev[2] == 3);
+}
+
 /* body rate of ZYX Euler angles with rates (droll, dpitch, dyaw), in body axes */
 static void euler_body_rate(double w[3], const double e[3], const double de[3])
 {
@@ -416,6 +444,7 @@ int main(void)
   test_quat(&g);
   test_inverse(&g);
   test_spd(&g);
+  test_sym_eigenvalues(&g);
   test_qderiv(&g);
   test_rotate(&g);
   return hx_check_done();

@@ -270,6 +270,9 @@ static const bad_case bad_cases[] = {
   {"tests/bad/asymmetric-inertia.yaml", NULL,
    "tests/bad/asymmetric-inertia.yaml:4: airframe.inertia: must be symmetric (asymmetry 0.140845)"},
   {"tests/bad/not-pd-inertia.yaml", NULL, "tests/bad/not-pd-inertia.yaml:4: airframe.inertia: must be positive definite"},
+  {"tests/bad/impossible-inertia.yaml", NULL,
+   "tests/bad/impossible-inertia.yaml:5: airframe.inertia: principal moments 1, 1, 3 kg m^2 break the "
+   "triangle inequality (1 + 1 < 3): no rigid body has them"},
   {"tests/bad/joint-limits.yaml", NULL,
    "tests/bad/joint-limits.yaml:7: arm.joints[2].limits: must be [min, max] with min < max (got [155, -155])"},
   {"tests/bad/motion-range.yaml", NULL,
