@@ -74,6 +74,16 @@ static hx_val_reason cosim_check_arm(const hx_scenario *sc, const cosim *c, cons
                         : hx_validate_step(am->step, hx_msg_arm_next(sc, c->arm_last + 1), c->arm_last);
 }
 
+/* a write of the files failed: the run aborts at once, as the logger service's does, with the
+ * file and the step (`no space left writing state.csv at step K`); -1 */
+static int cosim_write_failed(const cosim *c, int64_t step, char *err, size_t errlen)
+{
+  char what[160] = "a write failed";
+  hx_records_error(&c->rec, what, sizeof(what));
+  snprintf(err, errlen, "%s at step %lld", what, (long long)step);
+  return -1;
+}
+
 /* the records a plant step made, for the log, and the arm's record of each logged step from the
  * state in the plant's record; every one validated by whoever takes it; 0 or -1 */
 static int cosim_log(const hx_scenario *sc, cosim *c, const hx_plantsim_out *out, char *err,
@@ -86,14 +96,16 @@ static int cosim_log(const hx_scenario *sc, cosim *c, const hx_plantsim_out *out
         cosim_take(c, CS_LOGGER, "PlantRecords", pr->step, r, err, errlen) < 0)
       return -1;
     c->rec_last = pr->step;
-    hx_records_plant(sc, &c->rec, pr);
+    if (hx_records_plant(sc, &c->rec, pr) < 0)
+      return cosim_write_failed(c, pr->step, err, errlen);
     if (pr->step < sc->steps) {
       hx_arm_msg am;
       hx_armsim_record(sc, pr->step, &pr->state, &am);
       if (cosim_take(c, CS_LOGGER, "ArmStates", am.step, cosim_check_arm(sc, c, &am), err, errlen) < 0)
         return -1;
       c->arm_last = am.step;
-      hx_records_arm(sc, &c->rec, &am);
+      if (hx_records_arm(sc, &c->rec, &am) < 0)
+        return cosim_write_failed(c, am.step, err, errlen);
     }
   }
   return 0;

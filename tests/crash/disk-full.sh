@@ -32,4 +32,24 @@ grep -q '"abort_reason": ".*no space left writing' "$out/summary.json" 2>/dev/nu
   || fail "summary.json's abort_reason does not say the disk is full"
 [ -e "$out/summary.json.tmp" ] && fail "summary.json.tmp left behind"
 check_no_leftovers "$id"
+
+# the in-process runner on the same full disk: aborts at the failed write, not at the run's end
+rm -rf "$out"
+out=$disk/inprocess
+t0=$(now)
+"$HEXSIM" run scenarios/hover-arm.yaml --inprocess --set run.duration=200 --out "$out" \
+  --no-report > "$TMP/stdout" 2> "$TMP/stderr" &
+RUN_PID=$!
+STARTED_PIDS+=("$RUN_PID")
+crash_wait_run 60 "$t0"
+rows=$(for f in state arm command; do echo -n "$f.csv $(( $(wc -l < "$out/$f.csv" 2>/dev/null || echo 1) - 1 )) rows; "; done)
+echo "disk full, in process: hexsim run exited $RUN_RC after $ELAPSED s; kept $rows"
+grep -v "t = " "$TMP/stderr" | tail -n 2 | sed 's/^/  /'
+[ "$RUN_RC" -eq 2 ] || fail "hexsim run --inprocess exited $RUN_RC, expected 2 (aborted)"
+grep -q "no space left writing \(state\|arm\|command\)\.csv at step [0-9]" "$TMP/stderr" \
+  || fail "hexsim run --inprocess's stderr does not name the file and the step"
+check_complete_lines "$out"
+grep -q '"status": "aborted"' "$out/summary.json" 2>/dev/null \
+  || fail "summary.json of the in-process run does not say aborted"
+[ -e "$out/summary.json.tmp" ] && fail "summary.json.tmp left behind (in process)"
 finish
