@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "cli_proc.h"
 #include "hexsim.h"
+#include "hx_records.h"
 #include "svc_args.h"
 #include "svc_dds.h"
 
@@ -105,15 +106,7 @@ static void ln_str(line_out *o, const char *name, const char *s)
     printf("\"%s\"", s);
     return;
   }
-  putchar('"');
-  for (; *s; s++)
-    if (*s == '"' || *s == '\\')
-      printf("\\%c", *s);
-    else if ((unsigned char)*s < 0x20)
-      printf("\\u%04x", (unsigned char)*s);
-    else
-      putchar(*s);
-  putchar('"');
+  hx_json_str(stdout, s);
 }
 
 /* end the line */

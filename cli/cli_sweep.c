@@ -15,6 +15,8 @@
 #include "cli.h"
 #include "cli_yaml.h"
 #include "hx_ctl.h"
+#include "hx_install.h"
+#include "hx_records.h"
 #include "hx_sweep.h"
 #include "hx_yoverlay.h"
 
@@ -609,6 +611,100 @@ static int write_envelope(const sweep_opts *o)
   return rc;
 }
 
+/* ------------------------------------------------------------ provenance */
+
+/* DIR/sweep.json: the hexsim that makes the rows, the command as typed, the scenario, when and
+ * where the sweep started; 0 or -1 */
+static int write_sweep_json(const sweep_opts *o, const char *path)
+{
+  char host[256] = "unknown", stamp[32], tmp[PATH_BUF + 8];
+  time_t now = time(NULL);
+  struct tm tm;
+  gethostname(host, sizeof host - 1);
+  gmtime_r(&now, &tm);
+  strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (!f)
+    return -1;
+  fputs("{\n  \"hexsim_version\": ", f);
+  hx_json_str(f, hx_version());
+  fputs(",\n  \"commit\": ", f);
+  hx_json_str(f, hx_commit());
+  fputs(",\n  \"scenario\": ", f);
+  hx_json_str(f, o->scenario);
+  fputs(",\n  \"command\": [", f);
+  for (int i = 0; i < o->n_command; i++) {
+    fputs(i ? ", " : "", f);
+    hx_json_str(f, o->command[i]);
+  }
+  fprintf(f, "],\n  \"points\": %ld,\n  \"started_utc\": \"%s\",\n  \"host\": ", hx_sweep_count(o->spec),
+          stamp);
+  hx_json_str(f, host);
+  fputs("\n}\n", f);
+  int bad = ferror(f);
+  if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
+    unlink(tmp);
+    return -1;
+  }
+  return 0;
+}
+
+/* the value of a top-level string member of a JSON text this program wrote, into buf; 0 or -1 */
+static int json_member(const char *text, const char *name, char *buf, size_t len)
+{
+  char key[64];
+  snprintf(key, sizeof key, "\"%s\": \"", name);
+  const char *p = strstr(text, key), *q;
+  if (!p || !(q = strchr(p += strlen(key), '"')))
+    return -1;
+  snprintf(buf, len, "%.*s", (int)(q - p), p);
+  return 0;
+}
+
+/* a sweep folder holds the rows of one scenario made by one hexsim: when the sweep starts,
+ * DIR/scenario.yaml (the scenario with the --set items, flattened) and DIR/sweep.json are
+ * written; a rerun, a Slurm task or a resubmission goes on only with the same flattened scenario
+ * and the same build (commit and version), else it stops naming the file. fresh: allowed to
+ * write them (not a task); 0, or -1 after a message */
+static int sweep_provenance(const sweep_opts *o, int fresh)
+{
+  char scen_path[PATH_BUF], json_path[PATH_BUF], err[1024], why[256], was[128];
+  snprintf(scen_path, sizeof scen_path, "%s/scenario.yaml", o->out);
+  snprintf(json_path, sizeof json_path, "%s/sweep.json", o->out);
+  char *want = hx_scenario_flatten(o->scenario, o->sets.item, o->sets.n, err, sizeof err);
+  if (!want) {
+    fprintf(stderr, "%s\n", err);
+    return -1;
+  }
+  size_t len = 0;
+  char *have = hx_yread_text(scen_path, &len, why, sizeof why), *json = NULL;
+  int rc = 0;
+  if (!have && fresh) {
+    FILE *f = fopen(scen_path, "w");
+    int bad = !f || fputs(want, f) < 0;
+    if ((f && fclose(f) != 0) || bad || write_sweep_json(o, json_path) < 0)
+      rc = (cli_error(CMD, "cannot write %s or %s: %s", scen_path, json_path, strerror(errno)), -1);
+  } else if (!have) {
+    rc = (cli_error(CMD, "%s: missing (a task needs the folder its sweep started)", scen_path), -1);
+  } else if (strcmp(have, want) != 0) {
+    rc = (cli_error(CMD, "%s: this sweep's rows are of another scenario (or other --set items) than "
+                    "this command's: give another --out", scen_path), -1);
+  } else if (!(json = hx_yread_text(json_path, &len, why, sizeof why))) {
+    rc = (cli_error(CMD, "%s: cannot read it: %s", json_path, why[0] ? why : strerror(errno)), -1);
+  } else if (json_member(json, "commit", was, sizeof was) < 0 || strcmp(was, hx_commit()) != 0 ||
+             json_member(json, "hexsim_version", was, sizeof was) < 0 || strcmp(was, hx_version()) != 0) {
+    rc = (cli_error(CMD, "%s: this sweep's rows were made by another hexsim (%s) than this one (%s, "
+                    "commit %s): go on with that build, or give another --out", json_path,
+                    json_member(json, "commit", was, sizeof was) == 0 ? was : "unknown", hx_version(),
+                    hx_commit()), -1);
+  }
+  free(json);
+  free(have);
+  free(want);
+  return rc;
+}
+
 /* the rows file of this run: DIR/sweep.csv, or a task's DIR/tasks/task-I.csv */
 static void rows_path(const sweep_opts *o, char *path, size_t len)
 {
@@ -631,7 +727,8 @@ static int sweep_local(const sweep_opts *o)
   rows_path(o, path, sizeof path);
   snprintf(line, sizeof line, "%s/runs", o->out);
   if (cli_make_dirs(CMD, line) < 0 || (o->task >= 0 && (snprintf(line, sizeof line, "%s/tasks", o->out), cli_make_dirs(CMD, line) < 0)) ||
-      (o->task < 0 && write_envelope(o) < 0) || rows_read(&rs, path, o->spec, header) < 0) {
+      sweep_provenance(o, o->task < 0) < 0 || (o->task < 0 && write_envelope(o) < 0) ||
+      rows_read(&rs, path, o->spec, header) < 0) {
     rows_free(&rs);
     return 1;
   }
@@ -924,7 +1021,8 @@ static int sweep_slurm(const sweep_opts *o)
   sweep_opts oo = *o;
   oo.out = out;
   snprintf(sub, sizeof sub, "%s/tasks", out);
-  if (cli_make_dirs(CMD, sub) < 0 || write_envelope(&oo) < 0 || write_points(&oo, out) < 0 ||
+  if (cli_make_dirs(CMD, sub) < 0 || sweep_provenance(&oo, 1) < 0 || write_envelope(&oo) < 0 ||
+      write_points(&oo, out) < 0 ||
       write_job(&oo, exe, scen, out, tasks) < 0)
     return 1;
   snprintf(array, sizeof array, "0-%ld", tasks - 1);

@@ -457,8 +457,7 @@ static void json_num(FILE *f, double v)
     fputs("null", f);
 }
 
-/* write a JSON string with escapes */
-static void json_str(FILE *f, const char *s)
+void hx_json_str(FILE *f, const char *s)
 {
   fputc('"', f);
   for (; *s; s++) {
@@ -502,7 +501,7 @@ static void json_metrics(FILE *f, const hx_records *rec)
 static void json_integrator(FILE *f, const hx_integ_cfg *ic)
 {
   fputs("  \"integrator\": {\"kind\": ", f);
-  json_str(f, hx_integ_name(ic->kind));
+  hx_json_str(f, hx_integ_name(ic->kind));
   fputs(", \"rtol\": ", f);
   json_num(f, ic->rtol);
   fputs(", \"atol\": ", f);
@@ -527,7 +526,7 @@ static void json_rejected(FILE *f, const hx_run_summary *sum)
   for (int i = 0; i < sum->n_services && i < HX_SUM_SERVICES; i++) {
     const hx_val_counts *c = &sum->rejected[i].counts;
     fprintf(f, "%s\n    ", i ? "," : "");
-    json_str(f, sum->rejected[i].name ? sum->rejected[i].name : "");
+    hx_json_str(f, sum->rejected[i].name ? sum->rejected[i].name : "");
     fputs(": {", f);
     for (int r = HX_VAL_OK + 1; r < HX_VAL_N; r++)
       fprintf(f, "\"%s\": %llu, ", hx_val_reason_name((hx_val_reason)r), (unsigned long long)c->rejected[r]);
@@ -553,18 +552,18 @@ int hx_records_summary(const hx_scenario *sc, const hx_records *rec, const hx_ru
     return -1;
   }
   fprintf(f, "{\n  \"schema_version\": %d,\n  \"hexsim\": {\"version\": ", HX_SUMMARY_SCHEMA);
-  json_str(f, hx_version());
+  hx_json_str(f, hx_version());
   fputs(", \"commit\": ", f);
-  json_str(f, hx_commit());
+  hx_json_str(f, hx_commit());
   fputs("},\n  \"run_id\": ", f);
-  json_str(f, sum->run_id ? sum->run_id : "");
+  hx_json_str(f, sum->run_id ? sum->run_id : "");
   fputs(",\n  \"scenario\": ", f);
-  json_str(f, sc->name);
+  hx_json_str(f, sc->name);
   fprintf(f, ",\n  \"status\": \"%s\",\n  \"abort_reason\": ", sum->completed ? "completed" : "aborted");
   if (sum->completed)
     fputs("null", f);
   else
-    json_str(f, sum->reason && sum->reason[0] ? sum->reason : "unknown");
+    hx_json_str(f, sum->reason && sum->reason[0] ? sum->reason : "unknown");
   fprintf(f, ",\n  \"steps\": %lld,\n  \"steps_planned\": %lld,\n  \"dt_s\": ", (long long)sum->steps,
           (long long)sc->steps);
   json_num(f, sc->dt);
@@ -597,7 +596,7 @@ static void json_strs(FILE *f, const char *const *v, int n)
   for (int i = 0; i < n; i++) {
     if (i)
       fputs(", ", f);
-    json_str(f, v[i]);
+    hx_json_str(f, v[i]);
   }
   fputc(']', f);
 }
@@ -674,11 +673,11 @@ static void json_launch(FILE *f, const hx_provenance *pv)
   }
   fprintf(f, ",\n  \"launch\": {\"mode\": \"%s\", \"only\": ", pv->inprocess ? "inprocess" : "processes");
   if (pv->only)
-    json_str(f, pv->only);
+    hx_json_str(f, pv->only);
   else
     fputs("null", f);
   fputs(", \"hosts\": [{\"host\": ", f);
-  json_str(f, host);
+  hx_json_str(f, host);
   fputs(", \"services\": ", f);
   json_strs(f, here, nh);
   fputs("}], \"elsewhere\": ", f);
@@ -690,7 +689,7 @@ static void json_launch(FILE *f, const hx_provenance *pv)
 static void json_provenance(FILE *f, const hx_provenance *pv)
 {
   fputs(",\n  \"controller\": ", f);
-  json_str(f, pv->controller ? pv->controller : "");
+  hx_json_str(f, pv->controller ? pv->controller : "");
   fputs(",\n  \"settings\": ", f);
   json_strs(f, pv->sets, pv->nsets);
   char stamp[32];

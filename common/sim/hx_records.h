@@ -24,6 +24,7 @@
 #define HX_RECORDS_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include <stdint.h>
 #include "hx_metrics.h"
 #include "hx_msg.h"
@@ -96,6 +97,8 @@ typedef struct {
   const char *only;                /* the services this host ran ("logger,plant"), NULL: all */
 } hx_provenance;
 
+/* write s to f as a JSON string: quoted, with '"', '\\' and control characters escaped */
+void hx_json_str(FILE *f, const char *s);
 /* header of state.csv */
 void hx_records_head_state(const hx_scenario *sc, hx_row *r);
 /* header of arm.csv */

@@ -4,7 +4,8 @@
 # `hexsim run --inprocess` with the point's settings gives (the run's files byte for byte, and
 # the row's outcome from the lone run's folder); a sweep stopped by SIGTERM keeps its finished
 # rows and a rerun completes it, a killed one's cut last row is dropped, and either ends equal
-# to an uninterrupted sweep's sweep.csv; another grid on the same folder is refused; the maps,
+# to an uninterrupted sweep's sweep.csv; another grid, other --set items or another build on the
+# same folder are refused; the maps,
 # sweep.html and the envelope document are written.
 set -u
 : "${HEXSIM:?HEXSIM must name the hexsim binary}"
@@ -104,6 +105,19 @@ grep -q '^1,10000,scenario,completed,' "$TMP/abort/sweep.csv" || fail "the point
 # another grid on a folder with rows is refused; so is a bad --grid
 "$HEXSIM" sweep "$SCEN" "${SHORT[@]}" --grid 'arm.bodies[3].mass=1,2' --no-report --out "$TMP/a" > /dev/null 2> "$TMP/err"; rc=$?
 [ "$rc" -eq 1 ] && grep -q "other columns than this sweep's" "$TMP/err" || fail "another grid on the same folder was not refused"
+# provenance: the folder records the scenario and the hexsim that made its rows; a rerun with
+# other --set items, or by another build, is refused naming the file
+grep -q '"commit": "' "$TMP/a/sweep.json" && grep -q '"command": \["sweep", ' "$TMP/a/sweep.json" \
+  || fail "sweep.json does not record the commit and the command"
+[ -s "$TMP/a/scenario.yaml" ] || fail "the sweep folder has no scenario.yaml"
+"$HEXSIM" sweep "$SCEN" "${SHORT[@]}" "${GRID[@]}" --set initial.position=[0,0,-3] --no-report --out "$TMP/a" > /dev/null 2> "$TMP/err"; rc=$?
+[ "$rc" -eq 1 ] && grep -q "a/scenario.yaml: this sweep's rows are of another scenario" "$TMP/err" \
+  || fail "a rerun with other --set items was not refused naming scenario.yaml"
+cp -r "$TMP/a" "$TMP/other-build"
+sed -i 's/"commit": "/"commit": "0ther/' "$TMP/other-build/sweep.json"
+"$HEXSIM" sweep "$SCEN" "${SHORT[@]}" "${GRID[@]}" --no-report --out "$TMP/other-build" > /dev/null 2> "$TMP/err"; rc=$?
+[ "$rc" -eq 1 ] && grep -q "sweep.json: this sweep's rows were made by another hexsim (0ther" "$TMP/err" \
+  || fail "a rerun by another build was not refused naming sweep.json"
 "$HEXSIM" sweep "$SCEN" --grid 'run.arm_speed=1:2' > /dev/null 2> "$TMP/err"; rc=$?
 [ "$rc" -eq 4 ] && grep -q "a range is LO:HI:N" "$TMP/err" || fail "a bad range is not a usage error"
 "$HEXSIM" sweep --help | grep -q "usage: hexsim sweep" || fail "sweep --help printed no usage"
