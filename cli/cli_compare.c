@@ -370,6 +370,27 @@ static int run_one(const cmp_opts *o, int i, double *wall)
   return 0;
 }
 
+/* DIR/NAME opened for writing, its path in path; NULL after a message */
+static FILE *out_open(const char *dir, const char *name, char *path, size_t len)
+{
+  snprintf(path, len, "%s/%s", dir, name);
+  FILE *f = fopen(path, "w");
+  if (!f)
+    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+  return f;
+}
+
+/* close a file out_open gave; 0, or 1 after a message if a write failed */
+static int out_close(FILE *f, const char *path)
+{
+  int bad = ferror(f);
+  if (fclose(f) != 0 || bad) {
+    cli_error(CMD, "error writing %s", path);
+    return 1;
+  }
+  return 0;
+}
+
 /* the figures of controller i's run, and its error series NAME/errors.csv; 0 or 1 */
 static int figures(const cmp_opts *o, const hx_scenario *sc, const hx_compare_cfg *cfg, int i,
                    cmp_result *r)
@@ -436,12 +457,9 @@ static int plain_of(const cmp_opts *o, int i)
 static int write_csv(const cmp_opts *o, const cmp_result *r)
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/comparison.csv", o->out);
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+  FILE *f = out_open(o->out, "comparison.csv", path, sizeof path);
+  if (!f)
     return 1;
-  }
   fprintf(f, "controller[-],pos_rmse[m],alt_rmse[m],att_err_max[deg],effort[s],sat_time[s],"
              "rmse_ratio[-],samples[-]\n");
   for (int i = 0; i < o->n; i++) {
@@ -450,11 +468,7 @@ static int write_csv(const cmp_opts *o, const cmp_result *r)
             hx_rad2deg(r[i].m.att_max), r[i].m.effort, r[i].m.sat_time,
             j >= 0 ? r[i].m.pos_rmse / r[j].m.pos_rmse : NAN, r[i].m.n_state);
   }
-  if (fclose(f) != 0) {
-    cli_error(CMD, "error writing %s", path);
-    return 1;
-  }
-  return 0;
+  return out_close(f, path);
 }
 
 /* the Markdown table, to f */
@@ -503,12 +517,9 @@ static int write_html(const cmp_opts *o, const hx_scenario *sc, const hx_compare
                       const cmp_result *r)
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/comparison.html", o->out);
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+  FILE *f = out_open(o->out, "comparison.html", path, sizeof path);
+  if (!f)
     return 1;
-  }
   fprintf(f, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>hexsim compare: %s</title>\n"
              "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}"
              "table{border-collapse:collapse}td,th{border:1px solid #999;padding:.3em .6em}"
@@ -534,11 +545,7 @@ static int write_html(const cmp_opts *o, const hx_scenario *sc, const hx_compare
              "time\" style=\"max-width:100%%\"></p>\n<p>");
   definitions(f, cfg);
   fprintf(f, "</p>\n</body></html>\n");
-  if (fclose(f) != 0) {
-    cli_error(CMD, "error writing %s", path);
-    return 1;
-  }
-  return 0;
+  return out_close(f, path);
 }
 
 /* the Markdown page's heading: title, command, scenario (extra ends its sentence), window */
@@ -561,22 +568,15 @@ static int write_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_c
                     const cmp_result *r)
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/comparison.md", o->out);
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+  FILE *f = out_open(o->out, "comparison.md", path, sizeof path);
+  if (!f)
     return 1;
-  }
   md_heading(f, o, sc, cfg, r[0].m.n_state, "");
   fputc('\n', f);
   table_md(f, o, r);
   fputc('\n', f);
   definitions(f, cfg);
-  if (fclose(f) != 0) {
-    cli_error(CMD, "error writing %s", path);
-    return 1;
-  }
-  return 0;
+  return out_close(f, path);
 }
 
 /* ------------------------------------------------------------ the plot */
@@ -585,12 +585,9 @@ static int write_md(const cmp_opts *o, const hx_scenario *sc, const hx_compare_c
 static int write_script(const cmp_opts *o, const hx_compare_cfg *cfg)
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/comparison.gp", o->out);
-  FILE *gp = fopen(path, "w");
-  if (!gp) {
-    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+  FILE *gp = out_open(o->out, "comparison.gp", path, sizeof path);
+  if (!gp)
     return 1;
-  }
   fprintf(gp, "# Written by hexsim compare. Redraw with: gnuplot comparison.gp (in this folder)\n"
               "set datafile separator comma\nset encoding utf8\nset key top left\n"
               "set grid lc rgb '#d8d8d8'\nset xlabel 't (s)'\nset lmargin 12\n"
@@ -614,11 +611,7 @@ static int write_script(const cmp_opts *o, const hx_compare_cfg *cfg)
               o->names[i], o->names[i]);
     fprintf(gp, "\nunset multiplot\nunset output\n");
   }
-  if (fclose(gp) != 0) {
-    cli_error(CMD, "error writing %s", path);
-    return 1;
-  }
-  return 0;
+  return out_close(gp, path);
 }
 
 /* ------------------------------------------------------------ main */
@@ -701,12 +694,9 @@ static int write_all_md(const cmp_opts *o, const hx_scenario *sc, const hx_compa
                         const cmp_result r[][CMP_MAX])
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/comparison.md", o->out);
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    cli_error(CMD, "cannot write %s: %s", path, strerror(errno));
+  FILE *f = out_open(o->out, "comparison.md", path, sizeof path);
+  if (!f)
     return 1;
-  }
   md_heading(f, o, sc, cfg, r[0][0].m.n_state,
              "; once per wind condition (its setting laid over the scenario's)");
   for (int c = 0; c < o->n_cond; c++) {
@@ -717,11 +707,7 @@ static int write_all_md(const cmp_opts *o, const hx_scenario *sc, const hx_compa
   }
   fputc('\n', f);
   definitions(f, cfg);
-  if (fclose(f) != 0) {
-    cli_error(CMD, "error writing %s", path);
-    return 1;
-  }
-  return 0;
+  return out_close(f, path);
 }
 
 /* the comparison in one condition: its scenario, window and runs; the exit status */
