@@ -157,48 +157,30 @@ static int put_row(exporter *e, int ch, const cli_table *tb, long row, jtext *j)
   return put_json(e, ch, ns_of(tc >= 0 ? cli_table_at(tb, row, tc) : 0), j);
 }
 
+/* a JSON object {"K0": v[0], ...} of n numbers */
+static void jobject(jtext *j, const char *const *keys, const double *v, int n)
+{
+  for (int i = 0; i < n; i++) {
+    jt(j, "%s\"%s\": ", i ? ", " : "{", keys[i]);
+    jnum(j, v[i]);
+  }
+  jt(j, "}");
+}
+
 /* one FrameTransform: translation p, rotation q = (w, x, y, z) */
 static int put_tf(exporter *e, uint64_t t, const char *parent, const char *child, const double p[3],
                   const double q[4], jtext *j)
 {
+  static const char *const xyz[] = {"x", "y", "z"}, *const xyzw[] = {"x", "y", "z", "w"};
+  const double rotation[4] = {q[1], q[2], q[3], q[0]};
   jt(j, "{\"timestamp\": ");
   jtime(j, t);
-  jt(j, ", \"parent_frame_id\": \"%s\", \"child_frame_id\": \"%s\", \"translation\": {\"x\": ", parent,
-     child);
-  jnum(j, p[0]);
-  jt(j, ", \"y\": ");
-  jnum(j, p[1]);
-  jt(j, ", \"z\": ");
-  jnum(j, p[2]);
-  jt(j, "}, \"rotation\": {\"x\": ");
-  jnum(j, q[1]);
-  jt(j, ", \"y\": ");
-  jnum(j, q[2]);
-  jt(j, ", \"z\": ");
-  jnum(j, q[3]);
-  jt(j, ", \"w\": ");
-  jnum(j, q[0]);
-  jt(j, "}}");
+  jt(j, ", \"parent_frame_id\": \"%s\", \"child_frame_id\": \"%s\", \"translation\": ", parent, child);
+  jobject(j, xyz, p, 3);
+  jt(j, ", \"rotation\": ");
+  jobject(j, xyzw, rotation, 4);
+  jt(j, "}");
   return put_json(e, e->ch_tf, t, j);
-}
-
-/* the quaternion (w, x, y, z) of a rotation matrix (row-major) */
-static void quat_of(const double r[9], double q[4])
-{
-  double tr = r[0] + r[4] + r[8];
-  if (tr > 0) {
-    double s = 2 * sqrt(tr + 1);
-    q[0] = s / 4, q[1] = (r[7] - r[5]) / s, q[2] = (r[2] - r[6]) / s, q[3] = (r[3] - r[1]) / s;
-  } else if (r[0] > r[4] && r[0] > r[8]) {
-    double s = 2 * sqrt(1 + r[0] - r[4] - r[8]);
-    q[0] = (r[7] - r[5]) / s, q[1] = s / 4, q[2] = (r[1] + r[3]) / s, q[3] = (r[2] + r[6]) / s;
-  } else if (r[4] > r[8]) {
-    double s = 2 * sqrt(1 + r[4] - r[0] - r[8]);
-    q[0] = (r[2] - r[6]) / s, q[1] = (r[1] + r[3]) / s, q[2] = s / 4, q[3] = (r[5] + r[7]) / s;
-  } else {
-    double s = 2 * sqrt(1 + r[8] - r[0] - r[4]);
-    q[0] = (r[3] - r[1]) / s, q[1] = (r[2] + r[6]) / s, q[2] = (r[5] + r[7]) / s, q[3] = s / 4;
-  }
 }
 
 /* the quaternion of a rotation by angle a about unit axis u */
@@ -267,7 +249,7 @@ static void scene_arm(jtext *j, const exporter *e, const hx_scenario *sc)
     int f = bd->frame >= 0 && bd->frame <= e->n_frames ? bd->frame : 0;
     char id[64];
     snprintf(id, sizeof id, "arm/%s", bd->name[0] ? bd->name : "body");
-    quat_of(bd->rot, q);
+    hx_q_from_m3(q, bd->rot);
     jentity_open(j, 0, e->frame[f], id);
     const char *kind = "spheres";
     if (bd->shape == HX_SHAPE_BOX) {
