@@ -43,6 +43,14 @@ static int load(const char *path, const char *const *sets, int nsets, hx_scenari
   return rc;
 }
 
+/* a scenario and the cascade made from it; 0, or -1 after a failed check */
+static int setup(const char *path, hx_scenario *sc, hx_cascade_cfg *cc)
+{
+  int ok = load(path, NULL, 0, sc) == 0 && hx_cascade_from_scenario(sc, cc) == 0;
+  CHECK(ok);
+  return ok ? 0 : -1;
+}
+
 /* rigid mass properties: mass m, inertia J about the CG at c, no rates */
 static void rigid(hx_massprops *mp, double m, const double J[9], const double c[3])
 {
@@ -367,12 +375,9 @@ static void level(hx_cascade_meas *m, hx_cascade_ref *r)
 static void test_antiwindup(void)
 {
   hx_scenario sc;
-  if (load(SCEN_BASE, NULL, 0, &sc) != 0) {
-    CHECK(0);
-    return;
-  }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
+  if (setup(SCEN_BASE, &sc, &cc) != 0)
+    return;
   /* the rotors' top speed 2 % above hover: little room for any moment */
   double w_hover = sqrt(cc.mass * cc.gravity / (cc.rotor.n * hx_rotor_kt(&cc.rotor)));
   cc.rotor.omega_max = 1.02 * w_hover;
@@ -463,12 +468,9 @@ static int command_ok(const hx_cascade_cfg *cc, const hx_cascade_out *out)
 static void test_nonfinite(void)
 {
   hx_scenario sc;
-  if (load(SCEN_BASE, NULL, 0, &sc) != 0) {
-    CHECK(0);
-    return;
-  }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
+  if (setup(SCEN_BASE, &sc, &cc) != 0)
+    return;
   cc.use_massprops = 1;
   hx_cascade_state st, before;
   hx_cascade_out out, good;
@@ -541,12 +543,9 @@ static void test_nonfinite(void)
 static void test_cascade_wrench(void)
 {
   hx_scenario sc;
-  if (load(SCEN_BASE, NULL, 0, &sc) != 0) {
-    CHECK(0);
-    return;
-  }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
+  if (setup(SCEN_BASE, &sc, &cc) != 0)
+    return;
   hx_cascade_state st;
   hx_cascade_out out;
   hx_cascade_meas m;
@@ -592,12 +591,9 @@ static void test_cascade_wrench(void)
 static void test_inversion(void)
 {
   hx_scenario sc;
-  if (load(SCEN_ARM, NULL, 0, &sc) != 0) {
-    CHECK(0);
-    return;
-  }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
+  if (setup(SCEN_ARM, &sc, &cc) != 0)
+    return;
   cc.ff_lead = 0;
   hx_plant_cfg pc = sc.plant;
   pc.rotor.tau_m = 0;
@@ -650,12 +646,9 @@ static void test_inversion(void)
 static void test_att_ff(void)
 {
   hx_scenario sc;
-  if (load(SCEN_BASE, NULL, 0, &sc) != 0) {
-    CHECK(0);
-    return;
-  }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
+  if (setup(SCEN_BASE, &sc, &cc) != 0)
+    return;
   for (int on = 0; on < 2; on++) {
     hx_cascade_state st;
     hx_cascade_out out;
@@ -679,12 +672,9 @@ static void test_att_ff(void)
 static void test_defaults(void)
 {
   hx_scenario sc;
-  if (load(SCEN_BASE, NULL, 0, &sc) != 0) {
-    CHECK(0);
-    return;
-  }
   hx_cascade_cfg cc;
-  CHECK(hx_cascade_from_scenario(&sc, &cc) == 0);
+  if (setup(SCEN_BASE, &sc, &cc) != 0)
+    return;
   double tau_a = 0.05 + 0.025, wr = 1 / (2 * tau_a), wa = wr / 3, wp = wa / 3;
   CHECK_NEAR(cc.period, 0.05, 1e-12);
   CHECK_NEAR(cc.bw_rate, wr, 1e-12);
