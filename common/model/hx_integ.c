@@ -196,18 +196,29 @@ hx_integ *hx_integ_create(const hx_integ_cfg *icfg, const hx_plant_cfg *pcfg, in
   return ig;
 }
 
+/* add CVODE's steps and right-hand sides since its counters read nst0 and nfe0 to the stats
+ * (a re-initialisation sets them to 0) */
+static void cvode_count(hx_integ *ig, long nst0, long nfe0)
+{
+  long nst = 0, nfe = 0;
+  CVodeGetNumSteps(ig->cvode_mem, &nst);
+  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe);
+  ig->stats.internal_steps += nst - nst0;
+  ig->stats.rhs_evals += nfe - nfe0;
+}
+
 /* CVODE over [t0, t0 + dt] from x into xs, first trying the step h0 (0: CVODE estimates it) */
 static int cvode_try(hx_integ *ig, double t0, double dt, const double *x, double h0)
 {
   double *y = N_VGetArrayPointer(ig->y), tout = t0 + dt;
   sunrealtype tret = t0;
-  long nfe = 0;
   int retval;
 
   memcpy(y, x, sizeof(double) * ig->nx);
   retval = CVodeReInit(ig->cvode_mem, t0, ig->y);
   if (check_retval(&retval, "CVodeReInit", 1, ig->msg, sizeof(ig->msg)))
     return -1;
+  ig->stats.reinits++;
   retval = CVodeSetStopTime(ig->cvode_mem, tout);
   if (check_retval(&retval, "CVodeSetStopTime", 1, ig->msg, sizeof(ig->msg)))
     return -1;
@@ -225,8 +236,7 @@ static int cvode_try(hx_integ *ig, double t0, double dt, const double *x, double
     if (tret < tout)
       retval = CVode(ig->cvode_mem, tout, ig->y, &tret, CV_NORMAL);
   }
-  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe);
-  ig->stats.rhs_evals += nfe;
+  cvode_count(ig, 0, 0);
   if (retval < 0) {
     ig->h_first = 0;
     /* the error handler has already written CVODE's own message */
@@ -262,12 +272,15 @@ static int cvode_restart(hx_integ *ig, double t0, double dt, const double *x)
  * CVODE's history stays valid: it starts where the last one ended, from the state it returned,
  * with the same rotor commands and held mass properties and, under the exact hold, a motion
  * whose start is the last one's end (angle, rate and acceleration) */
-static int cvode_continues(const hx_integ *ig, const hx_plant_input *in, double t0, const double *x)
+static int cvode_continues(const hx_integ *ig, const hx_plant_input *in, double t0, double dt,
+                           const double *x)
 {
   const hx_plant_input *p = &ig->cv_in;
   const hx_arm_motion *a = &p->motion, *b = &in->motion;
   size_t nj = sizeof(a->q0);
-  if (!ig->cv_live || t0 != ig->cv_t || memcmp(x, ig->cv_x, sizeof(double) * ig->nx) != 0 ||
+  /* the caller's t0 = k dt and the last step's t0 + dt differ by round-off */
+  if (!ig->cv_live || !(fabs(t0 - ig->cv_t) <= 1e-6 * dt) ||
+      memcmp(x, ig->cv_x, sizeof(double) * ig->nx) != 0 ||
       memcmp(in->omega_cmd, p->omega_cmd, sizeof(in->omega_cmd)) != 0 ||
       memcmp(in->f_ext, p->f_ext, sizeof(in->f_ext)) != 0 ||
       memcmp(in->m_ext, p->m_ext, sizeof(in->m_ext)) != 0 || in->arm != p->arm)
@@ -286,14 +299,14 @@ static int cvode_carry_on(hx_integ *ig, double t0, double dt)
 {
   double tout = t0 + dt;
   sunrealtype tret = t0;
-  long nfe0 = 0, nfe = 0;
+  long nst0 = 0, nfe0 = 0;
   int retval = CVodeSetStopTime(ig->cvode_mem, tout);
   if (check_retval(&retval, "CVodeSetStopTime", 1, ig->msg, sizeof(ig->msg)))
     return -1;
+  CVodeGetNumSteps(ig->cvode_mem, &nst0);
   CVodeGetNumRhsEvals(ig->cvode_mem, &nfe0);
   retval = CVode(ig->cvode_mem, tout, ig->y, &tret, CV_NORMAL);
-  CVodeGetNumRhsEvals(ig->cvode_mem, &nfe);
-  ig->stats.rhs_evals += nfe - nfe0;
+  cvode_count(ig, nst0, nfe0);
   if (retval < 0)
     return -1;
   memcpy(ig->xs, N_VGetArrayPointer(ig->y), sizeof(double) * ig->nx);
@@ -309,7 +322,7 @@ static int cvode_step(hx_integ *ig, const hx_plant_input *in, double t0, double 
                       const double *x)
 {
   int rc = -1;
-  if (cvode_continues(ig, in, t0, x)) {
+  if (cvode_continues(ig, in, t0, dt, x)) {
     rc = cvode_carry_on(ig, t0, dt);
     if (rc != 0)
       ig->msg[0] = '\0';
@@ -349,6 +362,7 @@ static int rk_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt,
   double *k1 = ig->k[0], *k2 = ig->k[1], *k3 = ig->k[2], *k4 = ig->k[3];
 
   memcpy(xs, x, sizeof(double) * n);
+  ig->stats.internal_steps += ns;
   for (int s = 0; s < ns; s++) {
     /* t from the step index, so that round-off does not accumulate over sub-steps */
     double t = t0 + s * h;

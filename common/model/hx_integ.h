@@ -28,6 +28,8 @@ typedef struct {
 typedef struct {
   long macro_steps;     /* macro steps taken */
   long rhs_evals;       /* right-hand-side evaluations */
+  long internal_steps;  /* CVODE: its own steps (RK: sub-steps) */
+  long reinits;         /* CVODE: re-initialisations (restarts at order 1) */
   long failures;        /* macro steps that failed (non-finite state, CVODE error) */
   double max_qnorm_err; /* largest |1 - |q|| seen before renormalising */
 } hx_integ_stats;
