@@ -27,7 +27,10 @@
  * whose start is the last step's end) it carries on with its history, which
  * is what lets the tolerance mean something over a run: at rtol 1e-10 on
  * hover-arm, restarting every 1 ms step ends 1.3e-7 m off a fine reference
- * after 10 s, carrying on 4.8e-8 m (tests/common/sim/test_coupling.c).
+ * after 10 s, carrying on 2.9e-9 m (tests/common/sim/test_coupling.c). Where
+ * it carries on, the commands held for a controller period, it takes about
+ * 1.2 internal steps and 1.3 right-hand sides per 1 ms step, against 8 and 16
+ * where it restarts at every step (tests/oracle, ORACLE_HOLD).
  *
  * RK2 is Heun's method (the paper's "Runge-Kutta 2, fixed step"), RK4 the
  * classic one; both take `substeps` equal steps per macro step.

@@ -11,8 +11,9 @@
  *
  * Both engines are driven open loop for 10 s from the scenario's start (its initial pose, the
  * hover trim when init.trim) by the same rotor speed commands: the hover trim plus small
- * sines, held over each 1 ms step, through the same first-order motor lag (solved exactly on
- * MuJoCo's side). On MuJoCo's side every right-hand side of its RK4 (a quarter of the step):
+ * sines, sampled at every step and held over it (ORACLE_HOLD=N: sampled every N steps and held
+ * over them, as a controller's commands are; `control`: the scenario's controller period),
+ * through the same first-order motor lag (solved exactly on MuJoCo's side). On MuJoCo's side every right-hand side of its RK4 (a quarter of the step):
  *   - the rotors: thrust k_T W^2 along -z_B at each hub, drag torque s_i k_Q W^2 about z_B;
  *   - drag as the project defines it: -k_t (v_c - wind) at the composite CG (v_c its
  *     velocity), -k_r w about it;
@@ -22,7 +23,9 @@
  *     that produce exactly those accelerations applied (no servo: a stiff one sags and goes
  *     unstable).
  * The plant runs as the co-simulation runs it (hx_plantsim: the scenario's integrator, the
- * arm's motion from hx_armsim). Compared at every step: the position of O and the attitude.
+ * arm's motion from hx_armsim). Compared at every step where the plant puts a state out (every
+ * step under the every-step drive; else each logged step and each command's start): the
+ * position of O and the attitude.
  * The errors at 1, 5 and 10 s and the largest over the run are printed; the test fails if the
  * largest exceeds 1 mm or 0.05 deg, or if the two engines disagree on
  * the composite CG at the start (a check of the model's construction). ORACLE_TRACE=1 prints
@@ -30,6 +33,11 @@
  * ORACLE_SUBSTEPS=S sets MuJoCo's steps per base step (default 4); ORACLE_TIME=1 also times each
  * engine's share of every step (the plant's hx_armsim_motion and hx_plantsim_step; MuJoCo's
  * steps with the driver's callback) and prints both rates and their ratio (tests/bench/engine).
+ * ORACLE_REF=1 also runs two references, hexsim's RK4 at dt/32 and MuJoCo's RK4 at dt/16, and
+ * prints how far each engine at its setting is from each (and the references from each other),
+ * so that the accuracy both rates are quoted at is measured against neither of them. What the
+ * plant's integrator did per step (internal steps, right-hand sides, re-initialisations) is
+ * printed in every case. The limits apply to the two engines at their settings alone.
  */
 #include <math.h>
 #include <stdio.h>
@@ -55,6 +63,16 @@ static int substeps(void)
   const char *s = getenv("ORACLE_SUBSTEPS");
   int n = s ? atoi(s) : SUBSTEPS_DEFAULT;
   return n >= 1 && n <= 64 ? n : SUBSTEPS_DEFAULT;
+}
+
+/* base steps each rotor command is held: ORACLE_HOLD, a number (1..1000000) or `control` (the
+ * scenario's controller period, as the co-simulation holds its commands); else 1: a new
+ * command at every step, the worst case for a multistep integrator, which restarts at each */
+static int hold_steps(const hx_scenario *sc)
+{
+  const char *s = getenv("ORACLE_HOLD");
+  long n = !s ? 1 : strcmp(s, "control") == 0 ? hx_scenario_hold(sc) : atol(s);
+  return n >= 1 && n <= 1000000 ? (int)n : 1;
 }
 
 /* monotonic time, s */
@@ -345,10 +363,11 @@ static int hinge_jump(const mjModel *m, mjData *d, oracle *o)
   return 0;
 }
 
-/* the open-loop commands over step k: the trim plus small sines, one frequency per rotor */
+/* the open-loop commands over step k: the trim plus small sines, one frequency per rotor,
+ * sampled at the step that starts k's hold (every step, or every ORACLE_HOLD steps) */
 static void commands(const hx_scenario *sc, const double *trim, int64_t k, double *cmd)
 {
-  double t = (double)k * sc->dt;
+  double t = (double)(k - k % hold_steps(sc)) * sc->dt;
   for (int i = 0; i < sc->plant.rotor.n; i++)
     cmd[i] = trim[i] * (1 + 0.01 * sin(2 * HX_PI * (0.3 + 0.13 * i) * t + i));
   hx_rotor_clamp(&sc->plant.rotor, cmd);
@@ -362,10 +381,191 @@ static double quat_angle(const double a[4], const double b[4])
   return 2 * atan2(sqrt(r[1] * r[1] + r[2] * r[2] + r[3] * r[3]), fabs(r[0]));
 }
 
+/* one MuJoCo instance of the model: its data and how many steps of it make a base step */
+typedef struct {
+  mjModel *m;                  /* the model (owned) */
+  mjData *d;                   /* its state (owned) */
+  int nsub;                    /* MuJoCo steps per base step */
+} mj_engine;
+
+/* the largest distance between two engines' O (m) and attitudes (deg) so far */
+typedef struct {
+  double pos;                  /* m */
+  double att;                  /* deg */
+} gap;
+
+/* take the distance between (O_a, q_a) and (O_b, q_b) into g; the position difference into dp */
+static void gap_take(gap *g, const double *pos_a, const double *q_a, const double *pos_b,
+                     const double *q_b, double dp[3], double *att)
+{
+  hx_v3_sub(dp, pos_a, pos_b);
+  *att = hx_rad2deg(quat_angle(q_a, q_b));
+  g->pos = fmax(g->pos, hx_v3_norm(dp));
+  g->att = fmax(g->att, *att);
+}
+
+/* the engine's copy of model m at nsub steps per base step dt, at the state of d; 0 or -1 */
+static int mj_engine_make(const mjModel *m, const mjData *d, double dt, int nsub, mj_engine *e)
+{
+  e->m = mj_copyModel(NULL, m);
+  e->d = e->m ? mj_makeData(e->m) : NULL;
+  if (!e->d)
+    return -1;
+  e->m->opt.timestep = dt / nsub;
+  e->nsub = nsub;
+  mj_copyData(e->d, e->m, d);
+  return 0;
+}
+
+/* MuJoCo over base step o->k (o's commands and rotor speeds at t_k); 0, or -1 */
+static int mj_engine_step(mj_engine *e, oracle *o)
+{
+  if (hinge_jump(e->m, e->d, o) < 0) {
+    fprintf(stderr, "oracle: singular mass matrix at step %lld\n", (long long)o->k);
+    return -1;
+  }
+  for (int s = 0; s < e->nsub; s++)
+    mj_step(e->m, e->d);
+  e->d->time = (double)(o->k + 1) * o->sc->dt;   /* no drift of MuJoCo's clock over the substeps */
+  return 0;
+}
+
+/* the plant over base step k under cmd (taken where a new command starts); st: its state at
+ * t_k+1 where the plant puts one out (for the next command or a logged step), else NULL; 0, or
+ * -1 with a message in err */
+static int plant_advance(const hx_scenario *sc, hx_plantsim *p, const hx_cmd_msg *cmd, int64_t k,
+                         hx_plantsim_out *out, const hx_vehicle_msg **st, char *err, size_t errlen)
+{
+  hx_arm_motion mo;
+  hx_armsim_motion(sc, k, &mo);
+  if (hx_plantsim_step(sc, p, cmd, &mo, out, err, errlen) < 0)
+    return -1;
+  /* the state at t_k+1: sent for the next command, or after the last step the final record */
+  *st = out->send_state ? &out->state : NULL;
+  for (int i = 0; i < out->n_records; i++)
+    if (out->record[i].step == k + 1)
+      *st = &out->record[i].state;
+  return 0;
+}
+
+/* a plant on scenario sc started as the co-simulation starts it; 0, or -1 with err */
+static int plant_begin(const hx_scenario *sc, hx_plantsim *p, hx_plantsim_out *out, char *err,
+                       size_t errlen)
+{
+  hx_arm_motion mo;
+  hx_armsim_motion(sc, 0, &mo);
+  if (hx_plantsim_init(sc, p, err, errlen) < 0)
+    return -1;
+  return hx_plantsim_start(sc, p, &mo, out, err, errlen);
+}
+
+/* what the plant's integrator did per base step, for the bench */
+static void print_integ_stats(const hx_scenario *sc, const hx_plantsim *p)
+{
+  const hx_integ_stats *is = hx_integ_get_stats(p->ig);
+  double n = is->macro_steps > 0 ? (double)is->macro_steps : 1;
+  printf("%s: integrator %s (rtol %g, atol %g): per 1 ms step %.3f internal steps, %.3f "
+         "right-hand sides, %.4f re-initialisations (%ld in %ld steps)\n", sc->name,
+         hx_integ_name(sc->integ.kind), sc->integ.rtol, sc->integ.atol,
+         (double)is->internal_steps / n, (double)is->rhs_evals / n, (double)is->reinits / n,
+         is->reinits, is->macro_steps);
+}
+
+/* the references of ORACLE_REF=1: hexsim RK4 at dt/REF_RK4_SUBSTEPS, MuJoCo RK4 at
+ * REF_MJ_SUBSTEPS steps per base step */
+#define REF_RK4_SUBSTEPS 32
+#define REF_MJ_SUBSTEPS 16
+typedef struct {
+  int on;                      /* 1: the references run */
+  hx_scenario sc;              /* the scenario with the reference integrator */
+  hx_plantsim p;               /* hexsim's reference */
+  mj_engine mj;                /* MuJoCo's reference */
+  gap hx_to_hx, mj_to_hx;      /* the engines at their settings against hexsim's reference */
+  gap hx_to_mj, mj_to_mj;      /* ... against MuJoCo's */
+  gap refs;                    /* the two references apart */
+} refs;
+
+/* set up both references for scenario file path with its settings; 0, or -1 */
+static int refs_begin(const char *path, const char **sets, int nsets, const mjModel *m,
+                      const mjData *d, refs *r)
+{
+  char err[512], kind[] = "integrator.kind=rk4", subs[64];
+  const char *rsets[20];
+  hx_plantsim_out out;
+  snprintf(subs, sizeof(subs), "integrator.substeps=%d", REF_RK4_SUBSTEPS);
+  memcpy(rsets, sets, sizeof(*sets) * (size_t)nsets);
+  rsets[nsets] = kind;
+  rsets[nsets + 1] = subs;
+  if (hx_scenario_load(path, rsets, nsets + 2, &r->sc, err, sizeof(err)) < 0 ||
+      plant_begin(&r->sc, &r->p, &out, err, sizeof(err)) < 0) {
+    fprintf(stderr, "oracle: reference: %s\n", err);
+    return -1;
+  }
+  if (mj_engine_make(m, d, r->sc.dt, REF_MJ_SUBSTEPS, &r->mj) < 0) {
+    fprintf(stderr, "oracle: reference: cannot copy the MuJoCo model\n");
+    return -1;
+  }
+  r->on = 1;
+  return 0;
+}
+
+/* both references over base step k (o: its commands), and every distance at t_k+1 from the
+ * engines' states (hexsim's st, MuJoCo's d); 0, or -1 */
+static int refs_step(refs *r, oracle *o, const hx_cmd_msg *cmd, const hx_vehicle_msg *st,
+                     const mjData *d)
+{
+  char err[512];
+  hx_plantsim_out out;
+  const hx_vehicle_msg *ref;
+  double dp[3], att, *mq = d->qpos, *rq = r->mj.d->qpos;
+  if (plant_advance(&r->sc, &r->p, cmd, o->k, &out, &ref, err, sizeof(err)) < 0) {
+    fprintf(stderr, "oracle: reference: %s\n", err);
+    return -1;
+  }
+  if (mj_engine_step(&r->mj, o) < 0)
+    return -1;
+  if (!st)
+    return 0;
+  if (!ref) {
+    fprintf(stderr, "oracle: reference: no state at step %lld\n", (long long)(o->k + 1));
+    return -1;
+  }
+  gap_take(&r->hx_to_hx, st->pos_o, st->quat, ref->pos_o, ref->quat, dp, &att);
+  gap_take(&r->mj_to_hx, mq, mq + 3, ref->pos_o, ref->quat, dp, &att);
+  gap_take(&r->hx_to_mj, st->pos_o, st->quat, rq, rq + 3, dp, &att);
+  gap_take(&r->mj_to_mj, mq, mq + 3, rq, rq + 3, dp, &att);
+  gap_take(&r->refs, ref->pos_o, ref->quat, rq, rq + 3, dp, &att);
+  return 0;
+}
+
+/* the accuracy of each engine at its setting against each reference */
+static void refs_print(const refs *r, const hx_scenario *sc, int nsub)
+{
+  const char *kind = hx_integ_name(sc->integ.kind);
+  printf("%s: accuracy against hexsim RK4 x%d: hexsim %s %.3e mm %.3e deg, MuJoCo RK4 x%d %.3e mm "
+         "%.3e deg\n", sc->name, REF_RK4_SUBSTEPS, kind, 1e3 * r->hx_to_hx.pos, r->hx_to_hx.att,
+         nsub, 1e3 * r->mj_to_hx.pos, r->mj_to_hx.att);
+  printf("%s: accuracy against MuJoCo RK4 x%d: hexsim %s %.3e mm %.3e deg, MuJoCo RK4 x%d %.3e mm "
+         "%.3e deg (the references %.3e mm %.3e deg apart)\n", sc->name, REF_MJ_SUBSTEPS, kind,
+         1e3 * r->hx_to_mj.pos, r->hx_to_mj.att, nsub, 1e3 * r->mj_to_mj.pos, r->mj_to_mj.att,
+         1e3 * r->refs.pos, r->refs.att);
+}
+
+/* free what the references hold */
+static void refs_free(refs *r)
+{
+  if (!r->on)
+    return;
+  hx_plantsim_free(&r->p);
+  mj_deleteData(r->mj.d);
+  mj_deleteModel(r->mj.m);
+}
+
 int main(int argc, char **argv)
 {
   static hx_scenario sc;
   static oracle o;
+  static refs ref;
   hx_plantsim p;
   hx_plantsim_out out;
   hx_arm_motion mo;
@@ -381,17 +581,13 @@ int main(int argc, char **argv)
   for (int i = 2; i < argc; i++)
     sets[nsets++] = argv[i];
   if (hx_scenario_load(argv[1], sets, nsets, &sc, err, sizeof(err)) < 0 ||
-      hx_plantsim_init(&sc, &p, err, sizeof(err)) < 0) {
+      plant_begin(&sc, &p, &out, err, sizeof(err)) < 0) {
     fprintf(stderr, "oracle: %s\n", err);
     return 1;
   }
 
-  /* the plant's start: the initial state, and the trim the commands are laid over */
+  /* the trim the commands are laid over */
   hx_armsim_motion(&sc, 0, &mo);
-  if (hx_plantsim_start(&sc, &p, &mo, &out, err, sizeof(err)) < 0) {
-    fprintf(stderr, "oracle: %s\n", err);
-    return 1;
-  }
   hx_armsim_massprops(&sc, 0, &mp0);
   if (hx_dyn_trim(&sc.plant, &mp0, trim_u, trim) < 0) {
     fprintf(stderr, "oracle: no hover trim\n");
@@ -416,6 +612,7 @@ int main(int argc, char **argv)
     return 1;
   }
   mjData *d = mj_makeData(m);
+  mj_engine mj = {m, d, substeps()};
   o.sc = &sc;
   o.air = mj_name2id(m, mjOBJ_BODY, "airframe");
   o.nj = sc.arm.n_joints;
@@ -438,52 +635,43 @@ int main(int argc, char **argv)
   cg_err = hx_v3_norm(c_w);
   printf("%s: composite CG at the start, MuJoCo - hexsim: %.2e m; mass %.6f kg (hexsim %.6f)\n",
          sc.name, cg_err, m->body_subtreemass[o.air], mp0.mass);
+  const char *want_ref = getenv("ORACLE_REF");
+  if (want_ref && atoi(want_ref) == 1 && refs_begin(argv[1], sets, nsets, m, d, &ref) < 0)
+    return 1;
 
-  double worst_pos = 0, worst_att = 0, t_hx = 0, t_mj = 0;   /* s, each engine's share */
-  int nsub = substeps();
+  gap worst = {0, 0};
+  double t_hx = 0, t_mj = 0;   /* s, each engine's share */
+  int hold = hold_steps(&sc);
   int fail = cg_err > 1e-9 || fabs(m->body_subtreemass[o.air] - mp0.mass) > 1e-9 * mp0.mass;
   for (int64_t k = 0; k < sc.steps; k++) {
     hx_cmd_msg cmd;
+    const hx_vehicle_msg *st;
     memset(&cmd, 0, sizeof(cmd));
     cmd.step = k;
-    cmd.hold_steps = 1;
+    cmd.hold_steps = hold;
     cmd.n_rotors = sc.plant.rotor.n;
     commands(&sc, trim, k, cmd.omega);
     double t0 = now_s();
-    hx_armsim_motion(&sc, k, &mo);
-    int failed = hx_plantsim_step(&sc, &p, &cmd, &mo, &out, err, sizeof(err)) < 0;
+    int failed = plant_advance(&sc, &p, &cmd, k, &out, &st, err, sizeof(err)) < 0;
     t_hx += now_s() - t0;
     if (failed) {
       fprintf(stderr, "oracle: %s\n", err);
       return 1;
     }
-    /* the state at t_k+1: sent for the next command, or after the last step the final record */
-    const hx_vehicle_msg *st = &out.state;
-    for (int i = 0; i < out.n_records; i++)
-      if (out.record[i].step == k + 1)
-        st = &out.record[i].state;
-    if (!out.send_state && st == &out.state) {
-      fprintf(stderr, "oracle: no state of step %lld\n", (long long)(k + 1));
-      return 1;
-    }
     o.k = k;
     memcpy(o.cmd, cmd.omega, sizeof(o.cmd));
     double t1 = now_s();
-    if (hinge_jump(m, d, &o) < 0) {
-      fprintf(stderr, "oracle: singular mass matrix at step %lld\n", (long long)k);
+    if (mj_engine_step(&mj, &o) < 0)
       return 1;
-    }
-    for (int s = 0; s < nsub; s++)
-      mj_step(m, d);
-    d->time = (double)(k + 1) * sc.dt;   /* no drift of MuJoCo's clock over the substeps */
-    rotor_speeds(&o, d->time, o.omega_k);
     t_mj += now_s() - t1;
+    if (ref.on && refs_step(&ref, &o, &cmd, st, d) < 0)
+      return 1;
+    rotor_speeds(&o, d->time, o.omega_k);
+    if (!st)
+      continue;
 
     double dp[3], att;
-    hx_v3_sub(dp, d->qpos, st->pos_o);
-    att = hx_rad2deg(quat_angle(d->qpos + 3, st->quat));
-    worst_pos = fmax(worst_pos, hx_v3_norm(dp));
-    worst_att = fmax(worst_att, att);
+    gap_take(&worst, d->qpos, d->qpos + 3, st->pos_o, st->quat, dp, &att);
     if (getenv("ORACLE_TRACE") && (k + 1) % 500 == 0)
       printf("  t %.1f: mujoco O %+.3f %+.3f %+.3f w %+.2f %+.2f %+.2f | hexsim O %+.3f %+.3f %+.3f w %+.2f %+.2f %+.2f; warnings %d %d %d\n",
              (double)(k + 1) * sc.dt, d->qpos[0], d->qpos[1], d->qpos[2], d->qvel[3], d->qvel[4], d->qvel[5],
@@ -492,17 +680,21 @@ int main(int argc, char **argv)
     if ((k + 1) % 1000 == 0 && ((k + 1) / 1000 == 1 || (k + 1) / 1000 == 5 || k + 1 == sc.steps))
       printf("%s: t = %4.1f s: |O_mujoco - O_hexsim| %.3e mm, attitude %.3e deg "
              "(largest so far %.3e mm, %.3e deg); O %+.2f %+.2f %+.2f m\n", sc.name,
-             (double)(k + 1) * sc.dt, 1e3 * hx_v3_norm(dp), att, 1e3 * worst_pos, worst_att,
+             (double)(k + 1) * sc.dt, 1e3 * hx_v3_norm(dp), att, 1e3 * worst.pos, worst.att,
              d->qpos[0], d->qpos[1], d->qpos[2]);
   }
-  fail |= !(worst_pos <= max_pos_m) || !(worst_att <= max_att_deg);
+  fail |= !(worst.pos <= max_pos_m) || !(worst.att <= max_att_deg);
   printf("%s: largest over %.0f s: %.3e mm (limit %.3g), %.3e deg (limit %.3g): %s\n", sc.name,
-         DURATION, 1e3 * worst_pos, 1e3 * max_pos_m, worst_att, max_att_deg, fail ? "FAIL" : "ok");
+         DURATION, 1e3 * worst.pos, 1e3 * max_pos_m, worst.att, max_att_deg, fail ? "FAIL" : "ok");
+  print_integ_stats(&sc, &p);
+  if (ref.on)
+    refs_print(&ref, &sc, mj.nsub);
   if (getenv("ORACLE_TIME"))
     printf("%s: timing: hexsim plant %.0f steps/s, MuJoCo RK4 x%d substeps (with the driver's "
-           "callback) %.0f steps/s, ratio hexsim/MuJoCo %.2f\n", sc.name, (double)sc.steps / t_hx,
-           nsub, (double)sc.steps / t_mj, t_mj / t_hx);
+           "callback) %.0f steps/s, ratio hexsim/MuJoCo %.2f (commands held %d steps)\n", sc.name,
+           (double)sc.steps / t_hx, mj.nsub, (double)sc.steps / t_mj, t_mj / t_hx, hold);
   mjcb_control = NULL;
+  refs_free(&ref);
   mj_deleteData(d);
   mj_deleteModel(m);
   hx_plantsim_free(&p);

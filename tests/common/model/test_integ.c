@@ -395,6 +395,19 @@ static void test_stats(void)
   /* at least one per macro step: the input is the same throughout, so after the first step
    * CVODE carries on with its history instead of restarting (a restart costs two or more) */
   CHECK(hx_integ_get_stats(ig)->rhs_evals >= 10);
+  CHECK(hx_integ_get_stats(ig)->internal_steps >= 10);
+  hx_integ_destroy(ig);
+
+  /* the caller's t0 = k dt is the last step's t0 + dt only to round-off (at about a third of
+   * the steps): CVODE carries on all the same, re-initialised once, at the start */
+  hx_dyn_init_state(&pc, &mp, p0, e0, NULL, x);
+  ig = integ(&pc, HX_INTEG_CVODE, 1e-8, 1);
+  for (int k = 0; k < 1000; k++)
+    CHECK(hx_integ_step(ig, &in, k * 1e-3, 1e-3, x) == 0);
+  printf("cvode, 1000 steps of the same input: %ld re-initialisations, %.2f internal steps and "
+         "%.2f right-hand sides a step\n", hx_integ_get_stats(ig)->reinits,
+         hx_integ_get_stats(ig)->internal_steps / 1000.0, hx_integ_get_stats(ig)->rhs_evals / 1000.0);
+  CHECK(hx_integ_get_stats(ig)->reinits == 1);
   hx_integ_destroy(ig);
 }
 
