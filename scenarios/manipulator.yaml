@@ -100,7 +100,7 @@ plant:
 
 integrator:
   kind: cvode
-  rtol: 1.0e-10                   # tight: CVODE restarts at every 1 ms step (docs/decisions.md)
+  rtol: 1.0e-10                   # tight; CVODE carries on between commands (docs/model.md §5.2)
   atol: 1.0e-12
   max_steps: 10000
 
