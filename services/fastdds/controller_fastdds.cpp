@@ -9,10 +9,13 @@
 // Participant "controller" of run ID (partition "hexsim.ID"): it reads RunParams and RunStatus,
 // acknowledges on StepAck, reads VehicleState and answers each state k with ActuatorCommand k,
 // held for controller.period steps. Threads: Fast DDS calls on_data_available on its receive
-// thread, which answers the state at once; the main thread watches the run every 100 ms.
+// thread, which answers the state at once, and the discovery and matching listeners on its
+// discovery thread; the main thread watches the run every 100 ms.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -24,6 +27,7 @@
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include <algorithm>
 #include <cctype>
@@ -32,8 +36,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -44,6 +50,7 @@
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::rtps::GUID_t;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
@@ -52,6 +59,7 @@ constexpr const char *kProg = "hexsim-controller-fastdds";
 constexpr double kNoteAge = 0.25;      // s, between two "present" acknowledgements that differ
 constexpr double kLinger = 2.0;        // s, a failed controller waits this long for the clock to get why
 constexpr int kDepthExtra = 8;         // stream writer history: W + 8 (docs/topics.md)
+constexpr const char *kRoleTag = "hexsim:";  // an endpoint's user data: this, then its participant's name
 enum { kExitOk = 0, kExitSetup = 1, kExitAbort = 2, kExitSignal = 3 };
 
 volatile std::sig_atomic_t g_stop = 0;   // set by SIGINT / SIGTERM
@@ -154,11 +162,14 @@ int parse(int argc, char **argv, Options &o)
 // the two QoS classes of docs/topics.md
 enum class Qos { State, Stream };
 
-// every endpoint's user data says whose it is, "hexsim:controller": the plant's start-up barrier
-// counts only the run's own peers among its matches (docs/protocol.md, Start-up barrier)
-std::vector<eprosima::fastrtps::rtps::octet> role_tag()
+// the user data of the endpoints of participant role, "hexsim:plant": a start-up barrier counts
+// only the run's own peers among its matches (docs/protocol.md, Start-up barrier)
+std::string role_tag(const std::string &role) { return kRoleTag + role; }
+
+// every endpoint of this controller says whose it is, "hexsim:controller"
+std::vector<eprosima::fastrtps::rtps::octet> own_tag()
 {
-  static const std::string tag = "hexsim:controller";
+  static const std::string tag = role_tag("controller");
   return std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end());
 }
 
@@ -180,7 +191,7 @@ fdds::DataReaderQos reader_qos(Qos cls)
   // RunParams carries the scenario, an unbounded string: samples grow as they need
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   q.data_sharing().off();
-  q.user_data().data_vec(role_tag());
+  q.user_data().data_vec(own_tag());
   return q;
 }
 
@@ -202,7 +213,7 @@ fdds::DataWriterQos writer_qos(Qos cls, int depth)
   }
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   q.data_sharing().off();
-  q.user_data().data_vec(role_tag());
+  q.user_data().data_vec(own_tag());
   return q;
 }
 
@@ -211,11 +222,38 @@ std::string bounded(const std::string &s, size_t max) { return s.substr(0, max);
 
 class Controller;
 
-// calls Controller::on_state for every VehicleState that arrives
+// calls Controller::on_state for every VehicleState that arrives, Controller::on_matched for every
+// VehicleState writer matched or lost
 class StateListener : public fdds::DataReaderListener {
 public:
   explicit StateListener(Controller &c) : c_(c) {}
   void on_data_available(fdds::DataReader *rd) override;
+  void on_subscription_matched(fdds::DataReader *rd, const fdds::SubscriptionMatchedStatus &st) override;
+
+private:
+  Controller &c_;
+};
+
+// calls Controller::on_matched for every ActuatorCommand reader matched or lost
+class CommandListener : public fdds::DataWriterListener {
+public:
+  explicit CommandListener(Controller &c) : c_(c) {}
+  void on_publication_matched(fdds::DataWriter *wr, const fdds::PublicationMatchedStatus &st) override;
+
+private:
+  Controller &c_;
+};
+
+// calls Controller::on_discovered for every remote reader and writer of the domain discovered,
+// changed or removed: Fast DDS 2.9 cannot list a writer's matched readers with their user data
+// (get_matched_subscription_data is unsupported), so the controller keeps the user data by GUID
+class DiscoveryListener : public fdds::DomainParticipantListener {
+public:
+  explicit DiscoveryListener(Controller &c) : c_(c) {}
+  void on_subscriber_discovery(fdds::DomainParticipant *pp,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo &&info) override;
+  void on_publisher_discovery(fdds::DomainParticipant *pp,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo &&info) override;
 
 private:
   Controller &c_;
@@ -224,7 +262,7 @@ private:
 // the controller: the protocol side (as svc_peer) and the law
 class Controller {
 public:
-  explicit Controller(const Options &o) : o_(o), listener_(*this) {}
+  explicit Controller(const Options &o) : o_(o), listener_(*this), cmd_listener_(*this), discovery_(*this) {}
   ~Controller();
   void setup_participant();
   void join_launch(unsigned long long instance);
@@ -233,17 +271,20 @@ public:
   int run();
   void finish();
   void on_state(fdds::DataReader *rd);
+  void on_matched(bool cmd, const fdds::InstanceHandle_t &remote, int change);
+  void on_discovered(const GUID_t &guid, const fdds::UserDataQosPolicy &user_data, bool removed);
   int exit_setup() const;
 
 private:
   fdds::Topic *topic(fdds::TypeSupport ts, const char *name);
   fdds::DataReader *reader(fdds::Topic *t, Qos cls, fdds::DataReaderListener *l);
-  fdds::DataWriter *writer(fdds::Topic *t, Qos cls, int depth);
+  fdds::DataWriter *writer(fdds::Topic *t, Qos cls, int depth, fdds::DataWriterListener *l);
   void ack(long long step, const std::string &error, const std::string &waiting);
   void fail(const std::string &why);
   void done(long long k);
   bool take_params(const hexsim::RunParams &rp, std::string &err);
   bool has_peer(const std::string &role) const;
+  bool matched_role(const std::set<GUID_t> &remote, const std::string &role) const;
   int look();
   void watch_status();
   static int matched(fdds::DataReader *rd);
@@ -251,7 +292,9 @@ private:
 
   const Options o_;
   StateListener listener_;
-  std::mutex lock_;                  // guards everything below (the listener runs on Fast DDS's thread)
+  CommandListener cmd_listener_;
+  DiscoveryListener discovery_;
+  std::mutex lock_;                  // guards everything below (the listeners run on Fast DDS's threads)
   fdds::DomainParticipant *pp_ = nullptr;
   fdds::Publisher *pub_ = nullptr;     // partition "hexsim.<run_id>"
   fdds::Subscriber *sub_ = nullptr;    // the same partition
@@ -275,9 +318,38 @@ private:
   bool failed_ = false, clock_gone_ = false, was_ready_ = false, finished_ = false;
   bool saw_clock_ = false;           // the RunStatus reader matched the clock once
   double last_progress_ = 0;         // monotonic s of the last step done or run progress seen
+
+  // the start-up barrier's books: whom the stream endpoints matched, and whose those are
+  std::set<GUID_t> cmd_matched_;     // remote readers the ActuatorCommand writer has matched
+  std::set<GUID_t> state_matched_;   // remote writers the VehicleState reader has matched
+  std::map<GUID_t, std::string> user_data_;  // user data of every remote endpoint discovered
 };
 
 void StateListener::on_data_available(fdds::DataReader *rd) { c_.on_state(rd); }
+
+void StateListener::on_subscription_matched(fdds::DataReader *, const fdds::SubscriptionMatchedStatus &st)
+{
+  c_.on_matched(false, st.last_publication_handle, st.current_count_change);
+}
+
+void CommandListener::on_publication_matched(fdds::DataWriter *, const fdds::PublicationMatchedStatus &st)
+{
+  c_.on_matched(true, st.last_subscription_handle, st.current_count_change);
+}
+
+void DiscoveryListener::on_subscriber_discovery(fdds::DomainParticipant *,
+                                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo &&info)
+{
+  c_.on_discovered(info.info.guid(), info.info.m_qos.m_userData,
+                   info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::REMOVED_READER);
+}
+
+void DiscoveryListener::on_publisher_discovery(fdds::DomainParticipant *,
+                                               eprosima::fastrtps::rtps::WriterDiscoveryInfo &&info)
+{
+  c_.on_discovered(info.info.guid(), info.info.m_qos.m_userData,
+                   info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::REMOVED_WRITER);
+}
 
 Controller::~Controller()
 {
@@ -292,8 +364,11 @@ void Controller::setup_participant()
   auto *f = fdds::DomainParticipantFactory::get_instance();
   if (f->load_XML_profiles_file(o_.profile) != ReturnCode_t::RETCODE_OK)
     fatal("cannot load the Fast DDS profile " + o_.profile);
-  // only this profile's transports: a participant made without it would use every interface
-  pp_ = f->create_participant_with_profile(o_.domain, "hexsim_loopback");
+  // only this profile's transports: a participant made without it would use every interface.
+  // Its listener takes the discovery callbacks only (no status: with one, it would take every
+  // reader's data as on_data_on_readers, before the readers' own listeners)
+  pp_ = f->create_participant_with_profile(o_.domain, "hexsim_loopback", &discovery_,
+                                           fdds::StatusMask::none());
   if (!pp_)
     fatal("no participant on domain " + std::to_string(o_.domain) + " with profile hexsim_loopback of " +
           o_.profile);
@@ -327,7 +402,7 @@ void Controller::join_launch(unsigned long long instance)
   rd_status_ = reader(topic(fdds::TypeSupport(new hexsim::RunStatusPubSubType()), "hexsim_RunStatus"),
                       Qos::State, nullptr);
   wr_ack_ = writer(topic(fdds::TypeSupport(new hexsim::StepAckPubSubType()), "hexsim_StepAck_controller"),
-                   Qos::State, 1);
+                   Qos::State, 1, nullptr);
 }
 
 fdds::Topic *Controller::topic(fdds::TypeSupport ts, const char *name)
@@ -349,9 +424,9 @@ fdds::DataReader *Controller::reader(fdds::Topic *t, Qos cls, fdds::DataReaderLi
   return rd;
 }
 
-fdds::DataWriter *Controller::writer(fdds::Topic *t, Qos cls, int depth)
+fdds::DataWriter *Controller::writer(fdds::Topic *t, Qos cls, int depth, fdds::DataWriterListener *l)
 {
-  fdds::DataWriter *wr = pub_->create_datawriter(t, writer_qos(cls, depth));
+  fdds::DataWriter *wr = pub_->create_datawriter(t, writer_qos(cls, depth), l);
   if (!wr)
     fatal("cannot create the writer of " + t->get_name());
   return wr;
@@ -398,6 +473,45 @@ void Controller::done(long long k)
 bool Controller::has_peer(const std::string &role) const
 {
   return std::find(peers_.begin(), peers_.end(), role) != peers_.end();
+}
+
+// true if one of the remote endpoints matched carries participant role's tag (lock held). The
+// match count is not enough: any reader in the partition (a monitoring tool, a stranger) counts
+// in a writer's matches, and a writer that took it for the plant's would be "ready" before it
+// knows the plant's reader; the command it writes then never reaches the plant (volatile), and
+// the run stalls at step 0
+bool Controller::matched_role(const std::set<GUID_t> &remote, const std::string &role) const
+{
+  const std::string want = role_tag(role);
+  return std::any_of(remote.begin(), remote.end(), [&](const GUID_t &g) {
+    auto it = user_data_.find(g);
+    return it != user_data_.end() && it->second == want;
+  });
+}
+
+// a remote endpoint of a stream endpoint matched (change > 0) or lost (change < 0); Fast DDS's
+// discovery thread. Its handle is made from its GUID
+void Controller::on_matched(bool cmd, const fdds::InstanceHandle_t &remote, int change)
+{
+  std::lock_guard<std::mutex> g(lock_);
+  std::set<GUID_t> &books = cmd ? cmd_matched_ : state_matched_;
+  const GUID_t guid = eprosima::fastrtps::rtps::iHandle2GUID(remote);
+  if (change > 0)
+    books.insert(guid);
+  else if (change < 0)
+    books.erase(guid);
+}
+
+// a remote endpoint discovered, changed or removed: keep its user data (Fast DDS's discovery thread)
+void Controller::on_discovered(const GUID_t &guid, const fdds::UserDataQosPolicy &user_data, bool removed)
+{
+  std::lock_guard<std::mutex> g(lock_);
+  if (removed) {
+    user_data_.erase(guid);
+    return;
+  }
+  const std::vector<eprosima::fastrtps::rtps::octet> &v = user_data.data_vec();
+  user_data_[guid] = std::string(v.begin(), v.end());
 }
 
 // copy what this controller needs out of RunParams; false with the reason in err
@@ -464,6 +578,8 @@ int Controller::get_params()
   return -1;
 }
 
+// the current match count (not for the stream endpoints: reading the status clears the change
+// their listeners take)
 int Controller::matched(fdds::DataReader *rd)
 {
   fdds::SubscriptionMatchedStatus st;
@@ -476,14 +592,14 @@ int Controller::matched(fdds::DataWriter *wr)
   return wr->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK ? st.current_count : -1;
 }
 
-// the data endpoints, matched with the plant both ways before "ready" (the start-up barrier)
+// the data endpoints, matched with the plant's own both ways before "ready" (the start-up barrier)
 int Controller::get_ready()
 {
   wr_cmd_ = writer(topic(fdds::TypeSupport(new hexsim::ActuatorCommandPubSubType()), "hexsim_ActuatorCommand"),
-                   Qos::Stream, window_ + kDepthExtra);
+                   Qos::Stream, window_ + kDepthExtra, &cmd_listener_);
   rd_state_ = reader(topic(fdds::TypeSupport(new hexsim::VehicleStatePubSubType()), "hexsim_VehicleState"),
                      Qos::Stream, &listener_);
-  const int need = has_peer("plant") ? 1 : 0;
+  const bool need = has_peer("plant");
   const double t_end = now() + o_.startup_timeout;
   double t_sent = 0;
   std::string sent;
@@ -495,7 +611,8 @@ int Controller::get_ready()
         log("run " + o_.run_id + " aborted before it started: " + reason_);
         return -1;
       }
-      bool ok_cmd = matched(wr_cmd_) >= need, ok_state = matched(rd_state_) >= need;
+      bool ok_cmd = !need || matched_role(cmd_matched_, "plant");
+      bool ok_state = !need || matched_role(state_matched_, "plant");
       if (ok_cmd && ok_state) {
         was_ready_ = true;
         last_progress_ = now();

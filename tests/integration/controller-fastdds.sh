@@ -7,8 +7,16 @@
 # stays finite and holds the hover. Then, in a long run, the controller binds no socket outside
 # 127.0.0.1, and a SIGKILL of it aborts the run naming the controller (its liveliness reaches
 # Cyclone).
+# All of it with a passive stranger in the runs' partitions (tests/integration/lurker --writers:
+# a reader and a writer of every stream topic, as a bridge has): the controller's start-up
+# barrier counts only the plant's own endpoints (their user data `hexsim:plant`), not matches.
+# Deterministic: with the lurker there and no plant, the controller still waits for the plant
+# (the clock's start-up abort says so); a barrier counting matches has it ready at once.
+# The domain is $CONTROLLER_FASTDDS_DOMAIN (default 0); the lurker reads only this test's run ids.
 # Skips (77) when the controller is not built (no Fast DDS or fastddsgen: scripts/install-deps).
 source "$(dirname "$0")/lib.sh"
+: "${LURKER:?LURKER must name tests/integration/lurker}"
+DOMAIN=${CONTROLLER_FASTDDS_DOMAIN:-0}
 
 if [ -z "${FASTDDS_CONTROLLER:-}" ] || [ ! -x "$FASTDDS_CONTROLLER" ]; then
   echo "SKIP: hexsim-controller-fastdds is not built (needs libfastrtps-dev, fastddsgen and a C++ compiler: scripts/install-deps)"
@@ -37,10 +45,38 @@ controller_pid() {
   done
 }
 
+# ---- the lurker: in every run of this test from here on
+"$LURKER" --writers --run-id "t$$-" --domain "$DOMAIN" > "$TMP/lurker.out" 2> "$TMP/lurker.err" &
+lurker_pid=$!
+STARTED_PIDS+=("$lurker_pid")
+for _ in $(seq 1 200); do
+  grep -q '^ready' "$TMP/lurker.out" && break
+  sleep 0.05
+done
+grep -q '^ready' "$TMP/lurker.out" || { fail "the lurker did not start: $(cat "$TMP/lurker.err")"; finish; }
+
+# ---- no plant: the lurker's endpoints must not stand in for the plant's. The clock's barrier
+# (6 s) ends before the controller's own start-up bound (20 s), so its message says whom the
+# controller waits for
+id=$(run_id noplant)
+"$FASTDDS_CONTROLLER" --run-id "$id" --domain "$DOMAIN" --startup-timeout 20 > "$TMP/noplant-ctl.log" 2>&1 &
+ctl=$!
+STARTED_PIDS+=("$ctl")
+"$HEXSIM" run "${args[@]}" --only clock --startup-timeout 6 --domain "$DOMAIN" --run-id "$id" \
+  --out "$TMP/noplant" > "$TMP/noplant.out" 2> "$TMP/noplant.err"
+rc=$?
+wait "$ctl"
+grep -m1 "not ready" "$TMP/noplant.err"
+[ "$rc" -ne 0 ] || fail "a run without a plant exited 0"
+grep -q "controller waits for plant" "$TMP/noplant.err" ||
+  { fail "the Fast DDS controller did not wait for the plant: it took the lurker's endpoints for the plant's"
+    tail -3 "$TMP/noplant.err" >&2; cat "$TMP/noplant-ctl.log" >&2; }
+check_no_leftovers "$id"
+
 # ---- the run completes
 id=$(run_id fastdds)
 out=$TMP/fastdds
-"$HEXSIM" run "${args[@]}" --run-id "$id" --out "$out" --controller-cmd "$FASTDDS_CONTROLLER" \
+"$HEXSIM" run "${args[@]}" --domain "$DOMAIN" --run-id "$id" --out "$out" --controller-cmd "$FASTDDS_CONTROLLER" \
   > "$TMP/stdout" 2> "$TMP/stderr" &
 run=$!
 STARTED_PIDS+=("$run")
@@ -89,7 +125,8 @@ awk -F, -v ref=$REF -v emax=$ALT_MAX_ERR -v tmax=$TILT_MAX '
 # ---- a long run: the controller's sockets while it runs, then a SIGKILL of it aborts the run
 id=$(run_id fastdds-kill)
 out=$TMP/kill
-"$HEXSIM" run scenarios/hover-arm.yaml --no-report --set run.duration=600 --run-id "$id" --out "$out" \
+"$HEXSIM" run scenarios/hover-arm.yaml --no-report --set run.duration=600 --domain "$DOMAIN" \
+  --run-id "$id" --out "$out" \
   --controller-cmd "$FASTDDS_CONTROLLER" > "$TMP/kill.stdout" 2> "$TMP/kill.stderr" &
 run=$!
 STARTED_PIDS+=("$run")
@@ -123,4 +160,9 @@ else
     fail "the abort does not say the controller is gone"
   check_no_leftovers "$id"
 fi
+kill -TERM "$lurker_pid"
+wait "$lurker_pid"
+samples=$(awk '$1 == "samples" { print $2 }' "$TMP/lurker.out")
+echo "the lurker took ${samples:-no} samples"
+[ "${samples:-0}" -gt 0 ] || fail "the lurker took no sample: it was not in the runs' partitions"
 finish

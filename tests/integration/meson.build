@@ -15,11 +15,6 @@ test('inprocess-identical', find_program('inprocess-identical.sh'), suite : 'int
   is_parallel : false, timeout : 300, env : ['HEXSIM=' + hexsim.full_path()],
   depends : [hexsim] + service_targets)
 
-# A controller on another DDS implementation (services/fastdds): skips when it is not built.
-test('controller-fastdds', find_program('controller-fastdds.sh'), suite : 'integration',
-  is_parallel : false, timeout : 300,
-  env : ['HEXSIM=' + hexsim.full_path(), 'FASTDDS_CONTROLLER=' + fastdds_controller_path],
-  depends : [hexsim] + service_targets + fastdds_targets)
 # A stranger writing ActuatorCommands into a run (security off): validation and source pinning.
 rogue = executable('rogue', 'rogue.c', dependencies : svc_dep)
 test('rogue-publisher', find_program('rogue-publisher.sh'), suite : 'integration',
@@ -28,6 +23,13 @@ test('rogue-publisher', find_program('rogue-publisher.sh'), suite : 'integration
   depends : [hexsim, rogue] + service_targets)
 # A passive extra reader of every run's stream topics (startup-stall.sh, tests/bench/startup).
 lurker = executable('lurker', 'lurker.c', dependencies : svc_dep)
+# A controller on another DDS implementation (services/fastdds), with the lurker in its runs:
+# skips when it is not built.
+test('controller-fastdds', find_program('controller-fastdds.sh'), suite : 'integration',
+  is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path(), 'FASTDDS_CONTROLLER=' + fastdds_controller_path,
+         'LURKER=' + lurker.full_path()],
+  depends : [hexsim, lurker] + service_targets + fastdds_targets)
 test('startup-stall', find_program('startup-stall.sh'), suite : 'integration',
   is_parallel : false, timeout : 300,
   env : ['HEXSIM=' + hexsim.full_path(), 'LURKER=' + lurker.full_path()],
