@@ -15,7 +15,6 @@
 # The domain is $CONTROLLER_FASTDDS_DOMAIN (default 0); the lurker reads only this test's run ids.
 # Skips (77) when the controller is not built (no Fast DDS or fastddsgen: scripts/install-deps).
 source "$(dirname "$0")/lib.sh"
-: "${LURKER:?LURKER must name tests/integration/lurker}"
 DOMAIN=${CONTROLLER_FASTDDS_DOMAIN:-0}
 
 if [ -z "${FASTDDS_CONTROLLER:-}" ] || [ ! -x "$FASTDDS_CONTROLLER" ]; then
@@ -46,14 +45,7 @@ controller_pid() {
 }
 
 # ---- the lurker: in every run of this test from here on
-"$LURKER" --writers --run-id "t$$-" --domain "$DOMAIN" > "$TMP/lurker.out" 2> "$TMP/lurker.err" &
-lurker_pid=$!
-STARTED_PIDS+=("$lurker_pid")
-for _ in $(seq 1 200); do
-  grep -q '^ready' "$TMP/lurker.out" && break
-  sleep 0.05
-done
-grep -q '^ready' "$TMP/lurker.out" || { fail "the lurker did not start: $(cat "$TMP/lurker.err")"; finish; }
+lurker_start --writers --run-id "t$$-" --domain "$DOMAIN" || finish
 
 # ---- no plant: the lurker's endpoints must not stand in for the plant's. The clock's barrier
 # (6 s) ends before the controller's own start-up bound (20 s), so its message says whom the
@@ -160,9 +152,5 @@ else
     fail "the abort does not say the controller is gone"
   check_no_leftovers "$id"
 fi
-kill -TERM "$lurker_pid"
-wait "$lurker_pid"
-samples=$(awk '$1 == "samples" { print $2 }' "$TMP/lurker.out")
-echo "the lurker took ${samples:-no} samples"
-[ "${samples:-0}" -gt 0 ] || fail "the lurker took no sample: it was not in the runs' partitions"
+lurker_stop
 finish

@@ -113,3 +113,29 @@ start_run() {
 now() {
   date +%s.%N
 }
+
+# start $LURKER (tests/integration/lurker, a passive stranger in the runs' partitions) with
+# arguments "$@" and wait (bounded, 10 s) until its endpoints exist; its pid in LURKER_PID.
+# Fails and returns 1 if it did not start
+lurker_start() {
+  : "${LURKER:?LURKER must name tests/integration/lurker}"
+  "$LURKER" "$@" > "$TMP/lurker.out" 2> "$TMP/lurker.err" &
+  LURKER_PID=$!
+  STARTED_PIDS+=("$LURKER_PID")
+  for _ in $(seq 1 200); do
+    grep -q '^ready' "$TMP/lurker.out" && return 0
+    sleep 0.05
+  done
+  fail "the lurker did not start: $(cat "$TMP/lurker.err")"
+  return 1
+}
+
+# stop the lurker of lurker_start; fail unless it took samples (it was in the runs' partitions)
+lurker_stop() {
+  local samples
+  kill -TERM "$LURKER_PID"
+  wait "$LURKER_PID"
+  samples=$(awk '$1 == "samples" { print $2 }' "$TMP/lurker.out")
+  echo "the lurker took ${samples:-no} samples"
+  [ "${samples:-0}" -gt 0 ] || fail "the lurker took no sample: it was not in the runs' partitions"
+}

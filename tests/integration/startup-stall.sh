@@ -15,14 +15,7 @@ source "$(dirname "$0")/lib.sh"
 DOMAIN=${STARTUP_STALL_DOMAIN:-0}
 RUNS=${STARTUP_STALL_RUNS:-20}
 
-"$LURKER" --run-id "t$$-" --domain "$DOMAIN" > "$TMP/lurker.out" 2> "$TMP/lurker.err" &
-lurker_pid=$!
-STARTED_PIDS+=("$lurker_pid")
-for _ in $(seq 1 200); do
-  grep -q '^ready' "$TMP/lurker.out" && break
-  sleep 0.05
-done
-grep -q '^ready' "$TMP/lurker.out" || { fail "the lurker did not start: $(cat "$TMP/lurker.err")"; finish; }
+lurker_start --run-id "t$$-" --domain "$DOMAIN" || finish
 
 # 1. no logger: the lurker's readers must not stand in for it. The clock's barrier (6 s) ends
 # before the services' own start-up bound (20 s), so its message says whom each one waits for
@@ -60,9 +53,5 @@ for i in $(seq 1 "$RUNS"); do
   fi
 done
 echo "$ok of $RUNS short runs with a passive extra reader completed"
-kill -TERM "$lurker_pid"
-wait "$lurker_pid"
-samples=$(awk '$1 == "samples" { print $2 }' "$TMP/lurker.out")
-echo "the lurker took ${samples:-no} samples"
-[ "${samples:-0}" -gt 0 ] || fail "the lurker took no sample: it was not in the runs' partitions"
+lurker_stop
 finish
