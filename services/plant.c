@@ -232,9 +232,11 @@ static void plant_on_cmd(dds_entity_t rd, void *arg)
   plant *p = arg;
   hexsim_ActuatorCommand buf[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
-  int n;
+  int n = SVC_TAKE_MAX;
   svc_peer_lock(&p->peer);
-  while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
+  /* a take that returned fewer than it could emptied the reader: no second, empty one on the
+   * step's critical path (a sample stored after it calls this listener again, svc_dds.h) */
+  while (n == SVC_TAKE_MAX && (n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++) {
       hx_cmd_msg cmd;
       int slot;

@@ -10,19 +10,29 @@
 
 #define SVC_CTL_MAX_OPTS 8   /* service options one controller takes */
 
-/* answer state st with the controller's command and write it (lock held); 0 or -1. The arm's
- * mass properties of step k are computed here by hx_armsim_massprops (those at t_k of the motion
- * the arm sends as ArmMotion; the arm's motion is prescribed by the scenario), rather than read
- * from that topic: the start-up barrier makes only the arm's writer match the plant */
+/* the arm's mass properties at t_k into c->mp, unless they are there already (lock held). They
+ * are hx_armsim_massprops' (those at t_k of the motion the arm sends as ArmMotion; the arm's
+ * motion is prescribed by the scenario), rather than read from that topic: the start-up barrier
+ * makes only the arm's writer match the plant. They depend on k alone, so the controller computes
+ * those of its next update once it has written a command, while the plant integrates, instead
+ * of between the state and the command, on the step's critical path */
+static void svc_ctl_massprops(svc_ctl *c, int64_t k)
+{
+  if (c->mp_step == k)
+    return;
+  hx_armsim_massprops(&c->peer.sc, k, &c->mp);
+  c->mp_step = k;
+}
+
+/* answer state st with the controller's command and write it (lock held); 0 or -1 */
 static int svc_ctl_answer(svc_ctl *c, const hx_vehicle_msg *st)
 {
   hexsim_ActuatorCommand s;
   hx_cmd_msg cmd;
-  hx_massprops mp;
   char err[256];
   dds_return_t rc;
-  hx_armsim_massprops(&c->peer.sc, st->step, &mp);
-  if (hx_ctl_step(&c->ctl, &c->peer.sc, st, &mp, &cmd, err, sizeof(err)) < 0) {
+  svc_ctl_massprops(c, st->step);
+  if (hx_ctl_step(&c->ctl, &c->peer.sc, st, &c->mp, &cmd, err, sizeof(err)) < 0) {
     svc_peer_fail(&c->peer, "%s", err);
     return -1;
   }
@@ -49,15 +59,16 @@ static void svc_ctl_pump(void *arg)
     svc_peer_wait_for(&c->peer, "plant", "VehicleState", next);
 }
 
-/* listener: VehicleState samples, exactly the steps the controller answers */
+/* listener: VehicleState samples, exactly the steps the controller answers. The mass
+ * properties of the next update are computed after the command is out (svc_ctl_massprops) */
 static void svc_ctl_on_state(dds_entity_t rd, void *arg)
 {
   svc_ctl *c = arg;
   hexsim_VehicleState buf[SVC_TAKE_MAX];
   dds_sample_info_t info[SVC_TAKE_MAX];
-  int n;
+  int n = SVC_TAKE_MAX;
   svc_peer_lock(&c->peer);
-  while ((n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
+  while (n == SVC_TAKE_MAX && (n = svc_take(rd, buf, sizeof(buf[0]), SVC_TAKE_MAX, info)) > 0)
     for (int i = 0; i < n; i++) {
       hx_vehicle_msg st;
       /* validated (run, numbers, step, writer) and counted; a rejected state is not answered */
@@ -68,8 +79,11 @@ static void svc_ctl_on_state(dds_entity_t rd, void *arg)
         break;
       svc_ctl_pump(c);
     }
-  if (svc_peer_live(&c->peer))
+  if (svc_peer_live(&c->peer)) {
     svc_ctl_pump(c);
+    if (c->ctl.next < c->peer.steps)
+      svc_ctl_massprops(c, c->ctl.next);
+  }
   svc_peer_unlock(&c->peer);
 }
 
@@ -154,6 +168,7 @@ int svc_ctl_main(int argc, char **argv, const char *name, const char *what, cons
   if (!c)
     return SVC_EXIT_SETUP;
   c->last = -1;
+  c->mp_step = -1;
   svc_peer_init(&c->peer, &a, "controller", 0, svc_ctl_pump, c);
   if (svc_peer_params(&c->peer) < 0) {
     r = svc_peer_exit_setup(&c->peer);

@@ -30,6 +30,8 @@ typedef struct {
   hx_ctl ctl;              /* the controller: its table entry, state and schedule */
   int64_t last;            /* step of the last state answered, -1 before */
   svc_pin pin_state;       /* the plant's VehicleState writer */
+  int64_t mp_step;         /* step whose arm mass properties `mp` holds, -1: none */
+  hx_massprops mp;         /* the arm's mass properties at t_mp_step, computed ahead */
 } svc_ctl;
 
 /* the whole controller process of the table's entry `name`: arguments (the standard service

@@ -54,7 +54,10 @@ dds_entity_t svc_writer_of(const svc_args *a, dds_entity_t pp, const dds_topic_d
 #define SVC_DEPTH(window) ((window) + 8)
 /* listener calling fn(reader, arg) on data available (caller deletes it) */
 dds_listener_t *svc_data_listener(dds_on_data_available_fn fn, void *arg);
-/* take up to max samples into buf (elements of elem_size bytes, fixed-size types only) */
+/* take up to max samples into buf (elements of elem_size bytes, fixed-size types only). A
+ * listener may stop once a take returned fewer than max: Cyclone calls a reader's data-available
+ * listener once for every sample it stores, after storing it, and one call at a time, so a
+ * sample stored after that take calls the listener again */
 int svc_take(dds_entity_t rd, void *buf, size_t elem_size, int max, dds_sample_info_t *info);
 /* take up to SVC_TAKE_MAX samples on loan into ptr (types with sequences); hand them back with
  * dds_return_loan(rd, ptr, n) */
