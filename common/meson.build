@@ -2,9 +2,10 @@
 # layer, each exporting a dependency that carries the layers below it, so a test links only
 # what it exercises; hxcommon_dep carries them all. Layers, bottom up:
 #   kin -> model -> signal -> laws -> yaml -> scenario -> sim -> ctl -> cosim -> study; ident on kin;
-#   install (version, commit, where files are) below sim, export (MCAP) on its own.
-foreach layer : ['install', 'kin', 'model', 'signal', 'laws', 'yaml', 'scenario', 'sim', 'ctl',
-                 'cosim', 'ident', 'study', 'export']
+#   install (version, commit, where files are) below sim, export (MCAP) on its own; fmt (numbers
+#   as text, printf's "%.17g" made fast) at the very bottom, below sim.
+foreach layer : ['fmt', 'install', 'kin', 'model', 'signal', 'laws', 'yaml', 'scenario', 'sim',
+                 'ctl', 'cosim', 'ident', 'study', 'export']
   subdir(layer)
 endforeach
 

@@ -1,6 +1,7 @@
 # Unit tests of common/ (in process, no DDS): one folder per library, as in common/, each test
 # linked with the library it exercises (and so with the layers below it).
 unit_tests = {
+  'fmt' : {'fmt' : [hx_fmt_dep, m_dep]},
   'kin' : {'math' : hx_kin_dep, 'arm' : hx_kin_dep, 'quad' : hx_kin_dep},
   'model' : {'rotor' : hx_model_dep, 'dyn' : hx_model_dep, 'integ' : hx_model_dep,
             'wind' : hx_scen_dep},
