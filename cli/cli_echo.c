@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "cli_proc.h"
 #include "hexsim.h"
+#include "hx_fmt.h"
 #include "svc_args.h"
 #include "svc_dds.h"
 
@@ -64,14 +65,25 @@ static void ln_name(line_out *o, const char *name)
   o->n++;
 }
 
+/* a number (null / nan when not finite): %.17g in JSON, %.6g for reading */
+static void ln_value(const line_out *o, double v)
+{
+  char s[HX_FMT_G17_MAX];
+  if (!isfinite(v))
+    fputs(o->json ? "null" : "nan", stdout);
+  else if (!o->json)
+    printf("%.6g", v);
+  else {
+    hx_fmt_g17(s, sizeof(s), v);
+    fputs(s, stdout);
+  }
+}
+
 /* a number field (null / nan when not finite) */
 static void ln_num(line_out *o, const char *name, double v)
 {
   ln_name(o, name);
-  if (!isfinite(v))
-    printf(o->json ? "null" : "nan");
-  else
-    printf(o->json ? "%.17g" : "%.6g", v);
+  ln_value(o, v);
 }
 
 /* an integer field */
@@ -89,10 +101,7 @@ static void ln_arr(line_out *o, const char *name, const double *v, int n)
   for (int i = 0; i < n; i++) {
     if (i)
       putchar(',');
-    if (!isfinite(v[i]))
-      printf(o->json ? "null" : "nan");
-    else
-      printf(o->json ? "%.17g" : "%.6g", v[i]);
+    ln_value(o, v[i]);
   }
   putchar(']');
 }

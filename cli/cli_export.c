@@ -12,6 +12,7 @@
  */
 #include "cli.h"
 #include "cli_table.h"
+#include "hx_fmt.h"
 #include "hx_install.h"
 #include "hx_mcap.h"
 #include "hx_math.h"
@@ -61,9 +62,11 @@ static void jt(jtext *j, const char *fmt, ...)
 /* append a number (null when not finite) */
 static void jnum(jtext *j, double v)
 {
-  if (isfinite(v))
-    jt(j, "%.17g", v);
-  else
+  char s[HX_FMT_G17_MAX];
+  if (isfinite(v)) {
+    hx_fmt_g17(s, sizeof(s), v);  /* printf's %.17g, byte for byte, at a fraction of its cost */
+    jt(j, "%s", s);
+  } else
     jt(j, "null");
 }
 

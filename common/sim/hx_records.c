@@ -1,5 +1,6 @@
 /* hx_records: the files of a run (see the header). */
 #include "hx_records.h"
+#include "hx_fmt.h"
 #include "hx_install.h"
 
 #include <errno.h>
@@ -14,10 +15,13 @@
 
 /* ---- rows ---- */
 
-/* append a number: %.17g gives back the exact double */
+/* append a number: %.17g gives back the exact double (hx_fmt_g17: the same text, without
+ * printf's cost at every logged step) */
 static void row_num(hx_row *r, double v)
 {
-  r->n += (size_t)snprintf(r->s + r->n, HX_ROW_MAX - r->n, r->n ? ",%.17g" : "%.17g", v);
+  if (r->n && r->n < HX_ROW_MAX)
+    r->s[r->n++] = ',';
+  r->n += (size_t)hx_fmt_g17(r->s + r->n, HX_ROW_MAX - r->n, v);
 }
 
 /* append an integer */
