@@ -4,7 +4,8 @@
  * The values are random doubles as a run logs them (log-uniform in 1e-12..1e6, both signs) and,
  * on a second line, from random bit patterns (every exponent: mostly snprintf's own slow path,
  * which hx_fmt_g17 hands over to it). Both formatters run over the same set, alternating, best of
- * the rounds; the texts are compared on the way (a mismatch is reported, not hidden).
+ * the rounds, timed in the process's CPU time (less disturbed by a loaded machine than the wall
+ * clock); the texts are compared on the way (a mismatch is reported, not hidden).
  *
  * usage: bench-fmt [N values (1000000)] [rounds (5)]
  */
@@ -26,7 +27,7 @@ static uint64_t next_rand(uint64_t *state)
   return z ^ (z >> 31);
 }
 
-/* seconds of a monotonic clock */
+/* seconds of CPU time of this process */
 static double now_s(void)
 {
   struct timespec t;
