@@ -15,8 +15,8 @@
  * last digit, and whether anything was left below it) gives the 17. Rounding up can carry
  * 99999999999999999.5 into 10^17: then the digits are 10^16 and X grows by one, which can move %g
  * from the fixed to the exponent form, as printf does (it chooses the form after rounding).
- * Values outside these ranges (about |v| < 1e-16 or >= 1e44), subnormals, inf and nan go to
- * snprintf itself.
+ * These ranges hold 2^-53 <= |v| < 2^147 (1.1e-16..1.8e44, whole binades); smaller and larger
+ * values, subnormals, inf and nan go to snprintf itself.
  */
 #include "hx_fmt.h"
 

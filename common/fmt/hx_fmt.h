@@ -2,9 +2,9 @@
  *
  * hx_fmt_g17 prints a double exactly as glibc's printf("%.17g") does (17 significant digits,
  * which read back as the very same double), without going through printf's multi-precision
- * path: for |v| in about [1e-16, 1e44) the 17 digits come from one exact 128-bit integer
- * product or quotient, rounded half to even on the exact value; other values (subnormals,
- * the extremes, inf, nan) are passed to snprintf. See hx_fmt.c for why it is exact.
+ * path: for 2^-53 <= |v| < 2^147 (1.1e-16..1.8e44) the 17 digits come from one exact 128-bit
+ * integer product or quotient, rounded half to even on the exact value; other values
+ * (subnormals, the extremes, inf, nan) are passed to snprintf. See hx_fmt.c for why it is exact.
  */
 #ifndef HX_FMT_H
 #define HX_FMT_H
