@@ -136,14 +136,13 @@ static void halfway(uint64_t *rng)
 
 static void random_values(uint64_t *rng)
 {
-  for (long i = 0; i < 1000000; i++)  /* any bit pattern: every exponent, nans */
+  for (long i = 0; i < 300000; i++)  /* any bit pattern: every exponent, nans (mostly snprintf's) */
     same(of_bits(next_rand(rng)));
-  for (long i = 0; i < 4500000; i++) {  /* 2^-70..2^160: the exact path and past its edges */
-    uint64_t r = next_rand(rng);
-    uint64_t be = 1023 - 70 + (r >> 52) % 231;
+  for (long i = 0; i < 5000000; i++) {  /* 2^-70..2^160: the exact path and past its edges */
+    uint64_t r = next_rand(rng), be = 1023 - 70 + next_rand(rng) % 231;
     same(of_bits((r & 0x800fffffffffffffULL) | be << 52));
   }
-  for (long i = 0; i < 4500000; i++) {  /* as a run logs them: 1e-12..1e6, both signs */
+  for (long i = 0; i < 4800000; i++) {  /* as a run logs them: 1e-12..1e6, both signs */
     uint64_t r = next_rand(rng);
     double v = pow(10.0, -12.0 + 18.0 * (double)(r >> 11) / 9007199254740992.0);
     same(r & 1 ? -v : v);
