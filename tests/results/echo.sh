@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `hexsim echo TOPIC --run-id ID` prints a running co-simulation's samples: started before a run
 # over DDS, it prints the VehicleStates the plant wrote (JSON Lines, the same numbers as
-# state.csv; read best-effort, so one may be lost, never invented), logged states of
+# state.csv, from the first step discovery lets it see on; read best-effort, so one may be lost,
+# never invented), logged states of
 # PlantRecords, and RunStatus up to "completed", then exits 0; the run it watched is
 # byte-identical to the same run in process. No run: exit 1 after
 # --timeout; an unknown topic: exit 4 (a usage error).
@@ -27,12 +28,18 @@ bad = []
 vs = [json.loads(l) for l in open(f"{tmp}/vs.jsonl")]
 rows = {int(r["step[-]"]): r for r in csv.DictReader(open(f"{tmp}/run/state.csv"))}
 steps = [v["step"] for v in vs]
-# the controller answers every 50 steps (controller.period) over 5000 steps; the data topics are
-# read best-effort, so a sample may be lost under load (none was in the runs so far), but none is
-# invented, repeated or out of order
+# the controller answers every 50 steps (controller.period) over 5000 steps. echo's reader is
+# matched by the plant's writer only once discovery has told the plant of it, which the run does
+# not wait for (echo is no participant): under load the first steps can go by before that (seen:
+# the first 1,050). From its first sample on it sees the rest, read best-effort, so a sample may
+# be lost, but none is invented, repeated or out of order, and the last state, 4950, is there
 want = set(range(0, 5000, 50))
-if not set(steps) <= want or steps != sorted(set(steps)) or len(steps) < 0.8 * len(want):
-    bad.append(f"VehicleState steps {steps[:3]}..{steps[-3:]} ({len(steps)}), expected 0, 50, .., 4950")
+first = steps[0] if steps else 5000
+from_first = [k for k in want if k >= first]
+if (not set(steps) <= want or steps != sorted(set(steps)) or not steps or steps[-1] != 4950
+        or len(steps) < 0.8 * len(from_first) or first > 2500):
+    bad.append(f"VehicleState steps {steps[:3]}..{steps[-3:]} ({len(steps)}), expected 0, 50, .., 4950 "
+               f"(from the first one seen on)")
 for v in vs:
     r = rows.get(v["step"])
     if r and (float(r["altitude[m]"]) != v["altitude"] or float(r["roll[rad]"]) != v["euler"][0]):
@@ -45,7 +52,7 @@ if len(rec) != 25 or rs != sorted(set(rs)) or any(k % 10 for k in rs):
 status = open(f"{tmp}/status.txt").read().splitlines()
 if not status or 'state "completed"' not in status[-1] or "step 5000" not in status[-1]:
     bad.append(f"RunStatus ends with {status[-1:]}")
-print(f"VehicleState {len(vs)} lines, PlantRecords {len(rec)}, RunStatus {len(status)}")
+print(f"VehicleState {len(vs)} lines from step {first}, PlantRecords {len(rec)}, RunStatus {len(status)}")
 print("\n".join(bad))
 sys.exit(1 if bad else 0)
 PY
