@@ -16,3 +16,4 @@ subdir('results')
 
 # Benchmarks that print figures (tests/bench/); built, never run as tests.
 executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_ctl_dep)
+executable('bench-rusage', 'bench' / 'rusage.c')
