@@ -202,6 +202,17 @@ static void clk_on_one_ack(clk *c, int from, const hexsim_StepAck *a, const dds_
     c->gone[i] = 1;
     if (c->acked[i] >= c->steps - 1)
       return;
+    if (c->acked[i] < -1 && c->state == hexsim_RUN_WAITING) {
+      /* before the run starts only the start-up barrier's few samples renew its lease, and on a
+       * loaded host a live participant's lease can run out while every process discovers every
+       * other (Cyclone then disposes its instance, as when its process ends): it comes back
+       * with a new writer, or the barrier's bound names it (a failure says so first) */
+      c->pin[i].writer = 0;
+      if (!c->args->quiet)
+        svc_log(c->args->prog, "run %s: participant \"%s\" lost its DDS liveliness before it was "
+                "ready: waiting for it within the start-up bound", c->args->run_id, c->name[i]);
+      return;
+    }
     if (c->acked[i] < -1)
       snprintf(msg, sizeof(msg), "participant \"%s\" is gone before it was ready: its process ended "
                "or stopped answering (DDS liveliness lost)", c->name[i]);
@@ -214,6 +225,7 @@ static void clk_on_one_ack(clk *c, int from, const hexsim_StepAck *a, const dds_
   if (!clk_take_ack(c, i, a, info, r))
     return;
   c->heard[i] = 1;
+  c->gone[i] = 0;   /* back after a lost liveliness before the run started */
   if (a->waiting_on[0] || !a->error[0])   /* a failure keeps whom it last said it waits for */
     snprintf(c->waiting[i], sizeof(c->waiting[i]), "%s", a->waiting_on);
   if (a->error[0]) {

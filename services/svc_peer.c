@@ -263,14 +263,25 @@ static void svc_peer_note(svc_peer *p)
 
 /* a sample that is not valid data on one of the clock's topics: the run fails as "the clock is
  * gone" if its instance of this run has no writer left, or it was disposed, not by a stranger
- * (deleting a writer disposes its instances) (lock held) */
-static void svc_peer_clock_left(svc_peer *p, const char *run_id, size_t cap, const svc_pin *pin,
+ * (deleting a writer disposes its instances, and so does Cyclone when its lease runs out). Before
+ * the run starts, a writer that lost its liveliness may come back (a lease run out on a loaded
+ * host while every process discovers every other): its return, a new writer, is accepted, and
+ * the start-up bounds end a clock that does not come back (an abort says so first) (lock held) */
+static void svc_peer_clock_left(svc_peer *p, const char *run_id, size_t cap, svc_pin *pin,
                                 const dds_sample_info_t *info, const char *topic)
 {
   svc_peer_books *b = p->books;
   if (info->instance_state == DDS_IST_ALIVE || !svc_peer_live(p) ||
       hx_validate_run_id(run_id, cap, p->args->run_id) != HX_VAL_OK)
     return;
+  if (b->state == hexsim_RUN_WAITING && (info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS ||
+                                          !svc_pin_stranger(pin, info))) {
+    pin->writer = 0;
+    if (!p->args->quiet)
+      svc_log(p->args->prog, "run %s: the clock's %s writer lost its DDS liveliness before the run "
+              "started: waiting for it within the start-up bound", p->args->run_id, topic);
+    return;
+  }
   if (info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info)) {
     b->clock_gone = 1;
     svc_peer_fail(p, "the clock is gone (its %s writer left or lost liveliness)", topic);

@@ -28,6 +28,10 @@ test('rogue-publisher', find_program('rogue-publisher.sh'), suite : 'integration
   depends : [hexsim, rogue] + service_targets)
 # A passive extra reader of every run's stream topics (startup-stall.sh, tests/bench/startup).
 lurker = executable('lurker', 'lurker.c', dependencies : svc_dep)
+test('startup-pause', find_program('startup-pause.sh'), suite : 'integration',
+  is_parallel : false, timeout : 300,
+  env : ['HEXSIM=' + hexsim.full_path()],
+  depends : [hexsim] + service_targets)
 test('startup-stall', find_program('startup-stall.sh'), suite : 'integration',
   is_parallel : false, timeout : 300,
   env : ['HEXSIM=' + hexsim.full_path(), 'LURKER=' + lurker.full_path()],
