@@ -664,7 +664,9 @@ int svc_peer_ready(svc_peer *p, const svc_match *m, int n)
     char roles[128];
     svc_peer_lock(p);
     svc_match_roles(p, &m[missing], roles, sizeof(roles));
-    svc_peer_fail(p, "start-up: %s %s matched %d of %d peers (%s) after %.1f s", m[missing].what,
+    /* a signal ends the wait too (the launcher stopping the run): not a start-up timeout */
+    svc_peer_fail(p, "%s: %s %s matched %d of %d peers (%s) after %.1f s",
+                  svc_stopping() ? "interrupted" : "start-up", m[missing].what,
                   m[missing].is_writer ? "writer" : "reader", svc_matched(p, &m[missing]),
                   svc_match_need(p, &m[missing]), roles, svc_now() - t_begin);
     svc_peer_unlock(p);

@@ -6,7 +6,8 @@
 # plant started, and the run must complete with the same CSVs as an undisturbed one. A clock
 # that aborts on the first lost liveliness ends it with `participant "controller" is gone
 # before it was ready`. And one that never comes back is still named: the start-up barrier
-# ends a run whose controller stays stopped (`start-up: not ready after ...`).
+# ends a run whose controller stays stopped (`start-up: not ready after ...`). Last, a signal
+# during a service's start-up wait is reported as an interruption, not as a start-up timeout.
 # The domain is $STARTUP_PAUSE_DOMAIN (default 0).
 source "$(dirname "$0")/lib.sh"
 DOMAIN=${STARTUP_PAUSE_DOMAIN:-0}
@@ -90,5 +91,24 @@ paused_run "$id" never 6
 grep -m1 "not ready" "$TMP/$id.err"
 [ "$RC" -ne 0 ] || fail "a run whose controller never came back exited 0"
 grep -q "not ready after.*controller" "$TMP/$id.err" || fail "the start-up abort does not name the controller"
+check_no_leftovers "$id"
+
+# 4. a signal during the start-up wait is an interruption, not a start-up timeout: the controller,
+# with the run parameters and no plant to match, gets SIGTERM and says so
+id=$(run_id term)
+"$HEXSIM" run "$scen" --set run.duration=0.5 --only clock --startup-timeout 20 --domain "$DOMAIN" \
+  --run-id "$id" --out "$TMP/$id-clock" > "$TMP/$id.out" 2> "$TMP/$id.err" &
+clock=$!
+STARTED_PIDS+=("$clock")
+start_service "$id" controller-pid 30
+ctl=$SVC_PID
+if await_params "$id"; then
+  kill -TERM "$ctl"
+  wait "$ctl"
+  grep -m1 "matched" "$TMP/$id-controller-pid.log"
+  grep -q "interrupted: .*matched 0 of 1 peers (plant)" "$TMP/$id-controller-pid.log" ||
+    fail "the controller's interrupted start-up does not say it was interrupted"
+fi
+wait "$clock"
 check_no_leftovers "$id"
 finish
