@@ -6,6 +6,11 @@ project('hexsim', 'c',
 
 cc = meson.get_compiler('c')
 
+# No fused multiply-add contraction: a * b + c rounds twice everywhere, so results are the same
+# bits on every target (x86-64's baseline has no FMA; a build for a CPU that has one, or another
+# architecture, would otherwise round differently and break byte-identical runs across hosts).
+add_project_arguments(cc.get_supported_arguments('-ffp-contract=off'), language : 'c')
+
 # -Dfuzz=true: every object carries libFuzzer's coverage hooks and the sanitizers, so the
 # libraries the fuzz targets exercise are checked too (tests/fuzz/meson.build links libFuzzer).
 fuzz = get_option('fuzz')
