@@ -17,6 +17,8 @@
  * services/meson.build. Then replace template_step with your law. */
 #include "hx_ctl.h"
 
+#include <math.h>
+
 #define ALT_KP 5.0   /* rad/s of u_T per m of altitude error */
 #define ALT_KD 5.0   /* rad/s of u_T per m/s of climb rate */
 
@@ -43,7 +45,12 @@ static int template_step(const hx_scenario *sc, void *state, const hx_vehicle_ms
   hx_traj_eval(&sc->ref[HX_LOOP_ALT], s->t, &alt_ref, NULL, NULL);
   for (int i = 0; i < 4; i++)
     cmd->u[i] = c->u_trim[i];
-  cmd->u[0] += ALT_KP * (alt_ref - s->altitude) - ALT_KD * (-s->vel_o[2]);
+  /* saturated at the rotor speed range: a far-off state (any finite number passes validation)
+   * must not overflow the command to inf or NaN (fmin/fmax also turn a NaN from inf - inf into
+   * the limit) */
+  double du = ALT_KP * (alt_ref - s->altitude) - ALT_KD * (-s->vel_o[2]);
+  double lim = sc->plant.rotor.omega_max;
+  cmd->u[0] += fmax(-lim, fmin(lim, du));
   hx_mix(&sc->plant.rotor, cmd->u, cmd->omega);
   cmd->clamped = hx_rotor_clamp(&sc->plant.rotor, cmd->omega);
   return 0;
