@@ -178,6 +178,10 @@ static void plant_pump(void *arg)
     return;
   while ((w = plant_step(p)) == PLANT_STEPPED)
     ;
+  /* the state is out: while the controller answers, do what the next step can do without
+   * its command */
+  if (w == PLANT_NO_COMMAND && p->sim.next < p->mp_next)
+    hx_plantsim_prepare(&p->peer.sc, &p->sim, &p->mp[p->sim.next % SVC_RING]);
   /* whom the plant waits for, should it stay stuck: the controller's command, or the arm's
    * motion (a missing grant is the clock's to know) */
   if (w == PLANT_NO_COMMAND)

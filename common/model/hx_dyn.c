@@ -90,21 +90,36 @@ void hx_dyn_massprops_at(const hx_plant_cfg *cfg, const hx_plant_input *in, doub
 const hx_massprops *hx_dyn_massprops_cached(const hx_plant_cfg *cfg, const hx_plant_input *in,
                                             double t, hx_dyn_cache *cache)
 {
+  int oldest = 0;
+  if (cache->arm != in->arm) {
+    unsigned long long evals = cache->evals;
+    memset(cache, 0, sizeof(*cache));
+    cache->arm = in->arm;
+    cache->evals = evals;
+  }
+  cache->clock++;
   if (!from_motion(cfg, in)) {
-    hx_dyn_massprops_at(cfg, in, t, &cache->mp);
-    cache->valid = 0;
-    return &cache->mp;
+    /* nothing to keep: the held sample is at hand (the slot is used as scratch) */
+    hx_dyn_massprops_at(cfg, in, t, &cache->slot[0].mp);
+    cache->slot[0].used = 0;
+    return &cache->slot[0].mp;
   }
   double key[3 * HX_MAX_JOINTS];
   joints_at(in, t, key);
-  if (!cache->valid || cache->arm != in->arm || memcmp(key, cache->key, sizeof(key)) != 0) {
-    hx_arm_massprops(in->arm, key, key + HX_MAX_JOINTS, key + 2 * HX_MAX_JOINTS, &cache->mp);
-    drop_rates(cfg->coupling, &cache->mp);
-    memcpy(cache->key, key, sizeof(key));
-    cache->arm = in->arm;
-    cache->valid = 1;
+  for (int i = 0; i < HX_DYN_CACHE_SLOTS; i++) {
+    if (cache->slot[i].used && memcmp(key, cache->slot[i].key, sizeof(key)) == 0) {
+      cache->slot[i].used = cache->clock;
+      return &cache->slot[i].mp;
+    }
+    if (cache->slot[i].used < cache->slot[oldest].used)
+      oldest = i;
   }
-  return &cache->mp;
+  cache->evals++;
+  hx_arm_massprops(in->arm, key, key + HX_MAX_JOINTS, key + 2 * HX_MAX_JOINTS, &cache->slot[oldest].mp);
+  drop_rates(cfg->coupling, &cache->slot[oldest].mp);
+  memcpy(cache->slot[oldest].key, key, sizeof(key));
+  cache->slot[oldest].used = cache->clock;
+  return &cache->slot[oldest].mp;
 }
 
 /* rotation matrix of a quaternion that may have drifted off unit length */
@@ -190,12 +205,19 @@ void hx_dyn_output(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, 
                    hx_dyn_out *out)
 {
   hx_massprops mp;
+  hx_dyn_massprops_at(cfg, in, t, &mp);
+  hx_dyn_output_mp(cfg, in, &mp, t, x, out);
+}
+
+void hx_dyn_output_mp(const hx_plant_cfg *cfg, const hx_plant_input *in, const hx_massprops *mp_at,
+                      double t, const double *x, hx_dyn_out *out)
+{
+  const hx_massprops mp = *mp_at;
   double R[9], qn[4] = {x[6], x[7], x[8], x[9]};
   const double *w = x + 10, *omega = rotor_speeds(cfg, in, x);
   double tmp[3], tmp2[3], rel[3];
 
   memset(out, 0, sizeof(*out));
-  hx_dyn_massprops_at(cfg, in, t, &mp);
   hx_q_normalize(qn);
   hx_q_to_m3(R, qn);
   hx_q_to_euler(out->euler, qn);

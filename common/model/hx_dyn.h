@@ -77,17 +77,25 @@ int hx_dyn_nx(const hx_plant_cfg *cfg);
  * held or extrapolated from in->mp */
 void hx_dyn_massprops_at(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, hx_massprops *mp);
 
-/* the last mass properties evaluated from a motion, kept for the next evaluation at the same joints */
+#define HX_DYN_CACHE_SLOTS 6
+
+/* the last mass properties evaluated from a motion, kept for the next evaluations at the same
+ * joints (the least recently used one makes room) */
 typedef struct {
-  int valid;                          /* 1 once mp holds an evaluation */
-  const hx_arm_cfg *arm;              /* the arm it was evaluated for */
-  double key[3 * HX_MAX_JOINTS];      /* rad, rad/s, rad/s^2: the joints mp was evaluated at */
-  hx_massprops mp;                    /* the mass properties there, coupling mode applied */
+  const hx_arm_cfg *arm;              /* the arm the slots were evaluated for */
+  unsigned long long clock;           /* uses so far: a slot's `used` says which is the oldest */
+  unsigned long long evals;           /* evaluations of the arm (the uses no slot held) */
+  struct {
+    unsigned long long used;          /* clock at its last use; 0: empty */
+    double key[3 * HX_MAX_JOINTS];    /* rad, rad/s, rad/s^2: the joints mp was evaluated at */
+    hx_massprops mp;                  /* the mass properties there, coupling mode applied */
+  } slot[HX_DYN_CACHE_SLOTS];
 } hx_dyn_cache;
 
 /* hx_dyn_massprops_at through a cache: an exact hold re-evaluates the arm only where the
- * joints differ from the last call's (stages at the same time, a step's end and the next's
- * start); returns the mass properties, valid until the next call */
+ * joints differ from those of the slots (stages at the same time, a step's end and the next's
+ * start, times evaluated ahead); returns the mass properties, valid until the
+ * HX_DYN_CACHE_SLOTS-th call after this one */
 const hx_massprops *hx_dyn_massprops_cached(const hx_plant_cfg *cfg, const hx_plant_input *in,
                                             double t, hx_dyn_cache *cache);
 
@@ -108,6 +116,10 @@ int hx_dyn_deriv(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, co
 /* derived outputs of state x at time t */
 void hx_dyn_output(const hx_plant_cfg *cfg, const hx_plant_input *in, double t, const double *x,
                    hx_dyn_out *out);
+
+/* the same with the mass properties at t already at hand (mp: as hx_dyn_massprops_at gives them) */
+void hx_dyn_output_mp(const hx_plant_cfg *cfg, const hx_plant_input *in, const hx_massprops *mp,
+                      double t, const double *x, hx_dyn_out *out);
 
 /* the arm's rates jump (a motion that starts at speed): the internal impulse leaves the
  * composite CG's position and velocity as they are and the angular momentum about it,

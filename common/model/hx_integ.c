@@ -118,7 +118,7 @@ static void cvode_err_handler(int error_code, const char *module, const char *fu
 static int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data)
 {
   hx_integ *ig = user_data;
-  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, ig->in, t, &ig->mp_cache);
+  const hx_massprops *mp = hx_integ_massprops(ig, ig->in, t);
   return hx_dyn_deriv_mp(&ig->pcfg, ig->in, mp, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot))
              == 0 ? 0 : 1;
 }
@@ -349,12 +349,23 @@ static void axpy(double *res, const double *a, const double *b, double s, int n)
 static int rk_rhs(hx_integ *ig, const hx_plant_input *in, double t, const double *x, double *xdot)
 {
   ig->stats.rhs_evals++;
-  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, in, t, &ig->mp_cache);
+  const hx_massprops *mp = hx_integ_massprops(ig, in, t);
   if (hx_dyn_deriv_mp(&ig->pcfg, in, mp, t, x, xdot) != 0) {
     set_msg(ig->msg, sizeof(ig->msg), "non-finite derivative at t = %.9g s", t);
     return -1;
   }
   return 0;
+}
+
+/* the times of sub-step s of h (s) from t0: its start, mid-point and end. From the step index,
+ * so that round-off does not accumulate over sub-steps, and the one expression of them both
+ * the step and hx_integ_prefetch use, so that the times (and the cache's keys) agree */
+static void rk_times(double t0, double h, int s, double times[3])
+{
+  double t = t0 + s * h;
+  times[0] = t;
+  times[1] = t + 0.5 * h;
+  times[2] = t + h;
 }
 
 /* Heun RK2 or classic RK4 over [t0, t0 + dt] in `substeps` equal steps, from x into xs */
@@ -367,33 +378,55 @@ static int rk_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt,
   memcpy(xs, x, sizeof(double) * n);
   ig->stats.internal_steps += ns;
   for (int s = 0; s < ns; s++) {
-    /* t from the step index, so that round-off does not accumulate over sub-steps */
-    double t = t0 + s * h;
+    double t[3];
+    rk_times(t0, h, s, t);
     if (ig->cfg.kind == HX_INTEG_RK2) {
-      if (rk_rhs(ig, in, t, xs, k1))
+      if (rk_rhs(ig, in, t[0], xs, k1))
         return -1;
       axpy(xt, xs, k1, h, n);
-      if (rk_rhs(ig, in, t + h, xt, k2))
+      if (rk_rhs(ig, in, t[2], xt, k2))
         return -1;
       for (int i = 0; i < n; i++)
         xs[i] += 0.5 * h * (k1[i] + k2[i]);
     } else {
-      if (rk_rhs(ig, in, t, xs, k1))
+      if (rk_rhs(ig, in, t[0], xs, k1))
         return -1;
       axpy(xt, xs, k1, 0.5 * h, n);
-      if (rk_rhs(ig, in, t + 0.5 * h, xt, k2))
+      if (rk_rhs(ig, in, t[1], xt, k2))
         return -1;
       axpy(xt, xs, k2, 0.5 * h, n);
-      if (rk_rhs(ig, in, t + 0.5 * h, xt, k3))
+      if (rk_rhs(ig, in, t[1], xt, k3))
         return -1;
       axpy(xt, xs, k3, h, n);
-      if (rk_rhs(ig, in, t + h, xt, k4))
+      if (rk_rhs(ig, in, t[2], xt, k4))
         return -1;
       for (int i = 0; i < n; i++)
         xs[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
   }
   return 0;
+}
+
+const hx_massprops *hx_integ_massprops(hx_integ *ig, const hx_plant_input *in, double t)
+{
+  const hx_massprops *mp = hx_dyn_massprops_cached(&ig->pcfg, in, t, &ig->mp_cache);
+  ig->stats.arm_evals = (long)ig->mp_cache.evals;
+  return mp;
+}
+
+void hx_integ_prefetch(hx_integ *ig, const hx_plant_input *in, double t0, double dt)
+{
+  double t[3];
+  /* one sub-step: its start (mostly the last step's end, in the cache already; not always to
+   * the bit), mid-point and end fit the cache's slots beside the last step's; more sub-steps
+   * would push out what they are evaluated for */
+  if (ig->cfg.kind == HX_INTEG_CVODE || ig->cfg.substeps != 1 || !(dt > 0))
+    return;
+  rk_times(t0, dt, 0, t);
+  hx_integ_massprops(ig, in, t[0]);
+  if (ig->cfg.kind == HX_INTEG_RK4)
+    hx_integ_massprops(ig, in, t[1]);
+  hx_integ_massprops(ig, in, t[2]);
 }
 
 /* advance x (nx) from t0 to t0 + dt under the held input; returns 0, or < 0 on failure (x untouched) */

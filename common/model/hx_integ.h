@@ -30,6 +30,8 @@ typedef struct {
   long rhs_evals;       /* right-hand-side evaluations */
   long internal_steps;  /* CVODE: its own steps (RK: sub-steps) */
   long reinits;         /* CVODE: re-initialisations (restarts at order 1) */
+  long arm_evals;       /* mass properties evaluated from the arm's motion (exact hold; the
+                         * right-hand sides at joints evaluated before read them from a cache) */
   long failures;        /* macro steps that failed (non-finite state, CVODE error) */
   double max_qnorm_err; /* largest |1 - |q|| seen before renormalising */
 } hx_integ_stats;
@@ -43,6 +45,16 @@ hx_integ *hx_integ_create(const hx_integ_cfg *icfg, const hx_plant_cfg *pcfg, in
 
 /* advance x (nx) from t0 to t0 + dt under the held input; returns 0, or < 0 on failure (x untouched) */
 int hx_integ_step(hx_integ *ig, const hx_plant_input *in, double t0, double dt, double *x);
+
+/* the mass properties at t (s) under input in, through the integrator's cache: at a step's end
+ * those of its last stage, not evaluated again */
+const hx_massprops *hx_integ_massprops(hx_integ *ig, const hx_plant_input *in, double t);
+
+/* evaluate ahead what the stages of the step [t0, t0 + dt] (s) under input in will need of the
+ * arm (its mass properties), so that the step itself, on the controller's critical path, does
+ * less; results are the same bits. RK4 and RK2 at one sub-step; nothing for the others (CVODE
+ * chooses its times as it goes) */
+void hx_integ_prefetch(hx_integ *ig, const hx_plant_input *in, double t0, double dt);
 
 /* the counters so far */
 const hx_integ_stats *hx_integ_get_stats(const hx_integ *ig);

@@ -5,6 +5,7 @@
  * hand, so the same code serves the hexacopter and any other layout.
  */
 #include <math.h>
+#include <string.h>
 
 #include "hx_rotor.h"
 
@@ -20,19 +21,55 @@ double hx_rotor_kq(const hx_rotor_cfg *cfg)
   return cfg->rho * cfg->c_q * cfg->disc_area * cfg->radius * cfg->radius * cfg->radius;
 }
 
+void hx_rotor_prepare(hx_rotor_cfg *cfg)
+{
+  int n = cfg->n > 0 && cfg->n <= HX_MAX_ROTORS ? cfg->n : 0;
+  for (int i = 0; i < n; i++) {
+    cfg->trig[i][0] = cos(cfg->angle[i]);
+    cfg->trig[i][1] = sin(cfg->angle[i]);
+    cfg->trig_angle[i] = cfg->angle[i];
+  }
+  cfg->trig_n = n;
+}
+
+/* 1 if the table was computed from the angles cfg has now (bit for bit) */
+static int trig_current(const hx_rotor_cfg *cfg)
+{
+  return cfg->trig_n > 0 && cfg->trig_n == cfg->n &&
+         memcmp(cfg->trig_angle, cfg->angle, sizeof(double) * (size_t)cfg->n) == 0;
+}
+
+/* cos and sin of rotor i's angle: from the table where it is current, else computed */
+static void rotor_trig(const hx_rotor_cfg *cfg, int current, int i, double cs[2])
+{
+  if (current) {
+    cs[0] = cfg->trig[i][0];
+    cs[1] = cfg->trig[i][1];
+  } else {
+    cs[0] = cos(cfg->angle[i]);
+    cs[1] = sin(cfg->angle[i]);
+  }
+}
+
 /* hub position of rotor i in B (m) */
 void hx_rotor_pos(const hx_rotor_cfg *cfg, int i, double pos[3])
 {
-  pos[0] = cfg->arm_length * cos(cfg->angle[i]);
-  pos[1] = cfg->arm_length * sin(cfg->angle[i]);
+  double cs[2];
+  rotor_trig(cfg, trig_current(cfg), i, cs);
+  pos[0] = cfg->arm_length * cs[0];
+  pos[1] = cfg->arm_length * cs[1];
   pos[2] = cfg->z;
 }
 
 /* rotor speed commands from virtual inputs: the paper's table, row i = (1, cos a_i, sin a_i, s_i) */
 void hx_mix(const hx_rotor_cfg *cfg, const double u[4], double *omega)
 {
-  for (int i = 0; i < cfg->n; i++)
-    omega[i] = u[0] + cos(cfg->angle[i]) * u[1] + sin(cfg->angle[i]) * u[2] + cfg->spin[i] * u[3];
+  int current = trig_current(cfg);
+  for (int i = 0; i < cfg->n; i++) {
+    double cs[2];
+    rotor_trig(cfg, current, i, cs);
+    omega[i] = u[0] + cs[0] * u[1] + cs[1] * u[2] + cfg->spin[i] * u[3];
+  }
 }
 
 /* clamp speeds to [omega_min, omega_max] in place; returns how many were clamped */
@@ -61,11 +98,13 @@ void hx_rotor_wrench(const hx_rotor_cfg *cfg, const double *omega, const double 
 {
   double kt = hx_rotor_kt(cfg), kq = hx_rotor_kq(cfg);
   double fz = 0, mx = 0, my = 0, mz = 0;
+  int current = trig_current(cfg);
   for (int i = 0; i < cfg->n; i++) {
     double w2 = omega[i] * omega[i];
-    double thrust = kt * w2;
-    double x = cfg->arm_length * cos(cfg->angle[i]) - c[0];
-    double y = cfg->arm_length * sin(cfg->angle[i]) - c[1];
+    double thrust = kt * w2, cs[2];
+    rotor_trig(cfg, current, i, cs);
+    double x = cfg->arm_length * cs[0] - c[0];
+    double y = cfg->arm_length * cs[1] - c[1];
     fz -= thrust;
     mx -= y * thrust;
     my += x * thrust;

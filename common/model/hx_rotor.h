@@ -26,12 +26,20 @@ typedef struct {
   double omega_min;             /* rad/s, lowest rotor speed */
   double omega_max;             /* rad/s, highest rotor speed */
   double tau_m;                 /* s, first-order motor lag; 0 = speeds follow commands at once */
+  /* derived by hx_rotor_prepare, read only while n and angle are still what it was computed
+   * from (so a config changed or built by hand afterwards is never misread) */
+  int trig_n;                          /* n the table is for; 0: no table */
+  double trig_angle[HX_MAX_ROTORS];    /* rad, the angles it is for */
+  double trig[HX_MAX_ROTORS][2];       /* cos and sin of each angle */
 } hx_rotor_cfg;
 
 /* thrust per squared speed rho C_T A R^2 (N s^2/rad^2) */
 double hx_rotor_kt(const hx_rotor_cfg *cfg);
 /* drag torque per squared speed rho C_Q A R^3 (N m s^2/rad^2) */
 double hx_rotor_kq(const hx_rotor_cfg *cfg);
+/* fill the table of cfg's cos and sin of the rotor angles (once, not at every evaluation of
+ * the equations or the mixer; results are the same bits either way) */
+void hx_rotor_prepare(hx_rotor_cfg *cfg);
 /* hub position of rotor i in B (m) */
 void hx_rotor_pos(const hx_rotor_cfg *cfg, int i, double pos[3]);
 /* rotor speed commands (rad/s, n) from virtual inputs u = (u_T, u_p, u_r, u_y) (rad/s), before clamping */

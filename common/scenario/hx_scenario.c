@@ -355,14 +355,15 @@ static const hx_ytable rotor_pos_tab = HX_YTABLE(rotor_pos_f, NULL, check_rotor_
 static const hx_ylist rotors_list = {&rotor_pos_tab, sizeof(hx_rotor_entry), 3, HX_MAX_ROTORS, 0,
                                     offsetof(hx_rotor_cfg, n), store_rotor};
 
-/* rotor limits: omega_min < omega_max */
+/* rotor limits: omega_min < omega_max; the hub table is prepared */
 static int check_rotors(hx_yld *ld, const hx_ynode *map, const hx_ynode *parent, void *base)
 {
-  const hx_rotor_cfg *r = base;
+  hx_rotor_cfg *r = base;
   if (!(r->omega_max > r->omega_min)) {
     return hx_yfail_key(ld, map, parent, "omega_max", "must be > omega_min (got %g <= %g)", r->omega_max,
                         r->omega_min);
   }
+  hx_rotor_prepare(r);
   return 0;
 }
 

@@ -5,12 +5,12 @@
 #include <string.h>
 
 /* the state message at step k from x under the input held over the step before */
-static void plant_state(const hx_scenario *sc, const hx_plantsim *p, int64_t k, hx_vehicle_msg *s)
+static void plant_state(const hx_scenario *sc, hx_plantsim *p, int64_t k, hx_vehicle_msg *s)
 {
   const hx_plant_cfg *cfg = &sc->plant;
   hx_dyn_out out;
   double t = (double)k * sc->dt;
-  hx_dyn_output(cfg, &p->in, t, p->x, &out);
+  hx_dyn_output_mp(cfg, &p->in, hx_integ_massprops(p->ig, &p->in, t), t, p->x, &out);
   memset(s, 0, sizeof(*s));
   s->step = k;
   s->t = t;
@@ -97,6 +97,22 @@ int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion
   p->cmd_next = 0;
   plant_outputs(sc, p, out);
   return 0;
+}
+
+void hx_plantsim_prepare(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m)
+{
+  hx_plant_input in;
+  /* only an exact hold of a moving arm evaluates the motion inside the step */
+  if (p->next < 0 || p->next >= sc->steps || sc->plant.arm_hold != HX_HOLD_EXACT ||
+      sc->plant.coupling == HX_COUPLING_NONE)
+    return;
+  double t0 = (double)p->next * sc->dt;
+  hx_plantsim_input(sc, &p->frozen, t0, m, &in);
+  hx_integ_prefetch(p->ig, &in, t0, sc->dt);
+  /* and those of the state the step ends at, should one be due there (the command's hold is
+   * not known yet): plant_state's time (k + 1) dt is not always k dt + dt to the bit, so its
+   * mass properties are not always the last stage's (where they are, this costs a look-up) */
+  hx_integ_massprops(p->ig, &in, (double)(p->next + 1) * sc->dt);
 }
 
 int hx_plantsim_needs_command(const hx_plantsim *p)

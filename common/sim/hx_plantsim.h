@@ -56,6 +56,12 @@ int hx_plantsim_init(const hx_scenario *sc, hx_plantsim *p, char *err, size_t er
 int hx_plantsim_start(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m0,
                       hx_plantsim_out *out, char *err, size_t errlen);
 
+/* while the plant waits for the command of step p->next: evaluate ahead what that step needs
+ * of the arm's motion m over it (the mass properties at the integrator's stages), so that
+ * the step, once the command is in, does less on the critical path; the results are the
+ * same bits with or without it */
+void hx_plantsim_prepare(const hx_scenario *sc, hx_plantsim *p, const hx_arm_motion *m);
+
 /* 1 if the step to integrate next starts a new command (the held one has run out) */
 int hx_plantsim_needs_command(const hx_plantsim *p);
 

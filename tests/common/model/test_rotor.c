@@ -1,6 +1,7 @@
 /* test_rotor: coefficients, geometry from data, the paper's mixer table and
  * the signs of the rotor moments (docs/model.md §2). */
 #include <math.h>
+#include <string.h>
 
 #include "hx_check.h"
 #include "hx_testcfg.h"
@@ -179,6 +180,56 @@ static void test_other_geometry(void)
   CHECK(m[2] > 0);
 }
 
+/* the wrench, the mixer and the hub positions of cfg, in one array (to compare bit for bit) */
+static void rotor_outputs(const hx_rotor_cfg *rc, double out[6 + 2 * HX_MAX_ROTORS + 3 * HX_MAX_ROTORS])
+{
+  double w[6] = {450, 460, 470, 480, 490, 500}, c[3] = {0.011, -0.023, 0.07};
+  double u[4] = {480, 3.5, -2.25, 1.125};
+  memset(out, 0, sizeof(double) * (6 + 5 * HX_MAX_ROTORS));
+  hx_rotor_wrench(rc, w, c, out, out + 3);
+  hx_mix(rc, u, out + 6);
+  for (int i = 0; i < rc->n; i++)
+    hx_rotor_pos(rc, i, out + 6 + HX_MAX_ROTORS + 3 * i);
+}
+
+/* the prepared table of cos and sin gives the same bits as computing them, and a table left
+ * stale by a later change of the angles is not read */
+static void test_trig_table(void)
+{
+  enum { N = 6 + 5 * HX_MAX_ROTORS };
+  hx_rotor_cfg rc, fresh;
+  double plain[N], prepared[N], stale[N], changed[N];
+  hx_test_hexa_rotors(&rc, 1000);
+  /* a geometry whose angles are no multiples of anything */
+  for (int i = 0; i < rc.n; i++)
+    rc.angle[i] += 0.1234567 * (i + 1);
+  rotor_outputs(&rc, plain);
+  hx_rotor_prepare(&rc);
+  CHECK(rc.trig_n == rc.n);
+  rotor_outputs(&rc, prepared);
+  CHECK(memcmp(plain, prepared, sizeof(plain)) == 0);
+
+  /* change an angle after the table was made: the results follow the new angle */
+  rc.angle[3] += 0.5;
+  rotor_outputs(&rc, stale);
+  fresh = rc;
+  fresh.trig_n = 0;
+  rotor_outputs(&fresh, changed);
+  CHECK(memcmp(stale, changed, sizeof(stale)) == 0);
+  CHECK(memcmp(stale, prepared, sizeof(stale)) != 0);
+  /* and a table poisoned by hand is read only while it is current */
+  hx_rotor_prepare(&rc);
+  rc.trig[0][0] = 123;
+  rotor_outputs(&rc, stale);
+  CHECK(stale[6] != changed[6]);
+  rc.angle[0] += 1e-12;
+  rotor_outputs(&rc, stale);
+  fresh = rc;
+  fresh.trig_n = 0;
+  rotor_outputs(&fresh, changed);
+  CHECK(memcmp(stale, changed, sizeof(stale)) == 0);
+}
+
 int main(void)
 {
   test_coefficients();
@@ -188,5 +239,6 @@ int main(void)
   test_moment_about_cg();
   test_clamp();
   test_other_geometry();
+  test_trig_table();
   return hx_check_done();
 }

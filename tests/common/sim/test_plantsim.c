@@ -15,6 +15,10 @@
  *   starting at another step, another number of rotors, no hold.
  * - Two plants fed the same inputs give the same bits.
  * - The logged O is p_c - R c with the CG at the same instant, under every arm hold.
+ * - Preparing a step (hx_plantsim_prepare, as the plant does while it waits for the command)
+ *   leaves every bit as it is and takes the arm's mass properties off the step: under RK4 the
+ *   step evaluates none of them (2 per step without it); under CVODE only those of the state
+ *   at the step's end.
  */
 #include <math.h>
 #include <stdio.h>
@@ -270,6 +274,61 @@ static void test_o_at_cg(void)
   }
 }
 
+/* two plants with the controller at every step, b prepared before each step as the service
+ * does; arm evaluations of b's steps themselves, and of a's, per step */
+static void prepared_run(const char *kind, double *evals_a, double *evals_b, int *same)
+{
+  static hx_scenario sc;
+  char set[64];
+  const char *sets[2] = {"run.duration=0.3", set};
+  hx_plantsim a, b;
+  hx_plantsim_out oa, ob;
+  long in_a = 0, in_b = 0;
+  *same = 1;
+  snprintf(set, sizeof(set), "integrator.kind=%s", kind);
+  if (load("scenarios/hover-arm.yaml", sets, 2, &sc) < 0 || start(&sc, &a, &oa) < 0 ||
+      start(&sc, &b, &ob) < 0)
+    return;
+  for (int64_t k = 0; k < sc.steps; k++) {
+    hx_arm_motion m;
+    hx_armsim_motion(&sc, k, &m);
+    hx_plantsim_prepare(&sc, &b, &m);
+    long a0 = hx_integ_get_stats(a.ig)->arm_evals, b0 = hx_integ_get_stats(b.ig)->arm_evals;
+    if (step(&sc, &a, 1, &oa) < 0 || step(&sc, &b, 1, &ob) < 0) {
+      CHECK(0);
+      break;
+    }
+    in_a += hx_integ_get_stats(a.ig)->arm_evals - a0;
+    in_b += hx_integ_get_stats(b.ig)->arm_evals - b0;
+    *same &= memcmp(a.x, b.x, sizeof(a.x)) == 0 && oa.send_state == ob.send_state &&
+             memcmp(&oa.state, &ob.state, sizeof(oa.state)) == 0 && oa.n_records == ob.n_records;
+    for (int i = 0; i < oa.n_records; i++)
+      *same &= memcmp(&oa.record[i], &ob.record[i], sizeof(oa.record[i])) == 0;
+  }
+  *evals_a = (double)in_a / (double)sc.steps;
+  *evals_b = (double)in_b / (double)sc.steps;
+  hx_plantsim_free(&a);
+  hx_plantsim_free(&b);
+}
+
+/* a prepared step gives the same bits and, under RK4, evaluates no mass properties itself */
+static void test_prepare(void)
+{
+  double ea, eb;
+  int same;
+  prepared_run("rk4", &ea, &eb, &same);
+  printf("rk4: arm evaluations per step %.3f, prepared %.3f\n", ea, eb);
+  CHECK(same);
+  /* mid-point and end; now and then the start or the state's time differs from the last
+   * step's end in the last bit, which is one more */
+  CHECK(ea >= 2.0 && ea < 2.2);
+  CHECK(eb == 0);
+  prepared_run("cvode", &ea, &eb, &same);
+  printf("cvode: arm evaluations per step %.3f, prepared %.3f\n", ea, eb);
+  CHECK(same);
+  CHECK(eb <= ea);   /* only the state's time is evaluated ahead: CVODE picks its own */
+}
+
 int main(void)
 {
   static hx_scenario sc;
@@ -281,5 +340,6 @@ int main(void)
   test_bad_commands(&sc);
   test_deterministic(&sc);
   test_o_at_cg();
+  test_prepare();
   return hx_check_done();
 }
