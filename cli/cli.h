@@ -89,10 +89,11 @@ int cli_gnuplot(const char *cmd, const char *dir, const char *script);
  * 0, or -1 with a message */
 int cli_prov_scenario(const char *cmd, const char *out, const char *scenario, const cli_sets *sets);
 
-/* add to OUT/summary.json the controller that ran, the settings, and which services this host ran
- * (only: the --only list, or NULL for every one); 0, or -1 with a message */
+/* add to OUT/summary.json the controller that ran, the settings, which services this host ran
+ * (only: the --only list, or NULL for every one) and on which DDS domain (not in process); 0, or
+ * -1 with a message */
 int cli_prov_summary(const char *cmd, const char *out, const char *controller, const cli_sets *sets,
-                     int inprocess, const char *only);
+                     int inprocess, const char *only, int domain);
 
 /* the run subcommand */
 int cli_run_main(int argc, char **argv);

@@ -22,10 +22,10 @@ int cli_prov_scenario(const char *cmd, const char *out, const char *scenario, co
 }
 
 int cli_prov_summary(const char *cmd, const char *out, const char *controller, const cli_sets *sets,
-                     int inprocess, const char *only)
+                     int inprocess, const char *only, int domain)
 {
   hx_provenance pv = {.controller = controller, .sets = sets->item, .nsets = sets->n,
-                      .inprocess = inprocess, .only = only};
+                      .inprocess = inprocess, .only = only, .domain = domain};
   if (hx_records_provenance(out, &pv) != 0) {
     cli_error(cmd, "cannot add the provenance to %s/summary.json", out);
     return -1;

@@ -55,7 +55,9 @@ typedef struct {
   const char *secure;           /* --secure DIR (a `hexsim security init` set), or NULL */
   const char *run_id_arg;       /* --run-id, as given */
   char run_id[64];              /* --run-id or a generated one */
-  const char *domain;           /* --domain, as given */
+  const char *domain;           /* --domain, as given; once an `auto` one is chosen, its number */
+  int domain_auto;              /* --domain auto: a domain of its own, chosen at the launch */
+  char domain_num[16];          /* the chosen domain, as the services are given it */
   const char *window;           /* --window, as given */
   const char *startup_timeout;  /* --startup-timeout, as given */
   const char *deadline;         /* --deadline, as given */
@@ -109,7 +111,10 @@ static void usage(FILE *out)
           "                       run elsewhere with the same --run-id, --domain and scenario)\n"
           "  --run-id ID          run id, [A-Za-z0-9_.-]{1,63} (default: scenario name, time, pid);\n"
           "                       runs with different ids share a domain without crosstalk\n"
-          "  --domain N           DDS domain id (default 0)\n"
+          "  --domain N|auto      DDS domain id (default 0); auto: a domain of this run's own, the\n"
+          "                       lowest of 1..100 no other hexsim run on this host holds (for\n"
+          "                       runs at once: in one domain each run discovers every other's\n"
+          "                       participants; not with --only); summary.json says which\n"
           "  --dds-config FILE    Cyclone DDS configuration (default: $CYCLONEDDS_URI, else the\n"
           "                       shipped loopback-only config/cyclonedds-loopback.xml)\n"
           "  --secure DIR         DDS Security on: every service (and this launcher, for RunStatus)\n"
@@ -218,7 +223,7 @@ static int check_service_options(run_opts *o)
   argv[argc++] = "hexsim run";
   argv[argc++] = "--scenario";
   argv[argc++] = (char *)o->scenario;
-  const char *pairs[][2] = {{"--run-id", o->run_id_arg}, {"--domain", o->domain},
+  const char *pairs[][2] = {{"--run-id", o->run_id_arg}, {"--domain", o->domain_auto ? NULL : o->domain},
                             {"--window", o->window}, {"--startup-timeout", o->startup_timeout},
                             {"--deadline", o->deadline}};
   for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++)
@@ -266,7 +271,10 @@ static int parse_args(int argc, char **argv, run_opts *o)
       o->only = optarg;
       break;
     case O_RUNID: o->run_id_arg = optarg; break;
-    case O_DOMAIN: o->domain = optarg; break;
+    case O_DOMAIN:
+      o->domain = optarg;
+      o->domain_auto = strcmp(optarg, "auto") == 0;
+      break;
     case O_DDS: o->dds_config = optarg; break;
     case O_SECURE: o->secure = optarg; break;
     case O_WINDOW: o->window = optarg; break;
@@ -295,6 +303,11 @@ static int parse_args(int argc, char **argv, run_opts *o)
                        o->controller_cmd)) {
     cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
               "--controller-cmd");
+    return -1;
+  }
+  if (o->domain_auto && o->only) {
+    cli_error(CMD, "--domain auto needs every service started here: with --only the services "
+              "on the other hosts must be given the same domain id (name one)");
     return -1;
   }
   if (o->only && !o->run_id_arg) {
@@ -698,6 +711,11 @@ static int conclude(const run_opts *o, const cli_proc *procs, int n, const run_w
 #define CLI_CENSUS_QUIET 0.2    /* s, ... and more, until none came for this long */
 #define CLI_CENSUS_LONGEST 1.0  /* s, ... but no longer than this */
 #define CLI_CENSUS_MAX 256      /* participants counted at most */
+/* the domains --domain auto chooses from: above the default 0, and at most 100, so that no port
+ * of any participant index (7400 + 250 D + 10 + 2 i, i <= 99) falls in Linux's ephemeral range
+ * (32768 and up), where another socket may hold it */
+#define CLI_AUTO_FIRST 1
+#define CLI_AUTO_LAST 100
 
 /* the DDS participants alive on the launcher's domain, itself included: those heard within
  * CLI_CENSUS_WAIT, and longer while more still come (each answers a new participant's
@@ -728,6 +746,17 @@ static int domain_census(dds_entity_t pp)
   return most;
 }
 
+/* slot K of domain D on this host (/tmp/hexsim-domain-D.slot-K), opened; the fd or -1 */
+static int open_domain_slot(int domain, int k)
+{
+  char path[96];
+  snprintf(path, sizeof path, "%s/hexsim-domain-%d.slot-%d", P_tmpdir, domain, k);
+  mode_t old = umask(0);
+  int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  umask(old);
+  return fd;
+}
+
 /* a slot of this host's share of the domain: an exclusive lock on one of CLI_DOMAIN_RUNS files
  * (/tmp/hexsim-domain-D.slot-K), held until this process exits (the kernel drops it, also on a
  * crash). Launches that start at the same moment do not see each other on DDS yet, so they
@@ -735,11 +764,7 @@ static int domain_census(dds_entity_t pp)
 static int take_domain_slot(int domain)
 {
   for (int k = 0; k < CLI_DOMAIN_RUNS; k++) {
-    char path[96];
-    snprintf(path, sizeof path, "%s/hexsim-domain-%d.slot-%d", P_tmpdir, domain, k);
-    mode_t old = umask(0);
-    int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    umask(old);
+    int fd = open_domain_slot(domain, k);
     if (fd < 0)
       continue;
     if (flock(fd, LOCK_EX | LOCK_NB) == 0)
@@ -747,8 +772,39 @@ static int take_domain_slot(int domain)
     close(fd);
   }
   cli_error(CMD, "DDS domain %d is full on this host: %d runs are already running on it, the most "
-            "that fit one domain on one host (docs/decisions.md): use another --domain, or start "
-            "this run when one has ended", domain, CLI_DOMAIN_RUNS);
+            "that fit one domain on one host (docs/decisions.md): use another --domain (--domain "
+            "auto finds one of its own), or start this run when one has ended", domain, CLI_DOMAIN_RUNS);
+  return -1;
+}
+
+/* --domain auto: the lowest domain of CLI_AUTO_FIRST..CLI_AUTO_LAST whose every slot is free
+ * (no other hexsim run on this host holds it), into *domain, holding its first slot as
+ * take_domain_slot does; the fd, or -1 after a message. Two launches at once cannot both get
+ * one: each must lock every slot of it, and the one that finds a slot held moves on */
+static int take_free_domain(int *domain)
+{
+  for (int d = CLI_AUTO_FIRST; d <= CLI_AUTO_LAST; d++) {
+    int fd[CLI_DOMAIN_RUNS], k;
+    for (k = 0; k < CLI_DOMAIN_RUNS; k++) {
+      fd[k] = open_domain_slot(d, k);
+      if (fd[k] < 0 || flock(fd[k], LOCK_EX | LOCK_NB) != 0) {
+        if (fd[k] >= 0)
+          close(fd[k]);
+        break;
+      }
+    }
+    for (int j = 1; j < k; j++)
+      close(fd[j]);
+    if (k == CLI_DOMAIN_RUNS) {
+      *domain = d;
+      return fd[0];
+    }
+    if (k > 0)
+      close(fd[0]);
+  }
+  cli_error(CMD, "--domain auto: every domain of %d..%d is held by a hexsim run on this host: name "
+            "one with --domain N (8 runs fit one domain), or start this run when one has ended",
+            CLI_AUTO_FIRST, CLI_AUTO_LAST);
   return -1;
 }
 
@@ -761,7 +817,7 @@ static int check_domain_room(dds_entity_t pp, int domain)
   cli_error(CMD, "DDS domain %d is full: it already holds %d participants (about %d runs of %d "
             "participants); "
             "at most %d runs at once fit one domain on one host (docs/decisions.md): use another "
-            "--domain, or start this run when others have ended", domain, n - 1,
+            "--domain (--domain auto finds one of its own), or start this run when others have ended", domain, n - 1,
             (n - 1) / CLI_RUN_PARTICIPANTS, CLI_RUN_PARTICIPANTS, CLI_DOMAIN_RUNS);
   return -1;
 }
@@ -771,7 +827,7 @@ static void run_provenance(const run_opts *o, const hx_scenario *sc)
 {
   const char *controller = o->controller_cmd ? o->controller_cmd
                                              : (o->controller ? o->controller : sc->controller);
-  cli_prov_summary(CMD, o->out, controller, &o->sets, o->inprocess, o->only);
+  cli_prov_summary(CMD, o->out, controller, &o->sets, o->inprocess, o->only, o->svc.domain);
   /* like the report, a view of the files: a failure is said but does not fail the run */
   if (o->mcap)
     cli_export_mcap(o->out, NULL, 1);
@@ -781,11 +837,17 @@ static void run_provenance(const run_opts *o, const hx_scenario *sc)
 static int launch(run_opts *o, const hx_scenario *sc)
 {
   cli_proc procs[CLI_PROC_MAX];
+  /* the slot is held (never closed) until this process exits; an auto domain is chosen before
+   * the services' command lines are made */
+  int slot = o->domain_auto ? take_free_domain(&o->svc.domain) : take_domain_slot(o->svc.domain);
+  if (slot < 0)
+    return CLI_EXIT_INPUT;
+  if (o->domain_auto) {
+    snprintf(o->domain_num, sizeof o->domain_num, "%d", o->svc.domain);
+    o->domain = o->domain_num;
+  }
   int n = plan_services(o, sc, procs);
   if (n < 0)
-    return CLI_EXIT_INPUT;
-  int slot = take_domain_slot(o->svc.domain);   /* held (never closed) until this process exits */
-  if (slot < 0)
     return CLI_EXIT_INPUT;
   svc_args a;
   memset(&a, 0, sizeof a);
@@ -819,8 +881,9 @@ static int launch(run_opts *o, const hx_scenario *sc)
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
   if (!o->quiet)
-    fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s; starting %d service%s\n",
-            sc->name, o->run_id, sc->steps, sc->dt, n, n == 1 ? "" : "s");
+    fprintf(stderr, "hexsim run: %s, run id %s, %ld steps of %g s; starting %d service%s on "
+            "domain %d\n", sc->name, o->run_id, sc->steps, sc->dt, n, n == 1 ? "" : "s",
+            o->svc.domain);
   for (int i = 0; i < n; i++)
     if (cli_proc_spawn(&procs[i]) != 0) {
       cli_error(CMD, "cannot start %s: %s", procs[i].exe, strerror(errno));

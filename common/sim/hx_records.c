@@ -675,7 +675,12 @@ static void json_launch(FILE *f, const hx_provenance *pv)
     else
       elsewhere[ne++] = all[i];
   }
-  fprintf(f, ",\n  \"launch\": {\"mode\": \"%s\", \"only\": ", pv->inprocess ? "inprocess" : "processes");
+  fprintf(f, ",\n  \"launch\": {\"mode\": \"%s\", ", pv->inprocess ? "inprocess" : "processes");
+  if (pv->inprocess)
+    fputs("\"domain\": null, ", f);
+  else
+    fprintf(f, "\"domain\": %d, ", pv->domain);
+  fputs("\"only\": ", f);
   if (pv->only)
     hx_json_str(f, pv->only);
   else

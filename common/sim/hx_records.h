@@ -95,6 +95,7 @@ typedef struct {
   int nsets;                       /* entries of sets */
   int inprocess;                   /* 1: one process (hx_cosim); 0: one process per service */
   const char *only;                /* the services this host ran ("logger,plant"), NULL: all */
+  int domain;                      /* the DDS domain id of the run (processes only) */
 } hx_provenance;
 
 /* write s to f as a JSON string: quoted, with '"', '\\' and control characters escaped */
