@@ -33,6 +33,8 @@ for d in ip dds; do
 done
 [ "$(field "$TMP/ip/summary.json" 'd["launch"]["mode"]')" = inprocess ] || fail "in-process mode"
 [ "$(field "$TMP/dds/summary.json" 'd["launch"]["mode"]')" = processes ] || fail "processes mode"
+[ "$(field "$TMP/ip/summary.json" 'd["launch"]["domain"]')" = None ] || fail "in process: a domain"
+[ "$(field "$TMP/dds/summary.json" 'd["launch"]["domain"]')" = 0 ] || fail "processes: domain is not the default 0"
 cmp -s "$TMP/ip/scenario.yaml" "$TMP/dds/scenario.yaml" || fail "the two scenario.yaml differ"
 
 # the scenario as run, run again without the settings: the same numbers
