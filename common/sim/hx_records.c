@@ -15,19 +15,41 @@
 
 /* ---- rows ---- */
 
+/* room left for text in r: the row's last byte is kept for its '\n' */
+static size_t row_room(const hx_row *r)
+{
+  return r->n + 1 < HX_ROW_MAX ? HX_ROW_MAX - 1 - r->n : 0;
+}
+
+/* take in the k chars a snprintf-like call reported writing into row_room(r): as many as it
+ * did write, should the text have been cut (rows are far shorter than HX_ROW_MAX, but the
+ * count must never step past the buffer) */
+static void row_took(hx_row *r, int k)
+{
+  size_t room = row_room(r), got = k > 0 ? (size_t)k : 0;
+  r->n += room == 0 ? 0 : (got < room ? got : room - 1);
+}
+
+/* append the separator before a cell */
+static void row_sep(hx_row *r)
+{
+  if (r->n && row_room(r) > 1)
+    r->s[r->n++] = ',';
+}
+
 /* append a number: %.17g gives back the exact double (hx_fmt_g17: the same text, without
  * printf's cost at every logged step) */
 static void row_num(hx_row *r, double v)
 {
-  if (r->n && r->n < HX_ROW_MAX)
-    r->s[r->n++] = ',';
-  r->n += (size_t)hx_fmt_g17(r->s + r->n, HX_ROW_MAX - r->n, v);
+  row_sep(r);
+  row_took(r, hx_fmt_g17(r->s + r->n, row_room(r), v));
 }
 
 /* append an integer */
 static void row_int(hx_row *r, long long v)
 {
-  r->n += (size_t)snprintf(r->s + r->n, HX_ROW_MAX - r->n, r->n ? ",%lld" : "%lld", v);
+  row_sep(r);
+  row_took(r, snprintf(r->s + r->n, row_room(r), "%lld", v));
 }
 
 /* append n numbers */
@@ -49,10 +71,9 @@ static void row_sym(hx_row *r, const double *m)
 static void row_col(hx_row *r, const char *name, int idx, const char *unit)
 {
   char cell[64];
-  if (r->n)
-    r->s[r->n++] = ',';
+  row_sep(r);
   snprintf(cell, sizeof(cell), name, idx);
-  r->n += (size_t)snprintf(r->s + r->n, HX_ROW_MAX - r->n, "%s[%s]", cell, unit);
+  row_took(r, snprintf(r->s + r->n, row_room(r), "%s[%s]", cell, unit));
 }
 
 /* append header cells name_x, name_y, name_z */
@@ -80,7 +101,8 @@ static void row_col_sym(hx_row *r, const char *name, const char *unit)
 /* end a row */
 static void row_end(hx_row *r)
 {
-  r->s[r->n++] = '\n';
+  if (r->n < HX_ROW_MAX)
+    r->s[r->n++] = '\n';
 }
 
 void hx_records_head_state(const hx_scenario *sc, hx_row *r)

@@ -226,6 +226,66 @@ static void test_whole_rows(const hx_scenario *sc)
   rmdir(dir);
 }
 
+/* fill n doubles with the value whose %.17g text is the longest */
+static void longest(double *v, size_t n)
+{
+  for (size_t i = 0; i < n; i++)
+    v[i] = -2.2250738585072014e-308;
+}
+
+/* the longest rows the largest vehicle and arm can make, every number at its longest text,
+ * fit a row (HX_ROW_MAX) with room to spare, and end in their newline */
+static void test_longest_rows(const hx_scenario *base)
+{
+  static hx_scenario sc;
+  hx_vehicle_msg st;
+  hx_arm_msg am;
+  hx_cmd_msg cmd;
+  hx_row r;
+  sc = *base;
+  sc.plant.rotor.n = HX_MAX_ROTORS;
+  sc.arm.n_joints = HX_MAX_JOINTS;
+  memset(&st, 0, sizeof(st));
+  memset(&am, 0, sizeof(am));
+  memset(&cmd, 0, sizeof(cmd));
+#define LONGEST(a) longest(a, sizeof(a) / sizeof(double))
+  LONGEST(st.pos_c);
+  LONGEST(st.vel_c);
+  LONGEST(st.quat);
+  LONGEST(st.rates);
+  LONGEST(st.euler);
+  LONGEST(st.pos_o);
+  LONGEST(st.vel_o);
+  LONGEST(st.rotor_speed);
+  LONGEST(st.accel_c);
+  LONGEST(st.ang_accel);
+  LONGEST(st.spec_force_o);
+  st.t = st.altitude = st.thrust = cmd.t = -2.2250738585072014e-308;
+  st.integ_failures = -2147483647L;
+  am.n_joints = HX_MAX_JOINTS;
+  am.t = -2.2250738585072014e-308;
+  LONGEST(am.q);
+  LONGEST(am.qd);
+  LONGEST(am.qdd);
+  LONGEST(am.force);
+  LONGEST(am.moment);
+  longest((double *)&am.mp, sizeof(am.mp) / sizeof(double));   /* hx_massprops: doubles only */
+  st.step = cmd.step = am.step = -9223372036854775807LL;
+  st.n_rotors = cmd.n_rotors = HX_MAX_ROTORS;
+  longest(cmd.u, 4);
+  longest(cmd.omega, HX_MAX_ROTORS);
+  hx_records_row_state(&sc, &st, &r);
+  printf("longest state row %zu bytes (of %d)\n", r.n, HX_ROW_MAX);
+  CHECK(r.n < HX_ROW_MAX / 2 && r.s[r.n - 1] == '\n');
+  hx_records_row_cmd(&sc, cmd.step, &cmd, &r);
+  CHECK(r.n < HX_ROW_MAX / 2 && r.s[r.n - 1] == '\n');
+  hx_records_row_arm(&sc, &am, &r);
+  printf("arm row %zu bytes\n", r.n);
+  CHECK(r.n < HX_ROW_MAX / 2 && r.s[r.n - 1] == '\n');
+  hx_records_head_state(&sc, &r);
+  CHECK(r.n < HX_ROW_MAX / 2 && r.s[r.n - 1] == '\n');
+}
+
 int main(void)
 {
   static hx_scenario sc;
@@ -244,5 +304,6 @@ int main(void)
   test_round_trip(&windy);
   test_whole_rows(&sc);
   test_files(&sc);
+  test_longest_rows(&sc);
   return hx_check_done();
 }
