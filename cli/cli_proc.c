@@ -63,6 +63,10 @@ static void child_exec(const cli_proc *p, pid_t parent)
   }
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
+  /* before the exec, so that every thread the service makes inherits it */
+  if (p->pinned && sched_setaffinity(0, sizeof p->cpus, &p->cpus) != 0)
+    fprintf(stderr, "hexsim run: --pin: cannot place %s on its CPUs (%s); it runs unpinned\n",
+            p->name, strerror(errno));
   /* nothing else of the launcher's: its DDS participant's sockets are not close-on-exec,
      and a service holding them would keep the launcher's ports bound */
   closefrom(STDERR_FILENO + 1);

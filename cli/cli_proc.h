@@ -2,6 +2,7 @@
 #ifndef CLI_PROC_H
 #define CLI_PROC_H
 
+#include <sched.h>
 #include <sys/types.h>
 
 #define CLI_PROC_MAX 8
@@ -17,6 +18,8 @@ typedef struct {
   int running;                 /* 1 until it has been reaped */
   int status;                  /* wait status once reaped */
   double t_exit;               /* monotonic s when it was reaped */
+  int pinned;                  /* 1: it runs on `cpus` only (hexsim run --pin) */
+  cpu_set_t cpus;              /* the CPUs it may run on, when pinned */
 } cli_proc;
 
 /* monotonic time, s */

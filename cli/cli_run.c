@@ -1,3 +1,4 @@
+#define _GNU_SOURCE /* sched_getaffinity, CPU_SET */
 /* cli_run: `hexsim run`, the launcher of a distributed run.
  *
  * It checks the scenario, starts the services as separate processes (all of
@@ -68,6 +69,7 @@ typedef struct {
   int no_report;                /* --no-report: no plots and report.html */
   int inprocess;                /* --inprocess: one process, no DDS */
   int mcap;                     /* --mcap: also OUT/run.mcap (hexsim export) */
+  int pin;                      /* --pin: plant and controller on one CPU, the others elsewhere */
   svc_args svc;                 /* the options the services take, checked as they check them */
   char instance[17];            /* this launch of the run, 16 hex digits (the clock's --instance) */
 } run_opts;
@@ -99,7 +101,7 @@ static void usage(FILE *out)
           "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
           "                  [--window W] [--startup-timeout S] [--deadline S] [--controller NAME]\n"
           "                  [--controller-cmd COMMAND] [--quiet]\n"
-          "                  [--no-report] [--inprocess] [--mcap]\n"
+          "                  [--no-report] [--inprocess] [--mcap] [--pin]\n"
           "\n"
           "Run a scenario as a co-simulation: clock, plant, arm, controller and logger as separate\n"
           "processes exchanging samples over Cyclone DDS.\n"
@@ -135,6 +137,10 @@ static void usage(FILE *out)
           "                       step functions in the protocol's order, byte-identical CSVs; for\n"
           "                       tuning, sweeps and batches\n"
           "  --mcap               also write OUT/run.mcap, as `hexsim export OUT --mcap` does\n"
+          "  --pin                plant and controller on one CPU, the other services on the rest:\n"
+          "                       faster where the controller runs at (nearly) every step on a\n"
+          "                       virtual machine; for one run at a time (runs side by side would\n"
+          "                       share that CPU)\n"
           "\n"
           "Progress goes to stderr (a live line on a terminal, plain lines otherwise). The exit\n"
           "status is 0 only if the run completed; 1 for bad input or a setup failure; 2 if the run\n"
@@ -242,7 +248,7 @@ static int check_service_options(run_opts *o)
 static int parse_args(int argc, char **argv, run_opts *o)
 {
   enum { O_OUT = 256, O_SET, O_ONLY, O_RUNID, O_DOMAIN, O_DDS, O_SECURE, O_WINDOW, O_STARTUP, O_DEADLINE,
-         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS, O_MCAP };
+         O_CONTROLLER, O_CONTROLLER_CMD, O_QUIET, O_NO_REPORT, O_INPROCESS, O_MCAP, O_PIN };
   static const struct option longopts[] = {
     {"out", required_argument, NULL, O_OUT},         {"set", required_argument, NULL, O_SET},
     {"only", required_argument, NULL, O_ONLY},       {"run-id", required_argument, NULL, O_RUNID},
@@ -254,6 +260,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     {"quiet", no_argument, NULL, O_QUIET},           {"no-report", no_argument, NULL, O_NO_REPORT},
     {"inprocess", no_argument, NULL, O_INPROCESS},   {"help", no_argument, NULL, 'h'},
     {"mcap", no_argument, NULL, O_MCAP},
+    {"pin", no_argument, NULL, O_PIN},
     {NULL, 0, NULL, 0}};
   memset(o, 0, sizeof *o);
   optind = 1;
@@ -286,6 +293,7 @@ static int parse_args(int argc, char **argv, run_opts *o)
     case O_NO_REPORT: o->no_report = 1; break;
     case O_INPROCESS: o->inprocess = 1; break;
     case O_MCAP: o->mcap = 1; break;
+    case O_PIN: o->pin = 1; break;
     case 'h': return 1;
     default: return -1;
     }
@@ -300,9 +308,9 @@ static int parse_args(int argc, char **argv, run_opts *o)
     return -1;
   }
   if (o->inprocess && (o->only || o->dds_config || o->secure || o->domain || o->window ||
-                       o->controller_cmd)) {
+                       o->controller_cmd || o->pin)) {
     cli_error(CMD, "--inprocess takes none of --only, --dds-config, --secure, --domain, --window, "
-              "--controller-cmd");
+              "--controller-cmd, --pin");
     return -1;
   }
   if (o->domain_auto && o->only) {
@@ -471,6 +479,45 @@ static int plan_services(run_opts *o, const hx_scenario *sc, cli_proc *procs)
     n++;
   }
   return n;
+}
+
+/* --pin: the plant and the controller, the two ends of every control update's exchange, on the
+ * last CPU this launcher may use, and every other service on the rest, so that each exchange
+ * wakes a process on the CPU it runs on (on a virtual machine, waking another CPU from its idle
+ * halt is dear: docs/decisions.md, "Lock-step cost"); with one CPU, nothing to place. A line of
+ * progress says where they went */
+static void pin_services(const run_opts *o, cli_proc *procs, int n)
+{
+  cpu_set_t all, one, rest;
+  int last = -1, count = 0;
+  if (!o->pin)
+    return;
+  if (sched_getaffinity(0, sizeof all, &all) != 0) {
+    cli_error(CMD, "--pin: cannot read this process's CPUs (%s): the services run unpinned",
+              strerror(errno));
+    return;
+  }
+  for (int c = 0; c < CPU_SETSIZE; c++)
+    if (CPU_ISSET(c, &all)) {
+      last = c;
+      count++;
+    }
+  if (count < 2) {
+    fprintf(stderr, "hexsim run: --pin: one CPU only, nothing to place\n");
+    return;
+  }
+  CPU_ZERO(&one);
+  CPU_SET(last, &one);
+  rest = all;
+  CPU_CLR(last, &rest);
+  for (int i = 0; i < n; i++) {
+    int critical = strcmp(procs[i].name, "plant") == 0 || strcmp(procs[i].name, "controller") == 0;
+    procs[i].pinned = 1;
+    procs[i].cpus = critical ? one : rest;
+  }
+  if (!o->quiet)
+    fprintf(stderr, "hexsim run: --pin: plant and controller on CPU %d, the others on the other %d\n",
+            last, count - 1);
 }
 
 /* the DDS side of the launcher: a reader of RunStatus in the run's partition */
@@ -849,6 +896,7 @@ static int launch(run_opts *o, const hx_scenario *sc)
   int n = plan_services(o, sc, procs);
   if (n < 0)
     return CLI_EXIT_INPUT;
+  pin_services(o, procs, n);
   svc_args a;
   memset(&a, 0, sizeof a);
   a.prog = "hexsim run";

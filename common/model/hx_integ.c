@@ -3,8 +3,10 @@
  * The ODE is hx_dyn_deriv, x' = f(t, x; u), with the rotor commands held over
  * each macro step [t0, t0 + dt] (docs/model.md §5) and, under the exact arm
  * hold, the arm's mass properties evaluated at each right-hand side's own time
- * (through a cache: RK4's two mid-point stages share one evaluation, and a
- * step's end is the next step's start).
+ * (through a cache of a few evaluations: RK4's two mid-point stages share
+ * one, a step's end is mostly the next step's start, and hx_integ_prefetch
+ * evaluates a step's stages ahead, which the plant does while it waits for the
+ * step's command, so that the step on the critical path reads them).
  *
  * CVODE runs the variable-order Adams-Moulton method with fixed-point
  * (functional) iteration, not BDF with Newton, because the plant is not

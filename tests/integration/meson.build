@@ -2,7 +2,7 @@
 # DDS on the loopback-only configuration. They run one at a time, since each
 # run already keeps both cores busy.
 integration_tests = ['run-default', 'determinism', 'kill-controller', 'missing-participant',
-                     'concurrent-runs', 'domain-auto', 'controller-template',
+                     'concurrent-runs', 'domain-auto', 'pin', 'controller-template',
                      'controller-cmd', 'controller-cascade', 'compare-controllers', 'same-run-id']
 foreach name : integration_tests
   test(name, find_program(name + '.sh'), suite : 'integration', is_parallel : false,
