@@ -824,30 +824,39 @@ static int take_domain_slot(int domain)
   return -1;
 }
 
+/* 1 if slot k of domain d is free: locked and let go at once, so that a launch onto d by hand
+ * never finds every slot held for the moment of the test */
+static int domain_slot_free(int d, int k)
+{
+  int fd = open_domain_slot(d, k), ok = fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) == 0;
+  if (fd >= 0)
+    close(fd);
+  return ok;
+}
+
 /* --domain auto: the lowest domain of CLI_AUTO_FIRST..CLI_AUTO_LAST whose every slot is free
  * (no other hexsim run on this host holds it), into *domain, holding its first slot as
  * take_domain_slot does; the fd, or -1 after a message. Two launches at once cannot both get
- * one: each must lock every slot of it, and the one that finds a slot held moves on */
+ * one: the first slot is held before the others are looked at, and a launch that finds it held
+ * moves on (a launch onto the domain by hand takes another slot, which the next auto launch
+ * then sees) */
 static int take_free_domain(int *domain)
 {
   for (int d = CLI_AUTO_FIRST; d <= CLI_AUTO_LAST; d++) {
-    int fd[CLI_DOMAIN_RUNS], k;
-    for (k = 0; k < CLI_DOMAIN_RUNS; k++) {
-      fd[k] = open_domain_slot(d, k);
-      if (fd[k] < 0 || flock(fd[k], LOCK_EX | LOCK_NB) != 0) {
-        if (fd[k] >= 0)
-          close(fd[k]);
-        break;
-      }
+    int fd = open_domain_slot(d, 0), k = 1;
+    if (fd < 0)
+      continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      close(fd);
+      continue;
     }
-    for (int j = 1; j < k; j++)
-      close(fd[j]);
+    while (k < CLI_DOMAIN_RUNS && domain_slot_free(d, k))
+      k++;
     if (k == CLI_DOMAIN_RUNS) {
       *domain = d;
-      return fd[0];
+      return fd;
     }
-    if (k > 0)
-      close(fd[0]);
+    close(fd);
   }
   cli_error(CMD, "--domain auto: every domain of %d..%d is held by a hexsim run on this host: name "
             "one with --domain N (8 runs fit one domain), or start this run when one has ended",

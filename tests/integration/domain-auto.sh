@@ -40,11 +40,15 @@ done
   --out "$TMP/probe" > /dev/null 2>&1 || fail "the probe run failed"
 d=$(domain_of "$TMP/probe")
 # the lock as `hexsim run` takes it (the slot files are in /tmp), by a process that is the
-# sleep itself, so that ending it by pid frees the lock
-bash -c 'exec 9> "$1" && flock -n 9 && exec sleep 60' _ "/tmp/hexsim-domain-$d.slot-5" &
+# sleep itself, so that ending it by pid frees the lock; it says when it holds it, and the test
+# waits for that however long the holder takes to start on a loaded machine
+bash -c 'exec 9> "$1" && flock -n 9 && : > "$2" && exec sleep 60' _ "/tmp/hexsim-domain-$d.slot-5" "$TMP/holding" &
 holder=$!; STARTED_PIDS+=($holder)
-sleep 0.3
-kill -0 "$holder" 2>/dev/null || fail "could not hold a slot of domain $d"
+for _ in $(seq 1 600); do
+  [ -e "$TMP/holding" ] || ! kill -0 "$holder" 2>/dev/null && break
+  sleep 0.05
+done
+[ -e "$TMP/holding" ] || fail "could not hold a slot of domain $d"
 "$HEXSIM" run "${args[@]}" --set run.duration=0.2 --domain auto --run-id "$(run_id held)" \
   --out "$TMP/held" > "$TMP/held.out" 2>&1 || fail "the run beside a held domain failed"
 got=$(domain_of "$TMP/held")
