@@ -677,8 +677,11 @@ static void html_run(FILE *h, const rp_report *r)
            commit ? commit : "?", commit && strstr(commit, "-dirty") ? " with local changes" : "");
   html_kv(h, "version", line);
   if (sum_text(r, "launch.mode", b1, sizeof b1)) {
+    double domain = sum_num(r, "launch.domain");
     snprintf(line, sizeof line, "%s", strcmp(b1, "inprocess") == 0 ? "in one process" :
              "one process per service over DDS");
+    if (strcmp(b1, "inprocess") != 0 && isfinite(domain))
+      snprintf(line + strlen(line), sizeof line - strlen(line), " (domain %.0f)", domain);
     if (sum_text(r, "launch.hosts[0].host", b2, sizeof b2))
       snprintf(line + strlen(line), sizeof line - strlen(line), ", logger on %s", b2);
     if (sum_text(r, "launch.only", b3, sizeof b3))

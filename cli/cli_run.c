@@ -98,7 +98,7 @@ static void usage(FILE *out)
 {
   fprintf(out,
           "usage: hexsim run SCENARIO [--out DIR] [--set KEY=VALUE]... [--only SERVICE,...]\n"
-          "                  [--run-id ID] [--domain N] [--dds-config FILE | --secure DIR]\n"
+          "                  [--run-id ID] [--domain N|auto] [--dds-config FILE | --secure DIR]\n"
           "                  [--window W] [--startup-timeout S] [--deadline S] [--controller NAME]\n"
           "                  [--controller-cmd COMMAND] [--quiet]\n"
           "                  [--no-report] [--inprocess] [--mcap] [--pin]\n"
