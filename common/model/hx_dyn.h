@@ -94,8 +94,8 @@ typedef struct {
 
 /* hx_dyn_massprops_at through a cache: an exact hold re-evaluates the arm only where the
  * joints differ from those of the slots (stages at the same time, a step's end and the next's
- * start, times evaluated ahead); returns the mass properties, valid until the
- * HX_DYN_CACHE_SLOTS-th call after this one */
+ * start, times evaluated ahead); returns the mass properties, valid until the next call (read
+ * them or copy them first: without an arm's motion to evaluate, the next call overwrites them) */
 const hx_massprops *hx_dyn_massprops_cached(const hx_plant_cfg *cfg, const hx_plant_input *in,
                                             double t, hx_dyn_cache *cache);
 
