@@ -793,14 +793,19 @@ static int domain_census(dds_entity_t pp)
   return most;
 }
 
-/* slot K of domain D on this host (/tmp/hexsim-domain-D.slot-K), opened; the fd or -1 */
-static int open_domain_slot(int domain, int k)
+/* slot K of domain D on this host (/tmp/hexsim-domain-D.slot-K), locked (exclusive, without
+ * waiting); the fd, or -1 when another process holds it (or it cannot be opened) */
+static int lock_domain_slot(int domain, int k)
 {
   char path[96];
   snprintf(path, sizeof path, "%s/hexsim-domain-%d.slot-%d", P_tmpdir, domain, k);
   mode_t old = umask(0);
   int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
   umask(old);
+  if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    close(fd);
+    fd = -1;
+  }
   return fd;
 }
 
@@ -811,12 +816,9 @@ static int open_domain_slot(int domain, int k)
 static int take_domain_slot(int domain)
 {
   for (int k = 0; k < CLI_DOMAIN_RUNS; k++) {
-    int fd = open_domain_slot(domain, k);
-    if (fd < 0)
-      continue;
-    if (flock(fd, LOCK_EX | LOCK_NB) == 0)
+    int fd = lock_domain_slot(domain, k);
+    if (fd >= 0)
       return fd;
-    close(fd);
   }
   cli_error(CMD, "DDS domain %d is full on this host: %d runs are already running on it, the most "
             "that fit one domain on one host (docs/decisions.md): use another --domain (--domain "
@@ -828,10 +830,11 @@ static int take_domain_slot(int domain)
  * never finds every slot held for the moment of the test */
 static int domain_slot_free(int d, int k)
 {
-  int fd = open_domain_slot(d, k), ok = fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) == 0;
-  if (fd >= 0)
-    close(fd);
-  return ok;
+  int fd = lock_domain_slot(d, k);
+  if (fd < 0)
+    return 0;
+  close(fd);
+  return 1;
 }
 
 /* --domain auto: the lowest domain of CLI_AUTO_FIRST..CLI_AUTO_LAST whose every slot is free
@@ -843,13 +846,9 @@ static int domain_slot_free(int d, int k)
 static int take_free_domain(int *domain)
 {
   for (int d = CLI_AUTO_FIRST; d <= CLI_AUTO_LAST; d++) {
-    int fd = open_domain_slot(d, 0), k = 1;
+    int fd = lock_domain_slot(d, 0), k = 1;
     if (fd < 0)
       continue;
-    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      close(fd);
-      continue;
-    }
     while (k < CLI_DOMAIN_RUNS && domain_slot_free(d, k))
       k++;
     if (k == CLI_DOMAIN_RUNS) {

@@ -274,18 +274,17 @@ static void svc_peer_clock_left(svc_peer *p, const char *run_id, size_t cap, svc
   if (info->instance_state == DDS_IST_ALIVE || !svc_peer_live(p) ||
       hx_validate_run_id(run_id, cap, p->args->run_id) != HX_VAL_OK)
     return;
-  if (b->state == hexsim_RUN_WAITING && (info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS ||
-                                          !svc_pin_stranger(pin, info))) {
+  if (info->instance_state != DDS_IST_NOT_ALIVE_NO_WRITERS && svc_pin_stranger(pin, info))
+    return;   /* disposed by a stranger: not the clock's doing */
+  if (b->state == hexsim_RUN_WAITING) {
     pin->writer = 0;
     if (!p->args->quiet)
       svc_log(p->args->prog, "run %s: the clock's %s writer lost its DDS liveliness before the run "
               "started: waiting for it within the start-up bound", p->args->run_id, topic);
     return;
   }
-  if (info->instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS || !svc_pin_stranger(pin, info)) {
-    b->clock_gone = 1;
-    svc_peer_fail(p, "the clock is gone (its %s writer left or lost liveliness)", topic);
-  }
+  b->clock_gone = 1;
+  svc_peer_fail(p, "the clock is gone (its %s writer left or lost liveliness)", topic);
 }
 
 /* call the service's pump once it is running (lock held) */

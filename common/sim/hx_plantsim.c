@@ -58,6 +58,13 @@ void hx_plantsim_massprops0(const hx_scenario *sc, const hx_arm_motion *m, hx_ma
   hx_arm_massprops(&sc->arm, m->q0, m->qd0, m->qdd0, mp);
 }
 
+/* 1 if the mass properties inside a step come from the arm's motion (an exact hold of a
+ * coupled arm), not from a sample held over it */
+static int motion_inside_step(const hx_scenario *sc)
+{
+  return sc->plant.arm_hold == HX_HOLD_EXACT && sc->plant.coupling != HX_COUPLING_NONE;
+}
+
 void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double t0,
                        const hx_arm_motion *m, hx_plant_input *in)
 {
@@ -68,7 +75,7 @@ void hx_plantsim_input(const hx_scenario *sc, const hx_massprops *frozen, double
   in->arm = &sc->arm;
   in->motion = *m;
   /* an exact hold of a moving arm never reads the sample: the integrator evaluates the motion */
-  if (sc->plant.arm_hold == HX_HOLD_EXACT && sc->plant.coupling != HX_COUPLING_NONE)
+  if (motion_inside_step(sc))
     return;
   hx_plantsim_massprops0(sc, m, &sample);
   hx_dyn_couple(&sc->plant, &sample, frozen, &in->mp);
@@ -103,8 +110,7 @@ void hx_plantsim_prepare(const hx_scenario *sc, hx_plantsim *p, const hx_arm_mot
 {
   hx_plant_input in;
   /* only an exact hold of a moving arm evaluates the motion inside the step */
-  if (p->next < 0 || p->next >= sc->steps || sc->plant.arm_hold != HX_HOLD_EXACT ||
-      sc->plant.coupling == HX_COUPLING_NONE)
+  if (p->next < 0 || p->next >= sc->steps || !motion_inside_step(sc))
     return;
   double t0 = (double)p->next * sc->dt;
   hx_plantsim_input(sc, &p->frozen, t0, m, &in);
