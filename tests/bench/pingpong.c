@@ -58,6 +58,26 @@ static void pp_state_init(hexsim_VehicleState *s, const char *run_id)
   s->thrust = 30.0;
 }
 
+/* one round trip ended at `now` (s): into the current second's bin, which is printed and
+ * closed once a second has passed */
+static void pp_count(pp_side *p, double now)
+{
+  p->bin_sum += now - p->sent;
+  p->bin_n++;
+  p->total++;
+  if (now - p->second_start < 1.0)
+    return;
+  if (p->n_means < PP_MAX_SECONDS) {
+    p->means[p->n_means++] = 1e6 * p->bin_sum / (double)p->bin_n;
+    printf("  second %d: %ld round trips, mean %.2f us\n", p->n_means, p->bin_n,
+           p->means[p->n_means - 1]);
+    fflush(stdout);
+  }
+  p->bin_sum = 0.0;
+  p->bin_n = 0;
+  p->second_start = now;
+}
+
 /* the plant's side, on the command's arrival: the round trip, then the next state */
 static void pp_on_command(dds_entity_t rd, void *arg)
 {
@@ -68,20 +88,7 @@ static void pp_on_command(dds_entity_t rd, void *arg)
   if (n <= 0 || !info[n - 1].valid_data || buf[n - 1].step != p->state.step || p->done)
     return;
   double now = svc_now();
-  p->bin_sum += now - p->sent;
-  p->bin_n++;
-  p->total++;
-  if (now - p->second_start >= 1.0) {
-    if (p->n_means < PP_MAX_SECONDS) {
-      p->means[p->n_means++] = 1e6 * p->bin_sum / (double)p->bin_n;
-      printf("  second %d: %ld round trips, mean %.2f us\n", p->n_means, p->bin_n,
-             p->means[p->n_means - 1]);
-      fflush(stdout);
-    }
-    p->bin_sum = 0.0;
-    p->bin_n = 0;
-    p->second_start = now;
-  }
+  pp_count(p, now);
   if (now >= p->end) {
     p->done = 1;
     return;
@@ -90,7 +97,7 @@ static void pp_on_command(dds_entity_t rd, void *arg)
   p->state.t = 1e-3 * (double)p->state.step;
   p->sent = svc_now();
   if (dds_write(p->wr, &p->state) < 0)
-    p->done = 1;
+    p->done = 1;   // the main thread reports the stall
 }
 
 /* the controller's side, on a state's arrival: the command answering it */
@@ -111,7 +118,9 @@ static void pp_on_state(dds_entity_t rd, void *arg)
   cmd.n_rotors = 6;
   for (int i = 0; i < 6; i++)
     cmd.omega[i] = 600.0 + i;
-  dds_write(c->wr, &cmd);
+  if (dds_write(c->wr, &cmd) < 0)
+    fprintf(stderr, "bench-pingpong: the controller's side could not write command %lld\n",
+            (long long)cmd.step);
 }
 
 /* wait until `ent`'s matched peers reach 1 (writer: publication, reader: subscription) */
