@@ -12,8 +12,18 @@
        configuration uses (MaxAutoParticipantIndex 99). Both implementations put
        participant i of domain d on port 7400 + 250 d + 10 + 2 i (discovery) and
        one more (data), so each finds the other wherever it started.
-     - Participant lease 2 s, announced every 0.5 s, as Cyclone's LeaseDuration:
-       a controller that dies is noticed by the clock within about 2 s.
+     - Participant lease 10 s, announced every 0.5 s. A controller that dies is
+       still noticed by the clock within about 2 s: its StepAck writer's
+       liveliness (automatic, 2 s, asserted every 0.5 s: the writer QoS in
+       services/fastdds) runs out. The participant's lease is longer than
+       Cyclone's 2 s because of a pause: a process stopped longer than a lease
+       (a loaded host at start-up) is forgotten by Cyclone, which then asks for
+       its discovery data again, while Fast DDS, which catches up on the traffic
+       queued for it before it checks its own leases, has not forgotten Cyclone
+       and does not send again what Cyclone had acknowledged: the controller's
+       endpoints would never be known to the clock again. With 10 s, a pause
+       shorter than that loses only the writers' liveliness, which the clock
+       waits out before the run (tests/integration/startup-pause.sh, case 5).
      - Data sharing (Fast DDS's shared-memory delivery) off on every endpoint.
 
      The profile name the controller asks for is "hexsim_loopback". -->
@@ -41,7 +51,7 @@
         </defaultUnicastLocatorList>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>2</sec></leaseDuration>
+            <leaseDuration><sec>10</sec></leaseDuration>
             <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
           <avoid_builtin_multicast>true</avoid_builtin_multicast>

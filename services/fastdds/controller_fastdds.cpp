@@ -287,6 +287,7 @@ private:
   bool matched_role(const std::set<GUID_t> &remote, const std::string &role) const;
   int look();
   void watch_status();
+  void clock_left(const char *how);
   static int matched(fdds::DataReader *rd);
   static int matched(fdds::DataWriter *wr);
 
@@ -696,11 +697,8 @@ void Controller::watch_status()
   std::lock_guard<std::mutex> g(lock_);
   while (rd_status_->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) {
-      if (info.instance_state != fdds::ALIVE_INSTANCE_STATE && state_ != hexsim::RUN_COMPLETED &&
-          state_ != hexsim::RUN_ABORTED) {
-        clock_gone_ = true;
-        fail("the clock is gone (its RunStatus writer left or lost liveliness)");
-      }
+      if (info.instance_state != fdds::ALIVE_INSTANCE_STATE)
+        clock_left("left or lost liveliness");
       continue;
     }
     if (s.run_id().to_string() != o_.run_id || state_ == hexsim::RUN_COMPLETED || state_ == hexsim::RUN_ABORTED)
@@ -714,11 +712,27 @@ void Controller::watch_status()
       reason_ = s.reason().to_string();
   }
   saw_clock_ = saw_clock_ || m > 0;
-  if (saw_clock_ && m == 0 && !clock_gone_ && state_ != hexsim::RUN_COMPLETED &&
-      state_ != hexsim::RUN_ABORTED) {
-    clock_gone_ = true;
-    fail("the clock is gone (its RunStatus writer left)");
+  if (saw_clock_ && m == 0)
+    clock_left("left");
+}
+
+// the clock's RunStatus writer left or lost its liveliness. Before the run starts it may come
+// back, as with the Cyclone services (a lease run out on a loaded host while every process
+// discovers every other, or this process stopped for longer than the lease): wait for it within
+// the bound on progress; once the run is under way the clock is gone (lock held)
+void Controller::clock_left(const char *how)
+{
+  if (clock_gone_ || state_ == hexsim::RUN_COMPLETED || state_ == hexsim::RUN_ABORTED)
+    return;
+  if (state_ == hexsim::RUN_WAITING) {
+    if (saw_clock_ && !o_.quiet)
+      log("run " + o_.run_id + ": the clock's RunStatus writer " + how +
+          " before the run started: waiting for it within the start-up bound");
+    saw_clock_ = false;   // said once; its return matches anew
+    return;
   }
+  clock_gone_ = true;
+  fail(std::string("the clock is gone (its RunStatus writer ") + how + ")");
 }
 
 // one look at the run from the main loop; an exit code, or -1 to go on (lock held)

@@ -33,8 +33,8 @@ test('controller-fastdds', find_program('controller-fastdds.sh'), suite : 'integ
 # A service stopped longer than the DDS lease before it is ready is waited for, not taken for dead.
 test('startup-pause', find_program('startup-pause.sh'), suite : 'integration',
   is_parallel : false, timeout : 300,
-  env : ['HEXSIM=' + hexsim.full_path()],
-  depends : [hexsim] + service_targets)
+  env : ['HEXSIM=' + hexsim.full_path(), 'FASTDDS_CONTROLLER=' + fastdds_controller_path],
+  depends : [hexsim] + service_targets + fastdds_targets)
 test('startup-stall', find_program('startup-stall.sh'), suite : 'integration',
   is_parallel : false, timeout : 300,
   env : ['HEXSIM=' + hexsim.full_path(), 'LURKER=' + lurker.full_path()],

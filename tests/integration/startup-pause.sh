@@ -8,17 +8,23 @@
 # before it was ready`. And one that never comes back is still named: the start-up barrier
 # ends a run whose controller stays stopped (`start-up: not ready after ...`). Last, a signal
 # during a service's start-up wait is reported as an interruption, not as a start-up timeout.
+# And the pause of case 2 once more with the controller on Fast DDS ($FASTDDS_CONTROLLER, when
+# it is built), which must tolerate the clock's lost lease before the run as the others do.
 # The domain is $STARTUP_PAUSE_DOMAIN (default 0).
 source "$(dirname "$0")/lib.sh"
 DOMAIN=${STARTUP_PAUSE_DOMAIN:-0}
 svc=$(dirname "$HEXSIM")/services
 scen=scenarios/hover-arm.yaml
 
+# the controller the paused runs use: controller-pid, or the Fast DDS one (case 5)
+CTL_EXE=$svc/hexsim-controller-pid
+
 # start service $2 of run $1 by hand (its log $TMP/$1-$2.log); its pid in SVC_PID
 start_service() {
-  local extra=()
+  local extra=() exe=$svc/hexsim-$2
   [ "$2" = logger ] && extra=(--out "$TMP/$1")
-  "$svc/hexsim-$2" --run-id "$1" --domain "$DOMAIN" --startup-timeout "$3" "${extra[@]}" \
+  [ "$2" = controller-pid ] && exe=$CTL_EXE
+  "$exe" --run-id "$1" --domain "$DOMAIN" --startup-timeout "$3" "${extra[@]}" \
     > "$TMP/$1-$2.log" 2>&1 &
   SVC_PID=$!
   STARTED_PIDS+=("$SVC_PID")
@@ -111,4 +117,26 @@ if await_params "$id"; then
 fi
 wait "$clock"
 check_no_leftovers "$id"
+
+# 5. the same pause of a controller on another DDS implementation (services/fastdds, when it is
+# built): it too waits for the clock whose lease ran out while it was stopped, and the run
+# completes with the CSVs of its undisturbed run
+if [ -n "${FASTDDS_CONTROLLER:-}" ] && [ -x "$FASTDDS_CONTROLLER" ]; then
+  id=$(run_id fdref)
+  "$HEXSIM" run "$scen" --set run.duration=0.5 --domain "$DOMAIN" --run-id "$id" --quiet \
+    --controller-cmd "$FASTDDS_CONTROLLER" --out "$TMP/fdref" > "$TMP/fdref.out" 2> "$TMP/fdref.err" ||
+    fail "the Fast DDS controller's reference run failed: $(tail -3 "$TMP/fdref.err")"
+  CTL_EXE=$FASTDDS_CONTROLLER
+  id=$(run_id fdpause)
+  paused_run "$id" 3.5 20
+  grep -h "before the run started\|gone" "$TMP/$id"-controller-pid.log | head -3
+  if [ "$RC" -ne 0 ]; then
+    fail "a run whose Fast DDS controller paused 3.5 s before it was ready exited $RC: $(grep -m1 -E 'aborted|not ready' "$TMP/$id.err"); the controller said: $(tail -3 "$TMP/$id"-controller-pid.log)"
+  else
+    check_same_csvs "$TMP/fdref" "$TMP/$id"
+  fi
+  check_no_leftovers "$id"
+else
+  echo "case 5 skipped: hexsim-controller-fastdds is not built"
+fi
 finish
