@@ -4,7 +4,8 @@
  * usage: bench-pingpong [--seconds S] [--domain N] [--dds-config FILE]
  * Two processes, this one (the plant's side) and a child it forks (the controller's side),
  * exchange VehicleState and ActuatorCommand on the services' own topics, QoS and partition
- * (services/svc_dds: reliable, volatile, keep-all, a writer depth of the default window's),
+ * (services/svc_dds: reliable, volatile, keep-all readers, writers keeping the default
+ * window's depth),
  * each answering from its Cyclone listener on the receive thread, as the plant and the
  * controller do, but with no validation, no protocol bookkeeping and no computation: the
  * state of step k goes out, the command answering it comes back, and the next state is
@@ -123,7 +124,7 @@ static void pp_on_state(dds_entity_t rd, void *arg)
             (long long)cmd.step);
 }
 
-/* wait until `ent`'s matched peers reach 1 (writer: publication, reader: subscription) */
+/* wait until the writer and the reader each have matched a peer; 0, or -1 after `timeout` s */
 static int pp_wait_matched(dds_entity_t wr, dds_entity_t rd, double timeout)
 {
   double until = svc_now() + timeout;
