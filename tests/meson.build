@@ -19,3 +19,6 @@ executable('bench-validate', 'bench' / 'validate.c', dependencies : hx_ctl_dep)
 executable('bench-fmt', 'bench' / 'fmt.c', dependencies : [hx_fmt_dep, m_dep])
 executable('bench-rusage', 'bench' / 'rusage.c')
 executable('bench-pingpong', 'bench' / 'pingpong.c', dependencies : svc_dep)
+if mujoco_dep.found()
+  executable('bench-rk4order', 'bench' / 'rk4order.c', dependencies : [mujoco_dep, m_dep])
+endif
