@@ -6,7 +6,11 @@
 source "$(dirname "$0")/lib.sh"
 
 args=(tests/bench/lockstep.yaml --set run.duration=30 --set integrator.kind=rk4 --no-report)
-cpus=$(taskset -pc $$ | sed 's/.*: //' | tr ',' '\n' | awk -F- '{ for (c = $1; c <= ($2 == "" ? $1 : $2); c++) print c }')
+# a CPU list as the kernel writes it ("0-2,5") as one CPU a line
+expand_cpus() {
+  echo "$1" | tr ',' '\n' | awk -F- '{ for (c = $1; c <= ($2 == "" ? $1 : $2); c++) print c }'
+}
+cpus=$(expand_cpus "$(taskset -pc $$ | sed 's/.*: //')")
 last=$(echo "$cpus" | tail -1)
 rest=$(echo "$cpus" | head -n -1 | paste -sd,)
 
@@ -39,7 +43,9 @@ while read -r pid name; do
       hexsim-plant|hexsim-controller-*) want=$last ;;
       *) want=$rest ;;
     esac
-    [ -z "$rest" ] && want=$(taskset -pc $$ | sed 's/.*: //')
+    [ -z "$rest" ] && want=$last
+    # compared CPU by CPU: the kernel writes ranges ("0-2"), the lists here are commas
+    got=$(expand_cpus "$got" | paste -sd,)
     [ "$got" = "$want" ] || fail "$name thread ${t##*/} may run on CPUs $got, not $want"
   done
   echo "$name: CPUs $(sed -n 's/^Cpus_allowed_list:\s*//p' "/proc/$pid/status" 2>/dev/null)"
